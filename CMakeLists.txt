@@ -1,0 +1,62 @@
+cmake_minimum_required(VERSION 3.25)
+project(pawprint VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
+endif()
+
+option(PAWPRINT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(PAWPRINT_BUILD_TESTS "Build the tests" ON)
+option(PAWPRINT_BUILD_BENCH "Build the Google Benchmark binaries in bench/" ON)
+
+add_compile_options(-Wall -Wextra -Werror)
+if(PAWPRINT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Everything comes from Debian packages listed in scripts/debian-packages.txt.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(Boost 1.74 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(spdlog REQUIRED)
+
+include(cmake/PawprintPlugin.cmake)
+
+add_subdirectory(framework)
+
+# Plugins and behaviours are discovered: a new folder with a CMakeLists.txt is all it takes.
+file(GLOB pawprint_plugin_lists CONFIGURE_DEPENDS
+  ${CMAKE_SOURCE_DIR}/plugins/*/*/CMakeLists.txt
+  ${CMAKE_SOURCE_DIR}/behaviors/*/CMakeLists.txt)
+list(SORT pawprint_plugin_lists)
+foreach(list_file IN LISTS pawprint_plugin_lists)
+  get_filename_component(dir ${list_file} DIRECTORY)
+  add_subdirectory(${dir})
+endforeach()
+
+add_subdirectory(tools/pawprint)
+
+if(PAWPRINT_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(examples/external_plugin)
+  add_subdirectory(tests)
+endif()
+
+if(PAWPRINT_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  file(GLOB pawprint_bench_lists CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*/CMakeLists.txt)
+  list(SORT pawprint_bench_lists)
+  foreach(list_file IN LISTS pawprint_bench_lists)
+    get_filename_component(dir ${list_file} DIRECTORY)
+    add_subdirectory(${dir})
+  endforeach()
+endif()

@@ -1,0 +1,59 @@
+// SPDX-License-Identifier: Apache-2.0
+// Mapping stage: a pixel and the current view geometry → the floor point it sees, in the body
+// frame (metres), or the reason there is none.
+#pragma once
+
+#include <string>
+
+#include <Eigen/Core>
+
+#include "pawprint/core/plugin.hpp"
+#include "pawprint/core/types.hpp"
+
+namespace pawprint {
+
+/// The camera's pose in the body frame.
+struct CameraPose {
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
+  /// Columns: image-right (x), image-down (y) and optical axis (z) directions, in the body frame.
+  Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();
+};
+
+/// The floor plane in the body frame: points p with normal · p = offset_m; normal points up.
+struct FloorPlane {
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
+  double offset_m = 0.0;
+};
+
+/// Everything a mapper may use about the current view.
+struct ViewGeometry {
+  HeadAngles head;    ///< head joint angles at capture
+  CameraPose camera;  ///< from the head-chain kinematics
+  FloorPlane floor;   ///< from the stance (leg kinematics of the current joint angles)
+};
+
+enum class MappingStatus {
+  ok,
+  above_horizon,        ///< the pixel's ray never meets the floor
+  out_of_range,         ///< the floor point is farther than the mapper's configured range
+  outside_image,        ///< the pixel is not inside the image
+  pose_not_calibrated,  ///< a table-based mapper has no table for this head pose
+};
+std::string_view mapping_status_name(MappingStatus status);
+
+struct FloorPoint {
+  MappingStatus status = MappingStatus::ok;
+  Eigen::Vector3d point_m = Eigen::Vector3d::Zero();  ///< body frame; valid only when ok()
+  std::string reason;                                 ///< human-readable when not ok()
+  bool ok() const { return status == MappingStatus::ok; }
+};
+
+class FloorMapper : public Plugin {
+ public:
+  static constexpr const char* kStage = "mapping";
+  /// Maps pixel (u right, v down, pixels) seen under `view` to the floor. Never throws for a
+  /// pixel or pose it cannot map: that is a status. Called on the scheduler thread.
+  virtual FloorPoint to_floor(const Eigen::Vector2d& pixel, const ViewGeometry& view) const = 0;
+};
+
+}  // namespace pawprint

@@ -1,0 +1,20 @@
+# One gtest executable per test folder; each folder has its own CMakeLists.txt using
+# pawprint_add_test(). Folders are discovered.
+function(pawprint_add_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBRARIES" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE pawprint_framework GTest::gtest GTest::gtest_main GTest::gmock
+                        ${T_LIBRARIES})
+  pawprint_link_plugins(${name})
+  target_compile_definitions(${name} PRIVATE
+    PAWPRINT_SOURCE_DIR="${CMAKE_SOURCE_DIR}" PAWPRINT_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT
+                       "PAWPRINT_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+endfunction()
+
+file(GLOB pawprint_test_lists CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)
+list(SORT pawprint_test_lists)
+foreach(list_file IN LISTS pawprint_test_lists)
+  get_filename_component(dir ${list_file} DIRECTORY)
+  add_subdirectory(${dir})
+endforeach()

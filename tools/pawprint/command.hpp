@@ -1,0 +1,39 @@
+// SPDX-License-Identifier: Apache-2.0
+// Subcommands of the `pawprint` tool. Each lives in its own file under commands/ and registers
+// itself with one macro, so adding a command touches no other file:
+//
+//   void setup_fk(CLI::App& app) { auto* cmd = app.add_subcommand("fk", "..."); ... }
+//   PAWPRINT_CLI_COMMAND(fk, setup_fk);
+//
+// A command's callback reports failure by throwing CommandExit: exit code 2 for bad input or
+// config (usage, validation), 1 for a result that is not ok (documented per command).
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+namespace pawprint::cli {
+
+/// Thrown by a command callback to end the program with `code` after printing `message` (if any)
+/// to stderr.
+struct CommandExit {
+  int code = 1;
+  std::string message;
+};
+
+bool register_command(const char* name, std::function<void(CLI::App&)> setup);
+
+/// Prints `value` as indented JSON followed by a newline to stdout.
+void print_json(const nlohmann::json& value);
+
+}  // namespace pawprint::cli
+
+#define PAWPRINT_CLI_COMMAND(name, setup_fn)                                        \
+  namespace {                                                                       \
+  [[maybe_unused]] const bool pawprint_cli_registered_##name =                      \
+      ::pawprint::cli::register_command(#name, setup_fn);                           \
+  }                                                                                 \
+  static_assert(true, "")

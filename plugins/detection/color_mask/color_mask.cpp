@@ -1,0 +1,74 @@
+// SPDX-License-Identifier: Apache-2.0
+// The `color_mask` detection plugin: the seed report's "virtual mask" (see color_mask_core.hpp and
+// README.md).
+#include <optional>
+#include <stdexcept>
+
+#include "color_mask_core.hpp"
+#include "pawprint/core/errors.hpp"
+#include "pawprint/runtime/registry.hpp"
+
+namespace pawprint::plugins::detection {
+
+class ColorMaskDetector final : public Detector {
+ public:
+  static ParamSchema schema() {
+    const ColorMaskSettings d;
+    ParamSchema s;
+    s.integer("window_px", d.window_px,
+              "side k of the square window slid over the frame (odd); the mark is where the "
+              "window holds the most accepted pixels")
+        .range(1, 63)
+        .validate([](const ConfigNode& node) {
+          const auto k = node.as_int();
+          if (k && *k % 2 == 0)
+            node.error("window_px must be odd (the window is centred on a pixel)");
+        });
+    s.number("min_window_fill", d.min_window_fill,
+             "minimum fraction of the k×k window's pixels that must be accepted for a mark")
+        .range(0.0, 1.0);
+    s.integer("min_area_px", d.min_pixel_count, "smallest mark region kept, in accepted pixels")
+        .range(1, 1 << 24);
+    s.integer("max_marks", d.max_marks, "at most this many marks per frame, best first")
+        .range(1, 64);
+    vision::add_mark_color_params(s, d.color);
+    return s;
+  }
+
+  static const char* description() {
+    return "colour mask: the k×k window with the most mark-coloured pixels (RGB or ERS-7 YCbCr), "
+           "centroid of its region";
+  }
+
+  std::vector<Detection> detect(const CameraFrame& frame, Image* accepted_mask) override {
+    if (!core_) throw PluginError("color_mask: detect() before configure()");
+    try {
+      return core_->detect(frame.image, accepted_mask);
+    } catch (const std::invalid_argument& e) {
+      throw PluginError(std::string("color_mask: ") + e.what());
+    }
+  }
+
+ protected:
+  void on_configure(const ParamSet& params) override {
+    ColorMaskSettings s;
+    try {
+      s.window_px = static_cast<int>(params.get_int("window_px"));
+      s.min_window_fill = params.get_number("min_window_fill");
+      s.min_pixel_count = static_cast<int>(params.get_int("min_area_px"));
+      s.max_marks = static_cast<int>(params.get_int("max_marks"));
+      s.color = vision::mark_color_from_params(params);
+      core_.emplace(s);
+    } catch (const std::invalid_argument& e) {
+      throw PluginError(std::string("color_mask: ") + e.what());
+    }
+  }
+
+ private:
+  std::optional<ColorMaskCore> core_;
+};
+
+}  // namespace pawprint::plugins::detection
+
+using pawprint::plugins::detection::ColorMaskDetector;
+PAWPRINT_REGISTER_PLUGIN(pawprint::Detector, ColorMaskDetector, "color_mask");

@@ -1,0 +1,418 @@
+// SPDX-License-Identifier: Apache-2.0
+// pawprint_vision: colour model, mark colour test, raw frame files, image I/O, Mat views, overlay.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
+
+#include "pawprint/vision/color.hpp"
+#include "pawprint/vision/cv_view.hpp"
+#include "pawprint/vision/frame_file.hpp"
+#include "pawprint/vision/image_io.hpp"
+#include "pawprint/vision/mark_color.hpp"
+#include "pawprint/vision/overlay.hpp"
+
+namespace pawprint::vision {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path temp_dir() {
+  const fs::path dir =
+      fs::temp_directory_path() / ("pawprint_test_detection_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  return dir;
+}
+
+Image gradient_rgb(int w, int h) {
+  Image im = Image::make(w, h, PixelFormat::rgb8);
+  for (int v = 0; v < h; ++v) {
+    for (int u = 0; u < w; ++u) {
+      im.row(v)[3 * u] = static_cast<std::uint8_t>((u * 37 + v * 11) & 255);
+      im.row(v)[3 * u + 1] = static_cast<std::uint8_t>((u * 5 + v * 91) & 255);
+      im.row(v)[3 * u + 2] = static_cast<std::uint8_t>((u * v + 7) & 255);
+    }
+  }
+  return im;
+}
+
+// The fixed-point model against the real-valued BT.601 full-range formulas, over every colour.
+TEST(ColorModel, ForwardWithinOneOfTheExactFormulaForAllColours) {
+  int worst = 0;
+  long differ = 0;
+  for (int r = 0; r < 256; ++r) {
+    for (int g = 0; g < 256; ++g) {
+      for (int b = 0; b < 256; ++b) {
+        const YCbCr c = rgb_to_ycbcr(r, g, b);
+        const double y = 0.299 * r + 0.587 * g + 0.114 * b;
+        const double cb = 128 - 0.168736 * r - 0.331264 * g + 0.5 * b;
+        const double cr = 128 + 0.5 * r - 0.418688 * g - 0.081312 * b;
+        auto q = [](double x) { return std::clamp(std::lround(x), 0L, 255L); };
+        const int e = std::max({std::abs(c.y - static_cast<int>(q(y))),
+                                std::abs(c.cb - static_cast<int>(q(cb))),
+                                std::abs(c.cr - static_cast<int>(q(cr)))});
+        worst = std::max(worst, e);
+        differ += e != 0;
+      }
+    }
+  }
+  EXPECT_LE(worst, 1);
+  EXPECT_LT(differ, 1L << 16) << "more than 0.4% of colours off by one";
+}
+
+TEST(ColorModel, AgreesWithOpenCvYCrCb) {
+  // OpenCV's COLOR_RGB2YCrCb is the same full-range BT.601 model (its own rounding).
+  cv::Mat rgb(256, 256, CV_8UC3);
+  int worst = 0;
+  for (int b = 0; b < 256; b += 5) {
+    for (int r = 0; r < 256; ++r) {
+      for (int g = 0; g < 256; ++g) rgb.at<cv::Vec3b>(r, g) = cv::Vec3b(r, g, b);
+    }
+    cv::Mat ycrcb;
+    cv::cvtColor(rgb, ycrcb, cv::COLOR_RGB2YCrCb);
+    for (int r = 0; r < 256; ++r) {
+      for (int g = 0; g < 256; ++g) {
+        const YCbCr c = rgb_to_ycbcr(r, g, b);
+        const cv::Vec3b o = ycrcb.at<cv::Vec3b>(r, g);
+        worst =
+            std::max({worst, std::abs(c.y - o[0]), std::abs(c.cr - o[1]), std::abs(c.cb - o[2])});
+      }
+    }
+  }
+  EXPECT_LE(worst, 1);
+}
+
+TEST(ColorModel, GreyStaysGreyAndRoundTripIsClose) {
+  for (int x = 0; x < 256; ++x) {
+    const YCbCr c = rgb_to_ycbcr(x, x, x);
+    EXPECT_EQ(c.y, x);
+    EXPECT_EQ(c.cb, 128);
+    EXPECT_EQ(c.cr, 128);
+    const Rgb back = ycbcr_to_rgb(c.y, c.cb, c.cr);
+    EXPECT_EQ(back.r, x);
+    EXPECT_EQ(back.g, x);
+    EXPECT_EQ(back.b, x);
+  }
+  int worst = 0;
+  for (int r = 0; r < 256; r += 3) {
+    for (int g = 0; g < 256; g += 3) {
+      for (int b = 0; b < 256; b += 3) {
+        const YCbCr c = rgb_to_ycbcr(r, g, b);
+        const Rgb back = ycbcr_to_rgb(c.y, c.cb, c.cr);
+        worst = std::max({worst, std::abs(back.r - r), std::abs(back.g - g), std::abs(back.b - b)});
+      }
+    }
+  }
+  EXPECT_LE(worst, 3) << "8-bit quantisation of Y, Cb, Cr costs at most a few code values";
+}
+
+TEST(ColorModel, InverseMatchesTheExactFormula) {
+  int worst = 0;
+  for (int y = 0; y < 256; y += 3) {
+    for (int cb = 0; cb < 256; cb += 3) {
+      for (int cr = 0; cr < 256; cr += 3) {
+        const Rgb c = ycbcr_to_rgb(y, cb, cr);
+        auto q = [](double x) { return static_cast<int>(std::clamp(std::lround(x), 0L, 255L)); };
+        worst = std::max({worst, std::abs(c.r - q(y + 1.402 * (cr - 128))),
+                          std::abs(c.g - q(y - 0.344136 * (cb - 128) - 0.714136 * (cr - 128))),
+                          std::abs(c.b - q(y + 1.772 * (cb - 128)))});
+      }
+    }
+  }
+  EXPECT_LE(worst, 1);
+}
+
+TEST(ColorModel, WholeImageConversionUsesTheBandLayout) {
+  const Image rgb = gradient_rgb(13, 7);
+  const Image ycc = rgb_to_ycbcr_ers7(rgb);
+  ASSERT_EQ(ycc.format, PixelFormat::ycbcr_ers7);
+  ASSERT_EQ(ycc.width, 13);
+  for (int v = 0; v < 7; ++v) {
+    for (int u = 0; u < 13; ++u) {
+      const std::uint8_t* p = rgb.row(v) + 3 * u;
+      const YCbCr c = rgb_to_ycbcr(p[0], p[1], p[2]);
+      EXPECT_EQ(ycc.row(v)[u], c.y);
+      EXPECT_EQ(ycc.row(v)[13 + u], c.cr) << "band 1 is Cr (OPEN-R order Y, Cr, Cb)";
+      EXPECT_EQ(ycc.row(v)[26 + u], c.cb);
+    }
+  }
+  const Image back = ycbcr_ers7_to_rgb(ycc);
+  EXPECT_EQ(back.format, PixelFormat::rgb8);
+  EXPECT_THROW(rgb_to_ycbcr_ers7(ycc), std::invalid_argument);
+  EXPECT_THROW(ycbcr_ers7_to_rgb(rgb), std::invalid_argument);
+}
+
+TEST(MarkColor, DefaultsSeparateTheColoursTheyAreMeantTo) {
+  const CompiledMarkColor c = CompiledMarkColor::from(MarkColor{});
+  struct Case {
+    Rgb rgb;
+    bool red;
+    const char* what;
+  };
+  const Case cases[] = {
+      {{200, 30, 30}, true, "red mark"},
+      {{90, 14, 14}, true, "red mark, dim light"},
+      {{255, 39, 39}, true, "red mark, bright light"},
+      {{255, 255, 255}, false, "white light"},
+      {{255, 235, 225}, false, "warm light"},
+      {{235, 130, 20}, false, "orange"},
+      {{106, 59, 9}, false, "orange, dim"},
+      {{255, 105, 180}, false, "pink"},
+      {{115, 47, 81}, false, "pink, dim"},
+      {{128, 128, 128}, false, "grey"},
+      {{170, 118, 66}, false, "wood"},
+      {{77, 53, 30}, false, "wood, dim"},
+      {{55, 135, 65}, false, "green"},
+      {{10, 2, 2}, false, "nearly black"},
+  };
+  for (const Case& k : cases) {
+    EXPECT_EQ(accept_rgb(k.rgb.r, k.rgb.g, k.rgb.b, c), k.red) << "RGB: " << k.what;
+    const YCbCr y = rgb_to_ycbcr(k.rgb.r, k.rgb.g, k.rgb.b);
+    EXPECT_EQ(accept_ycbcr(y.y, y.cb, y.cr, c), k.red) << "YCbCr: " << k.what;
+  }
+}
+
+TEST(MarkColor, NoPixelBrightInEveryChannelEverPassesWithinTheSchemaRanges) {
+  // The loosest settings the schema allows: ratios at their maximum 0.9, no absolute limits.
+  MarkColor loose;
+  loose.rgb = {0, 255, 255, 0.9, 0.9};
+  loose.ycbcr = {0, 255, 129, -2.0, 2.0};
+  const CompiledMarkColor c = CompiledMarkColor::from(loose);
+  long tested = 0;
+  for (int r = 0; r < 256; ++r) {
+    // Green or blue within 9% of red: white, warm and cool lights, greys.
+    for (int g = std::max(1, static_cast<int>(std::ceil(0.91 * r))); g < 256; ++g) {
+      for (int b : {0, r / 2, r, 255}) {
+        ASSERT_FALSE(accept_rgb(r, g, b, c)) << r << "," << g << "," << b;
+        ASSERT_FALSE(accept_rgb(r, b, g, c)) << r << "," << b << "," << g;
+        ++tested;
+      }
+    }
+  }
+  EXPECT_GT(tested, 10000);
+  // Without chroma (every grey, however bright) YCbCr never passes either: cr_min >= 129.
+  for (int y = 0; y < 256; ++y) EXPECT_FALSE(accept_ycbcr(y, 128, 128, c));
+}
+
+TEST(MarkColor, RowClassificationEqualsThePixelTestInEverySpaceCombination) {
+  const Image rgb = gradient_rgb(211, 9);  // odd width: vector loop tails
+  const Image ycc = rgb_to_ycbcr_ers7(rgb);
+  MarkColor loose;  // accept a good fraction of the gradient so both outcomes occur
+  loose.rgb = {40, 200, 200, 0.8, 0.8};
+  loose.ycbcr = {0, 255, 132, -2.0, 2.0};
+  for (ColorSpace space : {ColorSpace::automatic, ColorSpace::rgb, ColorSpace::ycbcr}) {
+    loose.space = space;
+    const CompiledMarkColor c = CompiledMarkColor::from(loose);
+    for (const Image* im : {&rgb, &ycc}) {
+      std::vector<std::uint8_t> out(im->width);
+      int accepted_total = 0;
+      for (int v = 0; v < im->height; ++v) {
+        const int n = classify_row(*im, v, c, out.data());
+        int expect_n = 0;
+        for (int u = 0; u < im->width; ++u) {
+          bool expect = false;
+          const bool is_rgb = im->format == PixelFormat::rgb8;
+          const std::uint8_t* row = im->row(v);
+          Rgb p = is_rgb ? Rgb{row[3 * u], row[3 * u + 1], row[3 * u + 2]}
+                         : ycbcr_to_rgb(row[u], row[2 * im->width + u], row[im->width + u]);
+          YCbCr q = is_rgb ? rgb_to_ycbcr(p.r, p.g, p.b)
+                           : YCbCr{row[u], row[2 * im->width + u], row[im->width + u]};
+          const ColorSpace eff = effective_space(space, im->format);
+          expect = eff == ColorSpace::rgb ? accept_rgb(p.r, p.g, p.b, c)
+                                          : accept_ycbcr(q.y, q.cb, q.cr, c);
+          ASSERT_EQ(out[u], expect ? 1 : 0) << "u=" << u << " v=" << v;
+          expect_n += expect;
+        }
+        EXPECT_EQ(n, expect_n);
+        accepted_total += n;
+      }
+      EXPECT_GT(accepted_total, 0);
+      EXPECT_LT(accepted_total, im->width * im->height);
+    }
+  }
+  Image mono = Image::make(4, 4, PixelFormat::mono8);
+  std::vector<std::uint8_t> out(4);
+  EXPECT_THROW(classify_row(mono, 0, CompiledMarkColor::from(MarkColor{}), out.data()),
+               std::invalid_argument);
+}
+
+TEST(FrameFile, RoundTripKeepsPixelsAndMetadata) {
+  for (PixelFormat f : {PixelFormat::rgb8, PixelFormat::ycbcr_ers7, PixelFormat::mono8}) {
+    CameraFrame frame;
+    frame.image = Image::make(17, 5, f);
+    for (std::size_t i = 0; i < frame.image.data.size(); ++i)
+      frame.image.data[i] = static_cast<std::uint8_t>(i * 7);
+    frame.timestamp_s = 12.625;
+    frame.sequence = 0x0102030405060708ull;
+    frame.head = {-0.25, 0.5, 0.125};
+    const std::vector<std::uint8_t> bytes = encode_frame(frame);
+    ASSERT_EQ(bytes.size(),
+              kFrameHeaderBytes + 5u * static_cast<std::size_t>(f == PixelFormat::mono8 ? 17 : 51));
+    // Spot-check the documented layout.
+    EXPECT_EQ(std::string(bytes.begin(), bytes.begin() + 8), "PAWFRAME");
+    EXPECT_EQ(bytes[8], 1);
+    EXPECT_EQ(bytes[9], 0);
+    EXPECT_EQ(bytes[10], 64);
+    EXPECT_EQ(bytes[12], 17);
+    EXPECT_EQ(bytes[14], 5);
+    EXPECT_EQ(bytes[16], static_cast<int>(f));
+    EXPECT_EQ(bytes[24], 0x08);
+    EXPECT_EQ(bytes[31], 0x01);
+    const CameraFrame back = decode_frame(bytes.data(), bytes.size());
+    EXPECT_EQ(back.image.format, f);
+    EXPECT_EQ(back.image.width, 17);
+    EXPECT_EQ(back.image.height, 5);
+    for (int v = 0; v < 5; ++v) {
+      for (int i = 0; i < row_bytes(f, 17); ++i)
+        ASSERT_EQ(back.image.row(v)[i], frame.image.row(v)[i]);
+    }
+    EXPECT_EQ(back.timestamp_s, 12.625);
+    EXPECT_EQ(back.sequence, frame.sequence);
+    EXPECT_EQ(back.head.tilt_rad, -0.25);
+    EXPECT_EQ(back.head.pan_rad, 0.5);
+    EXPECT_EQ(back.head.nod_rad, 0.125);
+  }
+}
+
+TEST(FrameFile, PaddedStrideIsDroppedOnWrite) {
+  CameraFrame frame;
+  frame.image.width = 3;
+  frame.image.height = 2;
+  frame.image.stride = 16;
+  frame.image.format = PixelFormat::rgb8;
+  frame.image.data.assign(32, 0xEE);
+  for (int i = 0; i < 9; ++i) frame.image.data[i] = static_cast<std::uint8_t>(i);
+  for (int i = 0; i < 9; ++i) frame.image.data[16 + i] = static_cast<std::uint8_t>(100 + i);
+  const auto bytes = encode_frame(frame);
+  ASSERT_EQ(bytes.size(), 64u + 18u);
+  EXPECT_EQ(bytes[64 + 8], 8);
+  EXPECT_EQ(bytes[64 + 9], 100);
+}
+
+TEST(FrameFile, RejectsDamagedFilesWithAReason) {
+  CameraFrame frame;
+  frame.image = Image::make(8, 4, PixelFormat::ycbcr_ers7);
+  const std::vector<std::uint8_t> good = encode_frame(frame);
+  auto expect_error = [](std::vector<std::uint8_t> bytes, const std::string& fragment) {
+    try {
+      decode_frame(bytes.data(), bytes.size(), "f.pawframe");
+      ADD_FAILURE() << "accepted a damaged frame (" << fragment << ")";
+    } catch (const FrameFileError& e) {
+      EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("f.pawframe"), std::string::npos) << e.what();
+    }
+  };
+  expect_error({good.begin(), good.begin() + 20}, "too short");
+  auto bad = good;
+  bad[0] = 'X';
+  expect_error(bad, "magic");
+  bad = good;
+  bad[8] = 2;
+  expect_error(bad, "version");
+  bad = good;
+  bad[16] = 7;
+  expect_error(bad, "pixel format");
+  bad = good;
+  bad[12] = 0;
+  expect_error(bad, "size");
+  bad = good;
+  bad.pop_back();
+  expect_error(bad, "bytes");
+  bad = good;
+  bad.push_back(0);
+  expect_error(bad, "bytes");
+  bad = good;
+  bad[20] = 9;
+  expect_error(bad, "row_bytes");
+}
+
+TEST(FrameFile, LaterHeaderFieldsAreSkipped) {
+  CameraFrame frame;
+  frame.image = Image::make(2, 2, PixelFormat::mono8);
+  frame.image.data = {1, 2, 3, 4};
+  std::vector<std::uint8_t> bytes = encode_frame(frame);
+  bytes[10] = 72;  // header_bytes: 8 bytes of fields this version does not know
+  bytes.insert(bytes.begin() + 64, 8, 0xAB);
+  const CameraFrame back = decode_frame(bytes.data(), bytes.size());
+  EXPECT_EQ(back.image.data, (std::vector<std::uint8_t>{1, 2, 3, 4}));
+}
+
+TEST(ImageIo, PngAndRawFramesReadBack) {
+  const fs::path dir = temp_dir();
+  const Image rgb = gradient_rgb(31, 17);
+  write_image(dir / "a.png", rgb);
+  const CameraFrame png = read_frame(dir / "a.png");
+  ASSERT_EQ(png.image.format, PixelFormat::rgb8);
+  EXPECT_EQ(png.image.width, 31);
+  EXPECT_EQ(png.image.height, 17);
+  for (int v = 0; v < 17; ++v) {
+    for (int i = 0; i < 93; ++i)
+      ASSERT_EQ(png.image.row(v)[i], rgb.row(v)[i]) << "PNG is lossless, RGB order kept";
+  }
+  const Image ycc = rgb_to_ycbcr_ers7(rgb);
+  write_image(dir / "b.pawframe", ycc);
+  // Recognised by magic, not by name.
+  fs::copy_file(dir / "b.pawframe", dir / "b.bin", fs::copy_options::overwrite_existing);
+  const CameraFrame raw = read_frame(dir / "b.bin");
+  EXPECT_EQ(raw.image.format, PixelFormat::ycbcr_ers7);
+  EXPECT_EQ(raw.image.data, ycc.data);
+  write_image(dir / "c.jpg", rgb);
+  EXPECT_EQ(read_frame(dir / "c.jpg").image.format, PixelFormat::rgb8);
+  write_image(dir / "m.png", classify(rgb, MarkColor{}));
+  EXPECT_EQ(read_frame(dir / "m.png").image.format, PixelFormat::rgb8);
+  EXPECT_THROW(read_frame(dir / "missing.png"), ImageIoError);
+  {
+    std::ofstream junk(dir / "junk.png");
+    junk << "not an image";
+  }
+  EXPECT_THROW(read_frame(dir / "junk.png"), ImageIoError);
+  EXPECT_THROW(write_image(dir / "x.unknown_ext", rgb), ImageIoError);
+  fs::remove_all(dir);
+}
+
+TEST(CvView, ViewsShareTheBytes) {
+  Image rgb = gradient_rgb(10, 6);
+  cv::Mat m = as_mat(rgb);
+  ASSERT_EQ(m.type(), CV_8UC3);
+  EXPECT_EQ(m.data, rgb.data.data());
+  m.at<cv::Vec3b>(2, 3) = cv::Vec3b(1, 2, 3);
+  EXPECT_EQ(rgb.row(2)[9], 1);
+  EXPECT_EQ(rgb.row(2)[10], 2);
+  const Image ycc = rgb_to_ycbcr_ers7(rgb);
+  const cv::Mat cr = band(ycc, Band::cr);
+  ASSERT_EQ(cr.cols, 10);
+  ASSERT_EQ(cr.rows, 6);
+  EXPECT_EQ(cr.step, static_cast<std::size_t>(ycc.stride));
+  EXPECT_EQ(cr.at<std::uint8_t>(4, 7), ycc.row(4)[10 + 7]);
+  EXPECT_EQ(band(ycc, Band::cb).at<std::uint8_t>(5, 9), ycc.row(5)[20 + 9]);
+  EXPECT_THROW(band(rgb, Band::y), std::invalid_argument);
+  const cv::Mat bgr = to_bgr(rgb);
+  EXPECT_EQ(bgr.at<cv::Vec3b>(2, 3), cv::Vec3b(3, 2, 1));
+  const Image again = image_from_bgr(bgr);
+  EXPECT_EQ(again.data, rgb.data);
+}
+
+TEST(Overlay, DrawsAtTheCentreOnAnEnlargedCopy) {
+  const Image ycc = rgb_to_ycbcr_ers7(Image::make(40, 30, PixelFormat::rgb8));
+  Detection d;
+  d.centre_px = {20.0, 10.0};
+  d.box = {15, 5, 25, 15};
+  d.pixel_count = 100;
+  d.confidence = 0.9;
+  const Image out = draw_detections(ycc, {d}, 3);
+  ASSERT_EQ(out.format, PixelFormat::rgb8);
+  ASSERT_EQ(out.width, 120);
+  ASSERT_EQ(out.height, 90);
+  // The cross is drawn at ((20 + 0.5) 3 - 0.5, (10 + 0.5) 3 - 0.5) = (61, 31).
+  const std::uint8_t* p = out.row(31) + 3 * 61;
+  EXPECT_GT(p[0] + p[1] + p[2], 0);
+  // Far from anything drawn the frame stays black.
+  const std::uint8_t* q = out.row(80) + 3 * 110;
+  EXPECT_EQ(q[0] + q[1] + q[2], 0);
+}
+
+}  // namespace
+}  // namespace pawprint::vision

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <random>
 
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
@@ -210,7 +211,9 @@ TEST(MarkColor, RowClassificationEqualsThePixelTestInEverySpaceCombination) {
       std::vector<std::uint8_t> out(im->width);
       int accepted_total = 0;
       for (int v = 0; v < im->height; ++v) {
-        const int n = classify_row(*im, v, c, out.data());
+        classify_row(*im, v, c, out.data());
+        int n = 0;
+        for (std::uint8_t x : out) n += x;
         int expect_n = 0;
         for (int u = 0; u < im->width; ++u) {
           bool expect = false;
@@ -233,10 +236,73 @@ TEST(MarkColor, RowClassificationEqualsThePixelTestInEverySpaceCombination) {
       EXPECT_LT(accepted_total, im->width * im->height);
     }
   }
+  // The block form agrees with the row form.
+  for (ColorSpace space : {ColorSpace::automatic, ColorSpace::rgb, ColorSpace::ycbcr}) {
+    loose.space = space;
+    const CompiledMarkColor c = CompiledMarkColor::from(loose);
+    for (const Image* im : {&rgb, &ycc}) {
+      std::vector<std::uint8_t> block(static_cast<std::size_t>(im->width) * 7), row(im->width);
+      classify_rows(*im, 2, 9, c, block.data());
+      for (int v = 2; v < 9; ++v) {
+        classify_row(*im, v, c, row.data());
+        for (int u = 0; u < im->width; ++u) ASSERT_EQ(block[(v - 2) * im->width + u], row[u]);
+      }
+    }
+  }
   Image mono = Image::make(4, 4, PixelFormat::mono8);
   std::vector<std::uint8_t> out(4);
   EXPECT_THROW(classify_row(mono, 0, CompiledMarkColor::from(MarkColor{}), out.data()),
                std::invalid_argument);
+}
+
+// The hand-written AVX2 kernels (where the CPU has them) against the portable loops, on random
+// pixels and random thresholds, including ratios outside the range the AVX2 path accepts.
+TEST(MarkColor, SimdAndPortableKernelsAgree) {
+  std::mt19937 rng(7);
+  auto u8 = [&] { return static_cast<int>(rng() & 255); };
+  std::uniform_real_distribution<double> ratio(-2.0, 2.0), pos_ratio(0.0, 2.0);
+  bool simd_seen = false;
+  for (int trial = 0; trial < 400; ++trial) {
+    const int w = 1 + static_cast<int>(rng() % 300);
+    const int h = 1 + static_cast<int>(rng() % 5);
+    Image rgb = Image::make(w, h, PixelFormat::rgb8);
+    for (auto& b : rgb.data) b = static_cast<std::uint8_t>(u8());
+    // Some pixels near typical thresholds, so that both outcomes are common.
+    for (int v = 0; v < h; ++v) {
+      for (int u = 0; u < w; u += 3) {
+        rgb.row(v)[3 * u] = static_cast<std::uint8_t>(150 + rng() % 100);
+        rgb.row(v)[3 * u + 1] = static_cast<std::uint8_t>(rng() % 90);
+      }
+    }
+    const Image ycc = rgb_to_ycbcr_ers7(rgb);
+    MarkColor mc;
+    mc.rgb = {u8(), u8(), u8(), pos_ratio(rng), pos_ratio(rng)};
+    const double a = ratio(rng), b = ratio(rng);
+    int y0 = u8(), y1 = u8();
+    mc.ycbcr = {std::min(y0, y1), std::max(y0, y1), 129 + static_cast<int>(rng() % 127),
+                std::min(a, b), std::max(a, b)};
+    if (trial % 4 == 0) mc = MarkColor{};
+    const CompiledMarkColor c = CompiledMarkColor::from(mc);
+    for (const Image* im : {static_cast<const Image*>(&rgb), &ycc}) {
+      simd_seen |= std::string(detail::kernel_name(c, im->format)) == "avx2";
+      std::vector<std::uint8_t> fast(static_cast<std::size_t>(w) * h), slow(fast.size());
+      classify_rows(*im, 0, h, c, fast.data());
+      detail::classify_rows_portable(*im, 0, h, c, slow.data());
+      ASSERT_EQ(fast, slow) << "trial " << trial << " " << w << "x" << h << " "
+                            << detail::kernel_name(c, im->format);
+      for (int v = 0; v < h; ++v) {
+        for (int u = 0; u < w; ++u) {
+          const std::uint8_t* row = im->row(v);
+          const bool want = im->format == PixelFormat::rgb8
+                                ? accept_rgb(row[3 * u], row[3 * u + 1], row[3 * u + 2], c)
+                                : accept_ycbcr(row[u], row[2 * w + u], row[w + u], c);
+          ASSERT_EQ(fast[v * w + u], want ? 1 : 0) << "trial " << trial << " u=" << u;
+        }
+      }
+    }
+  }
+  if (!simd_seen)
+    GTEST_SKIP() << "no AVX2 on this CPU (or a sanitizer build): only the portable path ran";
 }
 
 TEST(FrameFile, RoundTripKeepsPixelsAndMetadata) {

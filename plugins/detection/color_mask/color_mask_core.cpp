@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 
 namespace pawprint::plugins::detection {
@@ -22,8 +23,28 @@ ColorMaskCore::ColorMaskCore(const ColorMaskSettings& settings)
   min_count_ = std::max(1, static_cast<int>(std::ceil(settings.min_window_fill * k * k - 1e-9)));
 }
 
-template <bool kFromMask>
-ColorMaskCore::Window ColorMaskCore::best_window(const Image* image) {
+namespace {
+// Number of 1 bytes in a row of 0/1 bytes. Eight bytes at a time: the byte-wise sums of up to 31
+// words cannot overflow a byte, and one multiplication adds the eight bytes of the total.
+int count_row(const std::uint8_t* m, int w) {
+  int n = 0;
+  int u = 0;
+  while (u + 8 <= w) {
+    std::uint64_t acc = 0;
+    for (int i = 0; i < 31 && u + 8 <= w; ++i, u += 8) {
+      std::uint64_t word;
+      std::memcpy(&word, m + u, sizeof word);
+      acc += word;
+    }
+    // Bytes of acc are <= 31 each, so their sum (<= 248) fits in the top byte.
+    n += static_cast<int>((acc * 0x0101010101010101ull) >> 56);
+  }
+  for (; u < w; ++u) n += m[u];
+  return n;
+}
+}  // namespace
+
+ColorMaskCore::Window ColorMaskCore::best_window() {
   const int w = width_;
   const int h = height_;
   const int k = settings_.window_px;
@@ -31,16 +52,16 @@ ColorMaskCore::Window ColorMaskCore::best_window(const Image* image) {
   std::fill(col_sum_.begin(), col_sum_.end(), std::uint16_t{0});
   // Only windows that reach min_count_ matter, so the search starts there: the result is the same
   // as "largest count, first in raster order, then compare with min_count_", but rows that cannot
-  // beat the best so far are skipped.
+  // beat the best so far are skipped, and a full window (k², unbeatable) ends the search.
   Window best;
   best.count = min_count_ - 1;
+  const int full = k * k;
   int rows_sum = 0;  // accepted pixels in the k rows the vertical window covers
   std::uint16_t* __restrict cs = col_sum_.data();
-  for (int v = 0; v < h + r; ++v) {
+  for (int v = 0; v < h + r && best.count < full; ++v) {
     if (v < h) {
-      std::uint8_t* m = mask_.data() + static_cast<std::size_t>(v) * w;
-      if constexpr (!kFromMask) row_count_[v] = vision::classify_row(*image, v, color_, m);
       if (row_count_[v] > 0) {
+        const std::uint8_t* m = mask_.data() + static_cast<std::size_t>(v) * w;
         for (int u = 0; u < w; ++u) cs[u] = static_cast<std::uint16_t>(cs[u] + (m[u] == 1));
       }
       rows_sum += row_count_[v];
@@ -77,56 +98,58 @@ ColorMaskCore::Window ColorMaskCore::best_window(const Image* image) {
 }
 
 void ColorMaskCore::grow(const Window& window, Detection& out) {
+  // Scanline flood fill: each stack entry is a seed pixel; its whole horizontal run of available
+  // pixels is taken at once, and the rows above and below are scanned over the run's extent
+  // (widened by one for 8-connectivity) for new seeds.
   const int w = width_;
   const int h = height_;
   const int r = settings_.window_px / 2;
-  stack_.clear();
   std::uint8_t* m = mask_.data();
+  stack_.clear();
   for (int v = std::max(0, window.v - r); v <= std::min(h - 1, window.v + r); ++v) {
     for (int u = std::max(0, window.u - r); u <= std::min(w - 1, window.u + r); ++u) {
-      const std::int32_t i = v * w + u;
-      if (m[i] == 1) {
-        m[i] = 2;
-        stack_.push_back(i);
-      }
+      if (m[static_cast<std::size_t>(v) * w + u] == 1) stack_.push_back({u, v});
     }
   }
   std::int64_t sum_u = 0;
   std::int64_t sum_v = 0;
-  int count = 0;
+  std::int64_t count = 0;
   PixelBox box{w, h, -1, -1};
   while (!stack_.empty()) {
-    const std::int32_t i = stack_.back();
+    const Pixel seed = stack_.back();
     stack_.pop_back();
-    const int v = i / w;
-    const int u = i - v * w;
-    sum_u += u;
-    sum_v += v;
-    ++count;
-    --row_count_[v];
-    box.u_min = std::min(box.u_min, u);
-    box.u_max = std::max(box.u_max, u);
-    box.v_min = std::min(box.v_min, v);
-    box.v_max = std::max(box.v_max, v);
-    for (int dv = -1; dv <= 1; ++dv) {
-      const int nv = v + dv;
+    std::uint8_t* row = m + static_cast<std::size_t>(seed.v) * w;
+    if (row[seed.u] != 1) continue;  // taken by an earlier run
+    int a = seed.u;
+    int b = seed.u;
+    while (a > 0 && row[a - 1] == 1) --a;
+    while (b < w - 1 && row[b + 1] == 1) ++b;
+    for (int u = a; u <= b; ++u) row[u] = 2;
+    const std::int64_t n = b - a + 1;
+    sum_u += (static_cast<std::int64_t>(a) + b) * n / 2;
+    sum_v += static_cast<std::int64_t>(seed.v) * n;
+    count += n;
+    row_count_[seed.v] -= static_cast<int>(n);
+    box.u_min = std::min(box.u_min, a);
+    box.u_max = std::max(box.u_max, b);
+    box.v_min = std::min(box.v_min, seed.v);
+    box.v_max = std::max(box.v_max, seed.v);
+    const int lo = std::max(0, a - 1);
+    const int hi = std::min(w - 1, b + 1);
+    for (int nv : {seed.v - 1, seed.v + 1}) {
       if (nv < 0 || nv >= h) continue;
-      for (int du = -1; du <= 1; ++du) {
-        const int nu = u + du;
-        if (nu < 0 || nu >= w) continue;
-        const std::int32_t j = nv * w + nu;
-        if (m[j] == 1) {
-          m[j] = 2;
-          stack_.push_back(j);
-        }
+      const std::uint8_t* next = m + static_cast<std::size_t>(nv) * w;
+      for (int u = lo; u <= hi; ++u) {
+        // One seed per run of available pixels is enough.
+        if (next[u] == 1 && (u == lo || next[u - 1] != 1)) stack_.push_back({u, nv});
       }
     }
   }
   const int k = settings_.window_px;
-  out.centre_px =
-      Eigen::Vector2d(static_cast<double>(sum_u) / count, static_cast<double>(sum_v) / count);
+  out.centre_px = Eigen::Vector2d(static_cast<double>(sum_u) / static_cast<double>(count),
+                                  static_cast<double>(sum_v) / static_cast<double>(count));
   out.box = box;
-  out.pixel_count = count;
+  out.pixel_count = static_cast<int>(count);
   out.score = window.count;
   out.confidence = static_cast<double>(window.count) / (k * k);
   out.shape.clear();
@@ -150,7 +173,13 @@ std::vector<Detection> ColorMaskCore::detect(const Image& image, Image* accepted
     prefix_.assign(width_ + 1, 0);
     win_.assign(width_, 0);
   }
-  Window best = best_window<false>(&image);
+  // One vectorised pass over the frame's bytes (the colour test), then everything else works on
+  // the one-byte-per-pixel mask.
+  vision::classify_rows(image, 0, height_, color_, mask_.data());
+  for (int v = 0; v < height_; ++v) {
+    row_count_[v] = count_row(mask_.data() + static_cast<std::size_t>(v) * width_, width_);
+  }
+  Window best = best_window();
   if (accepted_mask != nullptr) {
     *accepted_mask = Image::make(width_, height_, PixelFormat::mono8);
     for (int v = 0; v < height_; ++v) {
@@ -166,7 +195,7 @@ std::vector<Detection> ColorMaskCore::detect(const Image& image, Image* accepted
       marks.push_back(std::move(d));
       if (static_cast<int>(marks.size()) >= settings_.max_marks) break;
     }
-    best = best_window<true>(nullptr);
+    best = best_window();
   }
   return marks;
 }

@@ -56,8 +56,11 @@ class ColorMaskCore {
     int u = -1;
     int v = -1;
   };
-  template <bool kFromMask>
-  Window best_window(const Image* image);
+  struct Pixel {
+    int u;
+    int v;
+  };
+  Window best_window();
   void grow(const Window& window, Detection& out);
 
   ColorMaskSettings settings_;
@@ -71,7 +74,7 @@ class ColorMaskCore {
   std::vector<std::uint16_t> col_sum_;
   std::vector<std::uint32_t> prefix_;
   std::vector<std::uint32_t> win_;
-  std::vector<std::int32_t> stack_;
+  std::vector<Pixel> stack_;
 };
 
 }  // namespace pawprint::plugins::detection

@@ -80,9 +80,25 @@ inline bool accept_ycbcr(int y, int cb, int cr, const CompiledMarkColor& c) {
 ColorSpace effective_space(ColorSpace space, PixelFormat format);
 
 /// Tests every pixel of image row `v` (rgb8 or ycbcr_ers7), writing 1 (accepted) or 0 to
-/// out[0 .. width-1]. Returns the number of accepted pixels. Throws std::invalid_argument for
-/// mono8. The same-space cases are vectorised loops; the cross-space cases convert per pixel.
-int classify_row(const Image& image, int v, const CompiledMarkColor& color, std::uint8_t* out);
+/// out[0 .. width-1]. Throws std::invalid_argument for mono8. The same-space cases are vectorised
+/// loops; the cross-space cases convert per pixel.
+void classify_row(const Image& image, int v, const CompiledMarkColor& color, std::uint8_t* out);
+
+/// Tests rows v0 .. v1-1 of `image` and writes 1/0 per pixel to out, packed (width bytes per row,
+/// row v0 first). When the image rows are packed (stride = 3 width) this is one vectorised loop
+/// over the whole block, which matters for narrow frames: 208 pixels is only a few vector steps.
+void classify_rows(const Image& image, int v0, int v1, const CompiledMarkColor& color,
+                   std::uint8_t* out);
+
+namespace detail {
+/// classify_rows restricted to the portable loops (the tests compare both paths).
+void classify_rows_portable(const Image& image, int v0, int v1, const CompiledMarkColor& color,
+                            std::uint8_t* out);
+/// Which path classify_rows takes for `color` on `format` on this CPU: "avx2" (hand-written
+/// kernels, x86-64 with AVX2 and the ratios within their int8 range), "portable" (loops the
+/// compiler vectorises) or "per-pixel conversion" (thresholds of the other colour space).
+const char* kernel_name(const CompiledMarkColor& color, PixelFormat format);
+}  // namespace detail
 
 /// The whole accepted-pixel mask as mono8 (255 accepted, 0 not).
 Image classify(const Image& image, const MarkColor& color);

@@ -14,6 +14,8 @@ option(PAWPRINT_BUILD_TESTS "Build the tests" ON)
 option(PAWPRINT_BUILD_BENCH "Build the Google Benchmark binaries in bench/" ON)
 
 add_compile_options(-Wall -Wextra -Werror)
+# __FILE__ relative to the repo, so plugin sources read the same in every checkout.
+add_compile_options(-fmacro-prefix-map=${CMAKE_SOURCE_DIR}/=)
 if(PAWPRINT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
@@ -26,6 +28,7 @@ find_package(Boost 1.74 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(spdlog REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 
 include(cmake/PawprintPlugin.cmake)
 

@@ -4,7 +4,7 @@ file(GLOB_RECURSE framework_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR
 add_library(pawprint_framework SHARED ${framework_sources})
 target_include_directories(pawprint_framework PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(pawprint_framework
-  PUBLIC Eigen3::Eigen yaml-cpp Boost::headers fmt::fmt
+  PUBLIC Eigen3::Eigen yaml-cpp Boost::headers fmt::fmt nlohmann_json::nlohmann_json
   PRIVATE spdlog::spdlog ${CMAKE_DL_LIBS})
 target_compile_definitions(pawprint_framework PUBLIC PAWPRINT_VERSION="${PROJECT_VERSION}")
 

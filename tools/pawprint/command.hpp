@@ -31,9 +31,9 @@ void print_json(const nlohmann::json& value);
 
 }  // namespace pawprint::cli
 
-#define PAWPRINT_CLI_COMMAND(name, setup_fn)                                        \
-  namespace {                                                                       \
-  [[maybe_unused]] const bool pawprint_cli_registered_##name =                      \
-      ::pawprint::cli::register_command(#name, setup_fn);                           \
-  }                                                                                 \
+#define PAWPRINT_CLI_COMMAND(name, setup_fn)                   \
+  namespace {                                                  \
+  [[maybe_unused]] const bool pawprint_cli_registered_##name = \
+      ::pawprint::cli::register_command(#name, setup_fn);      \
+  }                                                            \
   static_assert(true, "")

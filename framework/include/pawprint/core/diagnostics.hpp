@@ -11,9 +11,9 @@ namespace pawprint {
 struct Diagnostic {
   enum class Severity { error, warning };
   Severity severity = Severity::error;
-  std::string file;   ///< path as given to the loader
-  int line = 0;       ///< 1-based; 0 when unknown
-  int column = 0;     ///< 1-based; 0 when unknown
+  std::string file;      ///< path as given to the loader
+  int line = 0;          ///< 1-based; 0 when unknown
+  int column = 0;        ///< 1-based; 0 when unknown
   std::string key_path;  ///< e.g. "pipeline.detection.params.k_px"; empty at file level
   std::string message;
 

@@ -45,9 +45,9 @@ struct Image {
 /// One camera capture.
 struct CameraFrame {
   Image image;
-  double timestamp_s = 0.0;  ///< capture time on the scheduler's clock
+  double timestamp_s = 0.0;    ///< capture time on the scheduler's clock
   std::uint64_t sequence = 0;  ///< frame counter of the source
-  HeadAngles head;           ///< head joint angles at capture
+  HeadAngles head;             ///< head joint angles at capture
 };
 
 }  // namespace pawprint

@@ -21,13 +21,13 @@ namespace pawprint {
 enum class ParamType {
   boolean,
   integer,
-  number,       ///< double
+  number,  ///< double
   string,
   choice,       ///< one string of a fixed set
   number_list,  ///< list of doubles, optionally of fixed length
   string_list,
-  path,         ///< a file path; relative to the config file's folder
-  node,         ///< free-form YAML checked by the spec's own validator (e.g. state machines)
+  path,  ///< a file path; relative to the config file's folder
+  node,  ///< free-form YAML checked by the spec's own validator (e.g. state machines)
 };
 std::string_view param_type_name(ParamType type);
 
@@ -40,7 +40,7 @@ struct ParamSpec {
   ParamType type = ParamType::number;
   std::string description;
   bool required = false;
-  ParamValue default_value;  ///< monostate when required (or an optional path/node)
+  ParamValue default_value;   ///< monostate when required (or an optional path/node)
   std::optional<double> min;  ///< inclusive bound for integer, number and each list element
   std::optional<double> max;
   std::vector<std::string> choices;  ///< for choice
@@ -102,11 +102,11 @@ class ParamSchema {
 class ParamSet {
  public:
   ParamSet() = default;
-  bool has(const std::string& key) const;  ///< declared with a value (default or given)
+  bool has(const std::string& key) const;    ///< declared with a value (default or given)
   bool given(const std::string& key) const;  ///< written in the config file
   bool get_bool(const std::string& key) const;
   std::int64_t get_int(const std::string& key) const;
-  double get_number(const std::string& key) const;  ///< also accepts integer values
+  double get_number(const std::string& key) const;              ///< also accepts integer values
   const std::string& get_string(const std::string& key) const;  ///< string and choice
   const std::vector<double>& get_numbers(const std::string& key) const;
   const std::vector<std::string>& get_strings(const std::string& key) const;

@@ -14,8 +14,8 @@
 namespace pawprint {
 
 struct SensorSnapshot {
-  double time_s = 0.0;             ///< backend time of the reading
-  JointVector joint_rad{};         ///< measured joint angles
+  double time_s = 0.0;                ///< backend time of the reading
+  JointVector joint_rad{};            ///< measured joint angles
   std::array<bool, 4> paw_contact{};  ///< per Leg: the paw switch / contact is pressed
 };
 

@@ -17,19 +17,31 @@ namespace pawprint {
 /// The four legs. Front legs reach marks; hind legs only stand.
 enum class Leg : std::uint8_t { LF = 0, RF = 1, LH = 2, RH = 3 };
 inline constexpr std::array<Leg, 4> kAllLegs{Leg::LF, Leg::RF, Leg::LH, Leg::RH};
-std::string_view leg_name(Leg leg);             ///< "LF", "RF", "LH", "RH"
+std::string_view leg_name(Leg leg);  ///< "LF", "RF", "LH", "RH"
 std::optional<Leg> leg_from_name(std::string_view name);
 inline bool is_front(Leg leg) { return leg == Leg::LF || leg == Leg::RF; }
 inline bool is_left(Leg leg) { return leg == Leg::LF || leg == Leg::LH; }
 
 /// Every commandable ERS-7 joint. Leg joints: j1 rotator, j2 elevator (abductor), j3 knee.
 enum class JointId : std::uint8_t {
-  head_tilt, head_pan, head_nod,
-  lf_j1, lf_j2, lf_j3,
-  rf_j1, rf_j2, rf_j3,
-  lh_j1, lh_j2, lh_j3,
-  rh_j1, rh_j2, rh_j3,
-  tail_tilt, tail_pan, mouth,
+  head_tilt,
+  head_pan,
+  head_nod,
+  lf_j1,
+  lf_j2,
+  lf_j3,
+  rf_j1,
+  rf_j2,
+  rf_j3,
+  lh_j1,
+  lh_j2,
+  lh_j3,
+  rh_j1,
+  rh_j2,
+  rh_j3,
+  tail_tilt,
+  tail_pan,
+  mouth,
   count
 };
 inline constexpr std::size_t kJointCount = static_cast<std::size_t>(JointId::count);

@@ -20,10 +20,10 @@
 namespace pawprint {
 
 struct SchedulerSettings {
-  double period_s = 0.032;        ///< ERS-7 motion buffer: 4 frames × 8 ms
-  bool realtime = false;          ///< true: sleep to the period; false: simulated clock
+  double period_s = 0.032;         ///< ERS-7 motion buffer: 4 frames × 8 ms
+  bool realtime = false;           ///< true: sleep to the period; false: simulated clock
   int mark_lost_after_frames = 5;  ///< frames without a detection before mark_lost fires
-  std::uint64_t max_ticks = 0;    ///< 0: no limit (pawprint run stops at this many ticks)
+  std::uint64_t max_ticks = 0;     ///< 0: no limit (pawprint run stops at this many ticks)
 };
 
 /// One configured stage instance (for listings and fault reports).
@@ -65,6 +65,7 @@ class Pipeline final : public StageAccess {
   friend std::unique_ptr<Pipeline> load_pipeline(const std::filesystem::path&, const Clock&);
   friend std::unique_ptr<Pipeline> load_pipeline_text(const std::string&, const std::string&,
                                                       const Clock&);
+  static std::unique_ptr<Pipeline> build(const ConfigNode& root, const Clock& clock);
 
   // Declared first so that it is destroyed last: plugins may hold connections to it.
   EventBus events_;
@@ -91,7 +92,7 @@ Diagnostics check_config_text(const std::string& yaml, const std::string& file_l
 std::unique_ptr<Pipeline> load_pipeline(const std::filesystem::path& config_file,
                                         const Clock& clock);
 /// The same from YAML text; relative paths resolve against the current directory.
-std::unique_ptr<Pipeline> load_pipeline_text(const std::string& yaml,
-                                             const std::string& file_label, const Clock& clock);
+std::unique_ptr<Pipeline> load_pipeline_text(const std::string& yaml, const std::string& file_label,
+                                             const Clock& clock);
 
 }  // namespace pawprint

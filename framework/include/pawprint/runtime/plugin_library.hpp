@@ -13,10 +13,10 @@
 
 /// The one exported entry point: returns the plugin API version the library was built against.
 #define PAWPRINT_PLUGIN_ENTRY_POINT "pawprint_plugin_api_version"
-#define PAWPRINT_PLUGIN_LIBRARY()                                                \
+#define PAWPRINT_PLUGIN_LIBRARY()                                                       \
   extern "C" __attribute__((visibility("default"))) int pawprint_plugin_api_version() { \
-    return ::pawprint::kPluginApiVersion;                                        \
-  }                                                                              \
+    return ::pawprint::kPluginApiVersion;                                               \
+  }                                                                                     \
   static_assert(true, "")
 
 namespace pawprint {

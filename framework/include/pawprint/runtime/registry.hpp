@@ -111,8 +111,9 @@ bool register_plugin(const char* name, const char* file) {
   static_assert(std::is_default_constructible_v<Impl>,
                 "PAWPRINT_REGISTER_PLUGIN: the class needs a default constructor; take settings "
                 "in on_configure(params)");
-  static_assert(detail::has_schema<Impl>::value,
-                "PAWPRINT_REGISTER_PLUGIN: the class needs `static pawprint::ParamSchema schema();`");
+  static_assert(
+      detail::has_schema<Impl>::value,
+      "PAWPRINT_REGISTER_PLUGIN: the class needs `static pawprint::ParamSchema schema();`");
   static_assert(detail::has_description<Impl>::value,
                 "PAWPRINT_REGISTER_PLUGIN: the class needs `static const char* description();`");
   Registry::instance().add(PluginInfo{Interface::kStage, name, Impl::description(), file,
@@ -126,9 +127,9 @@ bool register_plugin(const char* name, const char* file) {
 #define PAWPRINT_CONCAT_INNER(a, b) a##b
 #define PAWPRINT_CONCAT(a, b) PAWPRINT_CONCAT_INNER(a, b)
 /// Registers `Impl` (a subclass of `Interface`) under `name`. Use once, in the plugin's .cpp.
-#define PAWPRINT_REGISTER_PLUGIN(Interface, Impl, name)                                       \
-  namespace {                                                                                 \
-  [[maybe_unused]] const bool PAWPRINT_CONCAT(pawprint_registered_, __LINE__) =               \
-      ::pawprint::register_plugin<Interface, Impl>(name, __FILE__);                           \
-  }                                                                                           \
+#define PAWPRINT_REGISTER_PLUGIN(Interface, Impl, name)                         \
+  namespace {                                                                   \
+  [[maybe_unused]] const bool PAWPRINT_CONCAT(pawprint_registered_, __LINE__) = \
+      ::pawprint::register_plugin<Interface, Impl>(name, __FILE__);             \
+  }                                                                             \
   static_assert(true, "")

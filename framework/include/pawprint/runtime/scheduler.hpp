@@ -26,8 +26,8 @@ class Scheduler {
  public:
   /// Computes the view geometry (camera pose, floor plane) for mapping from the sensors and the
   /// frame's head angles. Without one, the mapping stage is skipped.
-  using ViewGeometryFn = std::function<std::optional<ViewGeometry>(const SensorSnapshot&,
-                                                                   const CameraFrame&)>;
+  using ViewGeometryFn =
+      std::function<std::optional<ViewGeometry>(const SensorSnapshot&, const CameraFrame&)>;
 
   /// `pipeline` must have a backend and a behaviour, and be activated by the caller or by the
   /// first tick. Both references must outlive the scheduler.

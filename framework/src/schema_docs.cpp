@@ -1,0 +1,93 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "pawprint/runtime/schema_docs.hpp"
+
+#include <filesystem>
+
+namespace pawprint {
+namespace {
+
+std::string cell(std::string s) {
+  for (std::size_t pos = 0; (pos = s.find('|', pos)) != std::string::npos; pos += 2) {
+    s.replace(pos, 1, "\\|");
+  }
+  return s;
+}
+
+std::string range_cell(const ParamSpec& spec) {
+  if (spec.type == ParamType::choice) return join(spec.choices, ", ");
+  std::string e = spec.expectation();
+  return e;
+}
+
+}  // namespace
+
+std::string schema_markdown(const PluginInfo& info) {
+  std::string out = "### `" + info.name + "` (" + info.stage + ")\n\n" + info.description +
+                    "\n\nSource: `" + info.source + "`\n\n";
+  const ParamSchema schema = info.schema();
+  if (schema.specs().empty()) return out + "No parameters.\n";
+  out += "| key | type | default | valid values | description |\n|---|---|---|---|---|\n";
+  for (const auto& spec : schema.specs()) {
+    out += "| `" + spec.key + "` | " + std::string(param_type_name(spec.type)) + " | " +
+           cell(spec.default_text()) + " | " + cell(range_cell(spec)) + " | " +
+           cell(spec.description) + " |\n";
+  }
+  return out;
+}
+
+std::string config_reference_markdown() {
+  std::string out =
+      "# Configuration reference\n\n"
+      "Generated from the plugin registry by `pawprint schema --all --markdown`; do not edit by "
+      "hand (a test fails when this file is stale). Regenerate with\n"
+      "`./build/pawprint schema --all --markdown > docs/config_reference.md`.\n\n"
+      "## Top-level keys\n\n"
+      "| key | what |\n|---|---|\n"
+      "| `schema_version` | integer, 1 |\n"
+      "| `plugins.load` | list of external plugin libraries (`.so`), relative to this file |\n"
+      "| `robot.description` | robot description file, e.g. `robots/ers7.yaml` |\n"
+      "| `backend` | `{ plugin: NAME, params: {...} }`, a backend plugin |\n"
+      "| `scheduler` | `period_ms` (number in [1, 1000], default 32), `realtime` (bool, default "
+      "false), `mark_lost_after_frames` (integer >= 1, default 5), `max_ticks` (integer >= 0, "
+      "default 0 = no limit) |\n"
+      "| `pipeline.detection` | `{ plugin: NAME, params: {...} }`, a detection plugin |\n"
+      "| `pipeline.mapping` | `{ plugin: NAME, params: {...} }`, a mapping plugin |\n"
+      "| `pipeline.reach` | map of instance name → `{ plugin: NAME, params: {...} }`, reach "
+      "plugins |\n"
+      "| `behavior` | `{ plugin: NAME, params: {...} }`, a behaviour plugin |\n\n"
+      "## Plugins\n";
+  for (const std::string& stage : Registry::stages()) {
+    const auto plugins = Registry::instance().list(stage);
+    out += "\n## Stage `" + stage + "`\n\n";
+    if (plugins.empty()) {
+      out += "No built-in plugin yet.\n";
+      continue;
+    }
+    for (const PluginInfo* info : plugins) out += "\n" + schema_markdown(*info);
+  }
+  return out;
+}
+
+nlohmann::json schema_json(const PluginInfo& info) {
+  nlohmann::json params = nlohmann::json::array();
+  const ParamSchema schema = info.schema();
+  for (const auto& spec : schema.specs()) {
+    nlohmann::json p{{"key", spec.key},
+                     {"type", std::string(param_type_name(spec.type))},
+                     {"required", spec.required},
+                     {"default", spec.default_text()},
+                     {"valid", spec.expectation()},
+                     {"description", spec.description}};
+    if (spec.min) p["min"] = *spec.min;
+    if (spec.max) p["max"] = *spec.max;
+    if (!spec.choices.empty()) p["choices"] = spec.choices;
+    params.push_back(p);
+  }
+  return {{"name", info.name},
+          {"stage", info.stage},
+          {"description", info.description},
+          {"source", info.source},
+          {"parameters", params}};
+}
+
+}  // namespace pawprint

@@ -57,7 +57,13 @@ std::string config_reference_markdown() {
       "| `behavior` | `{ plugin: NAME, params: {...} }`, a behaviour plugin |\n\n"
       "## Plugins\n";
   for (const std::string& stage : Registry::stages()) {
-    const auto plugins = Registry::instance().list(stage);
+    // Test doubles (registered from tests/) and external libraries are not part of the reference.
+    std::vector<const PluginInfo*> plugins;
+    for (const PluginInfo* info : Registry::instance().list(stage)) {
+      const bool test_double = info->source.rfind("tests/", 0) == 0;
+      const bool external = info->source.find(".so (") != std::string::npos;
+      if (!test_double && !external) plugins.push_back(info);
+    }
     out += "\n## Stage `" + stage + "`\n\n";
     if (plugins.empty()) {
       out += "No built-in plugin yet.\n";

@@ -1,0 +1,1 @@
+pawprint_add_plugin(NAME hold_posture STAGE behavior SOURCES hold_posture.cpp)

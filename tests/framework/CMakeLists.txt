@@ -1,0 +1,17 @@
+foreach(lib no_entry_point wrong_api_version duplicate_name)
+  add_library(pawprint_test_lib_${lib} SHARED libraries/${lib}.cpp)
+  target_link_libraries(pawprint_test_lib_${lib} PRIVATE pawprint_framework)
+  set_target_properties(pawprint_test_lib_${lib} PROPERTIES CXX_VISIBILITY_PRESET hidden)
+endforeach()
+
+pawprint_add_test(test_framework
+  SOURCES test_plugins.cpp registry_test.cpp params_test.cpp plugin_library_test.cpp
+          config_errors_test.cpp pipeline_test.cpp scheduler_test.cpp docs_test.cpp)
+add_dependencies(test_framework pawprint pawprint_example_plugin pawprint_test_lib_no_entry_point
+                 pawprint_test_lib_wrong_api_version pawprint_test_lib_duplicate_name)
+target_compile_definitions(test_framework PRIVATE
+  PAWPRINT_EXAMPLE_PLUGIN="$<TARGET_FILE:pawprint_example_plugin>"
+  PAWPRINT_TEST_LIB_NO_ENTRY="$<TARGET_FILE:pawprint_test_lib_no_entry_point>"
+  PAWPRINT_TEST_LIB_WRONG_VERSION="$<TARGET_FILE:pawprint_test_lib_wrong_api_version>"
+  PAWPRINT_TEST_LIB_DUPLICATE="$<TARGET_FILE:pawprint_test_lib_duplicate_name>"
+  PAWPRINT_TOOL="$<TARGET_FILE:pawprint>")

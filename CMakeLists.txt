@@ -18,6 +18,9 @@ add_compile_options(-Wall -Wextra -Werror)
 add_compile_options(-fmacro-prefix-map=${CMAKE_SOURCE_DIR}/=)
 if(PAWPRINT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  # GCC 12's -Wmaybe-uninitialized gives false positives inside Boost.Signals2 (boost::optional)
+  # when the sanitizers change inlining; the normal build keeps the warning as an error.
+  add_compile_options(-Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

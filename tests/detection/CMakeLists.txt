@@ -5,7 +5,10 @@ pawprint_add_test(test_detection
   SOURCES
     scene.cpp
     reference_color_mask.cpp
+    detector_harness.cpp
     test_vision.cpp
     test_scenes.cpp
     test_color_mask.cpp
+    test_conformance.cpp
+    test_cases.cpp
   LIBRARIES pawprint_vision)

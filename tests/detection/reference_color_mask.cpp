@@ -40,6 +40,7 @@ bool accepts(const Image& image, int u, int v, const vision::MarkColor& color) {
   }
   const vision::YCbCrThresholds& t = color.ycbcr;
   return y >= t.y_min && y <= t.y_max && cr >= t.cr_min &&
+         64 * (cr - 128) >= q(t.min_cr_over_y) * y &&
          64 * (cb - 128) >= q(t.min_cb_over_cr) * (cr - 128) &&
          64 * (cb - 128) <= q(t.max_cb_over_cr) * (cr - 128);
 }

@@ -180,7 +180,7 @@ TEST(MarkColor, NoPixelBrightInEveryChannelEverPassesWithinTheSchemaRanges) {
   // The loosest settings the schema allows: ratios at their maximum 0.9, no absolute limits.
   MarkColor loose;
   loose.rgb = {0, 255, 255, 0.9, 0.9};
-  loose.ycbcr = {0, 255, 129, -2.0, 2.0};
+  loose.ycbcr = {0, 255, 129, 0.0, -2.0, 2.0};
   const CompiledMarkColor c = CompiledMarkColor::from(loose);
   long tested = 0;
   for (int r = 0; r < 256; ++r) {
@@ -203,7 +203,7 @@ TEST(MarkColor, RowClassificationEqualsThePixelTestInEverySpaceCombination) {
   const Image ycc = rgb_to_ycbcr_ers7(rgb);
   MarkColor loose;  // accept a good fraction of the gradient so both outcomes occur
   loose.rgb = {40, 200, 200, 0.8, 0.8};
-  loose.ycbcr = {0, 255, 132, -2.0, 2.0};
+  loose.ycbcr = {0, 255, 132, 0.1, -2.0, 2.0};
   for (ColorSpace space : {ColorSpace::automatic, ColorSpace::rgb, ColorSpace::ycbcr}) {
     loose.space = space;
     const CompiledMarkColor c = CompiledMarkColor::from(loose);
@@ -280,7 +280,7 @@ TEST(MarkColor, SimdAndPortableKernelsAgree) {
     const double a = ratio(rng), b = ratio(rng);
     int y0 = u8(), y1 = u8();
     mc.ycbcr = {std::min(y0, y1), std::max(y0, y1), 129 + static_cast<int>(rng() % 127),
-                std::min(a, b), std::max(a, b)};
+                pos_ratio(rng),   std::min(a, b),   std::max(a, b)};
     if (trial % 4 == 0) mc = MarkColor{};
     const CompiledMarkColor c = CompiledMarkColor::from(mc);
     for (const Image* im : {static_cast<const Image*>(&rgb), &ycc}) {

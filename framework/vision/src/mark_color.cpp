@@ -47,7 +47,8 @@ void rgb_kernel(const u8* __restrict p, u8* __restrict out, int w, i16 r_min, i1
 // `stride`; the loop over a row is the vectorised one.
 PAWPRINT_VISION_CLONES
 void ycbcr_kernel(const u8* __restrict base, std::size_t stride, std::size_t band, int w, int rows,
-                  u8* __restrict out, i16 y_min, i16 y_max, i16 cr_min, i16 q_lo, i16 q_hi) {
+                  u8* __restrict out, i16 y_min, i16 y_max, i16 cr_min, i16 q_s, i16 q_lo,
+                  i16 q_hi) {
   for (int v = 0; v < rows; ++v) {
     const u8* __restrict y = base + v * stride;
     const u8* __restrict cr = y + band;
@@ -59,6 +60,7 @@ void ycbcr_kernel(const u8* __restrict base, std::size_t stride, std::size_t ban
       const i16 cro = static_cast<i16>(crr - 128);
       const i16 cbo = static_cast<i16>(64 * (cb[u] - 128));
       const u8 ok = static_cast<u8>((yy >= y_min) & (yy <= y_max) & (crr >= cr_min) &
+                                    (static_cast<i16>(64 * cro) >= static_cast<i16>(q_s * yy)) &
                                     (cbo >= static_cast<i16>(q_lo * cro)) &
                                     (cbo <= static_cast<i16>(q_hi * cro)));
       o[u] = ok;
@@ -159,6 +161,9 @@ __attribute__((target("avx2"))) void ycbcr_kernel_avx2(const u8* __restrict base
   const __m256i w_hi = _mm256_set1_epi16(static_cast<short>(0xc0 | (c.q_hi & 0xff) << 8));
   const __m256i t_lo = _mm256_set1_epi16(static_cast<short>(128 * (64 - c.q_lo) - 1));
   const __m256i t_hi = _mm256_set1_epi16(static_cast<short>(128 * (c.q_hi - 64) - 1));
+  // (Y, Cr) pairs. Saturation: 64 (Cr-128) >= q_s Y, i.e. 64 Cr - q_s Y >= 8192.
+  const __m256i w_s = _mm256_set1_epi16(static_cast<short>(((-c.q_s) & 0xff) | (64 << 8)));
+  const __m256i t_s = _mm256_set1_epi16(8191);
   const __m256i one = _mm256_set1_epi8(1);
   for (int v = 0; v < rows; ++v) {
     const u8* y = base + v * stride;
@@ -167,7 +172,7 @@ __attribute__((target("avx2"))) void ycbcr_kernel_avx2(const u8* __restrict base
     u8* o = out + static_cast<std::size_t>(v) * w;
     if (w < 32) {
       ycbcr_kernel(y, stride, static_cast<std::size_t>(w), w, 1, o, c.y_min, c.y_max, c.cr_min,
-                   c.q_lo, c.q_hi);
+                   c.q_s, c.q_lo, c.q_hi);
       continue;
     }
     for (int step = 0; step < w; step += 32) {
@@ -187,7 +192,13 @@ __attribute__((target("avx2"))) void ycbcr_kernel_avx2(const u8* __restrict base
       const __m256i ok_h =
           _mm256_and_si256(_mm256_cmpgt_epi16(_mm256_maddubs_epi16(ph, w_lo), t_lo),
                            _mm256_cmpgt_epi16(_mm256_maddubs_epi16(ph, w_hi), t_hi));
-      const __m256i hue_ok = _mm256_packs_epi16(ok_l, ok_h);  // -1 / 0 words → -1 / 0 bytes
+      const __m256i sl = _mm256_unpacklo_epi8(yy, rr);
+      const __m256i sh = _mm256_unpackhi_epi8(yy, rr);
+      const __m256i sat_l = _mm256_cmpgt_epi16(_mm256_maddubs_epi16(sl, w_s), t_s);
+      const __m256i sat_h = _mm256_cmpgt_epi16(_mm256_maddubs_epi16(sh, w_s), t_s);
+      // -1 / 0 words → -1 / 0 bytes, in pixel order.
+      const __m256i hue_ok =
+          _mm256_packs_epi16(_mm256_and_si256(ok_l, sat_l), _mm256_and_si256(ok_h, sat_h));
       _mm256_storeu_si256(reinterpret_cast<__m256i*>(o + u),
                           _mm256_and_si256(_mm256_and_si256(byte_ok, hue_ok), one));
     }
@@ -234,6 +245,7 @@ CompiledMarkColor CompiledMarkColor::from(const MarkColor& color) {
   c.y_min = c8(color.ycbcr.y_min);
   c.y_max = c8(color.ycbcr.y_max);
   c.cr_min = c8(color.ycbcr.cr_min);
+  c.q_s = q(color.ycbcr.min_cr_over_y);
   c.q_lo = q(color.ycbcr.min_cb_over_cr);
   c.q_hi = q(color.ycbcr.max_cb_over_cr);
   return c;
@@ -257,7 +269,8 @@ bool simd_rgb(const CompiledMarkColor& c) {
 
 bool simd_ycbcr(const CompiledMarkColor& c) {
 #ifdef PAWPRINT_VISION_AVX2
-  return have_avx2() && c.q_lo >= -64 && c.q_lo <= 64 && c.q_hi >= -64 && c.q_hi <= 64;
+  return have_avx2() && c.q_lo >= -64 && c.q_lo <= 64 && c.q_hi >= -64 && c.q_hi <= 64 &&
+         c.q_s >= 0 && c.q_s <= 127;
 #else
   (void)c;
   return false;
@@ -286,7 +299,7 @@ void ycbcr_rows(const Image& image, int v0, int rows, const CompiledMarkColor& c
 #endif
   (void)simd;
   ycbcr_kernel(image.row(v0), stride, static_cast<std::size_t>(image.width), image.width, rows, out,
-               c.y_min, c.y_max, c.cr_min, c.q_lo, c.q_hi);
+               c.y_min, c.y_max, c.cr_min, c.q_s, c.q_lo, c.q_hi);
 }
 
 void classify_row_impl(const Image& image, int v, const CompiledMarkColor& c, std::uint8_t* out,
@@ -403,6 +416,11 @@ void add_mark_color_params(ParamSchema& schema, const MarkColor& d) {
                "YCbCr: minimum Cr (8-bit, 128 = no chroma); above 128, so greys never pass")
       .range(129, 255);
   schema
+      .number("min_cr_over_y", d.ycbcr.min_cr_over_y,
+              "YCbCr: minimum saturation (Cr-128)/Y (steps of 1/64); lights, greys, wood and "
+              "orange lie below it")
+      .range(0.0, 1.9);
+  schema
       .number("min_cb_over_cr", d.ycbcr.min_cb_over_cr,
               "YCbCr: lower edge of the hue wedge, (Cb-128)/(Cr-128) (steps of 1/64); orange lies "
               "below it")
@@ -427,6 +445,7 @@ MarkColor mark_color_from_params(const ParamSet& p) {
   c.ycbcr.y_min = static_cast<int>(p.get_int("y_min"));
   c.ycbcr.y_max = static_cast<int>(p.get_int("y_max"));
   c.ycbcr.cr_min = static_cast<int>(p.get_int("cr_min"));
+  c.ycbcr.min_cr_over_y = p.get_number("min_cr_over_y");
   c.ycbcr.min_cb_over_cr = p.get_number("min_cb_over_cr");
   c.ycbcr.max_cb_over_cr = p.get_number("max_cb_over_cr");
   if (c.ycbcr.min_cb_over_cr > c.ycbcr.max_cb_over_cr) {

@@ -6,14 +6,18 @@
 //
 //   RGB:    R >= r_min  and  G <= g_max  and  B <= b_max
 //           and  64 G <= q(max_g_over_r) R  and  64 B <= q(max_b_over_r) R
-//   YCbCr:  y_min <= Y <= y_max  and  Cr >= cr_min
+//   YCbCr:  y_min <= Y <= y_max  and  Cr >= cr_min  and  64 (Cr-128) >= q(min_cr_over_y) Y
 //           and  q(min_cb_over_cr) (Cr-128) <= 64 (Cb-128) <= q(max_cb_over_cr) (Cr-128)
 //
-// with q(x) = round(64 x): ratios act in steps of 1/64. The ratio tests make the RGB test
-// independent of the light level; max_g_over_r < 1 means that a pixel bright in every channel
-// (a light source, a white reflection) never passes, whatever r_min is. In YCbCr the ratio pair is
-// a wedge of hue around the red direction (red has Cb below 128 and Cr well above it; orange has a
-// much lower Cb, pink a higher one), y_max rejects light sources and cr_min > 128 rejects greys.
+// with q(x) = round(64 x): ratios act in steps of 1/64. The ratio tests make both tests
+// independent of the light level (every term scales with it); max_g_over_r < 1 means that a pixel
+// bright in every channel (a light source, a white reflection) never passes, whatever r_min is.
+// In YCbCr, min_cr_over_y is the saturation (chroma against luma: a light source or a grey has
+// almost none) and the pair min/max_cb_over_cr a wedge of hue around the red direction (red has
+// Cb below 128 and Cr well above it; orange has a much lower Cb, pink a higher one). cr_min > 128
+// and y_min are floors against noise in dark pixels, y_max rejects whatever is brighter than a red
+// mark can be. The defaults of the two sets accept the same boundary pixels of a red mark on a
+// grey floor (those more than about 60% covered), so RGB and YCbCr frames give the same centres.
 #pragma once
 
 #include <cstdint>
@@ -43,7 +47,8 @@ struct RgbThresholds {
 struct YCbCrThresholds {
   int y_min = 16;
   int y_max = 170;
-  int cr_min = 150;
+  int cr_min = 136;
+  double min_cr_over_y = 0.50;
   double min_cb_over_cr = -0.80;
   double max_cb_over_cr = 0.00;
 };
@@ -57,8 +62,8 @@ struct MarkColor {
 /// The thresholds in the integer form the pixel tests use.
 struct CompiledMarkColor {
   ColorSpace space = ColorSpace::automatic;
-  std::int16_t r_min, g_max, b_max, q_g, q_b;     // RGB
-  std::int16_t y_min, y_max, cr_min, q_lo, q_hi;  // YCbCr
+  std::int16_t r_min, g_max, b_max, q_g, q_b;          // RGB
+  std::int16_t y_min, y_max, cr_min, q_s, q_lo, q_hi;  // YCbCr
   static CompiledMarkColor from(const MarkColor& color);
 };
 
@@ -72,8 +77,8 @@ inline bool accept_rgb(int r, int g, int b, const CompiledMarkColor& c) {
 inline bool accept_ycbcr(int y, int cb, int cr, const CompiledMarkColor& c) {
   const int cro = cr - 128;
   const int cbo = 64 * (cb - 128);
-  return y >= c.y_min && y <= c.y_max && cr >= c.cr_min && cbo >= c.q_lo * cro &&
-         cbo <= c.q_hi * cro;
+  return y >= c.y_min && y <= c.y_max && cr >= c.cr_min && 64 * cro >= c.q_s * y &&
+         cbo >= c.q_lo * cro && cbo <= c.q_hi * cro;
 }
 
 /// The space actually used for a frame of `format` (resolves `automatic`).
@@ -104,7 +109,8 @@ const char* kernel_name(const CompiledMarkColor& color, PixelFormat format);
 Image classify(const Image& image, const MarkColor& color);
 
 /// Declares the threshold parameters (keys: color_space, r_min, g_max, b_max, max_g_over_r,
-/// max_b_over_r, y_min, y_max, cr_min, min_cb_over_cr, max_cb_over_cr) with the defaults above.
+/// max_b_over_r, y_min, y_max, cr_min, min_cr_over_y, min_cb_over_cr, max_cb_over_cr) with the
+/// defaults above.
 /// `defaults` lets a plugin change the defaults.
 void add_mark_color_params(ParamSchema& schema, const MarkColor& defaults = {});
 /// Reads them back. Throws std::invalid_argument (with the key names) when min_cb_over_cr >

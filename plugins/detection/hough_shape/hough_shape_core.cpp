@@ -1,0 +1,372 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "hough_shape_core.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <opencv2/imgproc.hpp>
+
+#include "pawprint/vision/color.hpp"
+#include "pawprint/vision/cv_view.hpp"
+
+namespace pawprint::plugins::detection {
+
+namespace {
+constexpr int kShift = 4;  // OpenCV drawing in 1/16 px
+constexpr double kOne = 1 << kShift;
+constexpr double kPi = 3.14159265358979323846;
+// A region enclosed by the dilated edges ends about a pixel inside the mark's boundary (the
+// Canny edge sits on the boundary ±½ px, the dilation takes one more): regions are grown back by
+// one pixel before their pixels are counted.
+constexpr int kGrowPx = 1;
+
+bool near_border(const cv::Point& p, int w, int h) {
+  return p.x <= 1 || p.y <= 1 || p.x >= w - 2 || p.y >= h - 2;
+}
+}  // namespace
+
+HoughShapeCore::HoughShapeCore(const HoughShapeSettings& s)
+    : settings_(s), color_(vision::CompiledMarkColor::from(s.color)) {
+  if (s.min_radius_px < 1 || s.max_radius_px < s.min_radius_px) {
+    throw std::invalid_argument("need 1 <= min_radius_px <= max_radius_px");
+  }
+  if (s.canny_high < 1) throw std::invalid_argument("canny_high must be >= 1");
+  if (s.circle_votes < 1) throw std::invalid_argument("circle_votes must be >= 1");
+  if (s.min_area_px < 1 || s.max_area_px < s.min_area_px) {
+    throw std::invalid_argument("need 1 <= min_area_px <= max_area_px");
+  }
+  if (!(s.polygon_epsilon > 0 && s.polygon_epsilon < 0.5)) {
+    throw std::invalid_argument("polygon_epsilon must be in (0, 0.5)");
+  }
+  if (!(s.blur_sigma_px >= 0)) throw std::invalid_argument("blur_sigma_px must be >= 0");
+  if (s.max_marks < 1) throw std::invalid_argument("max_marks must be >= 1");
+  if (!s.discs && !s.squares) throw std::invalid_argument("enable discs, squares or both");
+}
+
+void HoughShapeCore::hough_circles(const cv::Mat& image, std::vector<cv::Vec4f>& circles) const {
+  cv::HoughCircles(image, circles, cv::HOUGH_GRADIENT, 1.0, settings_.min_distance_px,
+                   settings_.canny_high, settings_.circle_votes, settings_.min_radius_px,
+                   settings_.max_radius_px);
+}
+
+namespace {
+
+// Mean distance (px) of the outline's points away from the frame border to a closed polygon.
+double residual_to_polygon(const std::vector<cv::Point>& contour,
+                           const std::vector<cv::Point2f>& polygon, int w, int h) {
+  double sum = 0;
+  int n = 0;
+  for (const cv::Point& p : contour) {
+    if (near_border(p, w, h)) continue;
+    sum += std::abs(cv::pointPolygonTest(
+        polygon, cv::Point2f(static_cast<float>(p.x), static_cast<float>(p.y)), true));
+    ++n;
+  }
+  return n > 0 ? sum / n : 1e9;
+}
+
+// approxPolyDP puts the corners on the outline, which blur and dilation have rounded: fit a line
+// to the middle of each side instead and intersect neighbouring sides.
+std::vector<cv::Point2f> refine_polygon(const std::vector<cv::Point>& contour,
+                                        const std::vector<cv::Point>& corners) {
+  const std::size_t k = corners.size();
+  std::vector<std::size_t> at(k, 0);
+  for (std::size_t i = 0; i < k; ++i) {
+    at[i] = static_cast<std::size_t>(std::find(contour.begin(), contour.end(), corners[i]) -
+                                     contour.begin());
+  }
+  std::vector<cv::Vec4f> lines(k);
+  const std::size_t n = contour.size();
+  for (std::size_t i = 0; i < k; ++i) {
+    const std::size_t a = at[i], b = at[(i + 1) % k];
+    const std::size_t len = (b + n - a) % n;
+    std::vector<cv::Point2f> side;
+    for (std::size_t j = len / 5; j <= len - len / 5 && len >= 5; ++j) {
+      side.emplace_back(static_cast<float>(contour[(a + j) % n].x),
+                        static_cast<float>(contour[(a + j) % n].y));
+    }
+    if (side.size() >= 3) {
+      cv::fitLine(side, lines[i], cv::DIST_L2, 0, 0.01, 0.01);
+    } else {
+      const cv::Point2f p(corners[i]), q(corners[(i + 1) % k]);
+      const cv::Point2f d = q - p;
+      const float norm = std::max(1e-6f, std::hypot(d.x, d.y));
+      lines[i] = cv::Vec4f(d.x / norm, d.y / norm, p.x, p.y);
+    }
+  }
+  std::vector<cv::Point2f> out;
+  for (std::size_t i = 0; i < k; ++i) {
+    const cv::Vec4f& l1 = lines[(i + k - 1) % k];
+    const cv::Vec4f& l2 = lines[i];
+    const float det = l1[0] * l2[1] - l1[1] * l2[0];
+    if (std::abs(det) < 1e-3f) {
+      out.emplace_back(corners[i]);
+      continue;
+    }
+    // p1 + t d1 = p2 + s d2
+    const float t = ((l2[2] - l1[2]) * l2[1] - (l2[3] - l1[3]) * l2[0]) / det;
+    out.emplace_back(l1[2] + t * l1[0], l1[3] + t * l1[1]);
+  }
+  return out;
+}
+
+}  // namespace
+
+double HoughShapeCore::square_residual(const std::vector<cv::Point>& contour, double area, int w,
+                                       int h) const {
+  bool touches_border = false;
+  for (const cv::Point& p : contour) touches_border = touches_border || near_border(p, w, h);
+  std::vector<cv::Point> approx;
+  const double perimeter = cv::arcLength(contour, true);
+  // Small marks have rounded corners after blur and dilation: a coarser tolerance still finds
+  // their four corners. A square cut by the frame shows 3 to 6 corners, the extra ones on the
+  // frame border.
+  for (double scale : {1.0, 1.5, 2.0}) {
+    cv::approxPolyDP(contour, approx, scale * settings_.polygon_epsilon * perimeter, true);
+    if (!cv::isContourConvex(approx)) continue;
+    int corners = 0;
+    for (const cv::Point& p : approx) corners += !near_border(p, w, h);
+    const bool ok = touches_border ? approx.size() >= 3 && approx.size() <= 6 && corners <= 4
+                                   : approx.size() == 4;
+    if (!ok) continue;
+    // fill = region area / polygon area: an ellipse's largest inscribed quadrilateral leaves
+    // pi/2 = 1.57; blur and dilation round a small square's corners, up to about 1.35.
+    const double fill = area / std::max(1.0, cv::contourArea(approx));
+    if (fill <= 0.85 || fill >= 1.4) continue;
+    const std::vector<cv::Point2f> polygon = refine_polygon(contour, approx);
+    return residual_to_polygon(contour, polygon, w, h);
+  }
+  return -1;
+}
+
+double HoughShapeCore::ellipse_residual(const std::vector<cv::Point>& contour, int w, int h) const {
+  std::vector<cv::Point2f> pts;
+  pts.reserve(contour.size());
+  for (const cv::Point& p : contour) {
+    if (!near_border(p, w, h)) pts.emplace_back(static_cast<float>(p.x), static_cast<float>(p.y));
+  }
+  if (pts.size() < 8) return -1;
+  const cv::RotatedRect e = cv::fitEllipse(pts);
+  const double a = e.size.width / 2.0;
+  const double b = e.size.height / 2.0;
+  if (!(a > 1 && b > 1) || std::min(a, b) / std::max(a, b) < 0.25) return -1;
+  const double t = e.angle * kPi / 180.0;
+  const double ct = std::cos(t), st = std::sin(t);
+  // Mean radial deviation in the ellipse's normalised coordinates, in pixels of the mean radius.
+  double dev = 0;
+  for (const cv::Point2f& p : pts) {
+    const double x = p.x - e.center.x, y = p.y - e.center.y;
+    const double xr = (ct * x + st * y) / a, yr = (-st * x + ct * y) / b;
+    dev += std::abs(std::sqrt(xr * xr + yr * yr) - 1.0);
+  }
+  dev /= static_cast<double>(pts.size());
+  // Contour points sit on the pixel grid: half a pixel of the smaller radius is noise, not shape.
+  if (dev > 0.06 + 0.5 / std::min(a, b)) return -1;
+  return dev * std::sqrt(a * b);
+}
+
+bool HoughShapeCore::evaluate(const Image& image, const Candidate& c, Detection& out) {
+  const int w = image.width;
+  const int h = image.height;
+  cv::Rect roi;
+  if (c.contour < 0) {
+    const int x0 = static_cast<int>(std::floor(c.centre.x - c.radius)) - 2;
+    const int y0 = static_cast<int>(std::floor(c.centre.y - c.radius)) - 2;
+    const int side = static_cast<int>(std::ceil(2 * c.radius)) + 5;
+    roi = cv::Rect(x0, y0, side, side);
+  } else {
+    const cv::Rect b = cv::boundingRect(contours_[c.contour]);
+    roi = cv::Rect(b.x - kGrowPx - 1, b.y - kGrowPx - 1, b.width + 2 * kGrowPx + 2,
+                   b.height + 2 * kGrowPx + 2);
+  }
+  roi &= cv::Rect(0, 0, w, h);
+  if (roi.empty()) return false;
+  region_.create(roi.size(), CV_8UC1);
+  region_.setTo(0);
+  if (c.contour < 0) {
+    const cv::Point centre(static_cast<int>(std::lround((c.centre.x - roi.x) * kOne)),
+                           static_cast<int>(std::lround((c.centre.y - roi.y) * kOne)));
+    cv::circle(region_, centre, static_cast<int>(std::lround(c.radius * kOne)), cv::Scalar(255),
+               cv::FILLED, cv::LINE_8, kShift);
+  } else {
+    cv::drawContours(region_, contours_, c.contour, cv::Scalar(255), cv::FILLED, cv::LINE_8,
+                     cv::noArray(), 0, -roi.tl());
+    cv::dilate(
+        region_, region_,
+        cv::getStructuringElement(cv::MORPH_CROSS, cv::Size(2 * kGrowPx + 1, 2 * kGrowPx + 1)));
+  }
+
+  // Pixel statistics of the visible shape, and its colour.
+  std::int64_t n = 0, su = 0, sv = 0, coloured = 0;
+  int u_min = w, v_min = h, u_max = -1, v_max = -1;
+  for (int y = 0; y < roi.height; ++y) {
+    const std::uint8_t* r = region_.ptr<std::uint8_t>(y);
+    const std::uint8_t* col = color_mask_.ptr<std::uint8_t>(roi.y + y) + roi.x;
+    for (int x = 0; x < roi.width; ++x) {
+      if (!r[x]) continue;
+      ++n;
+      su += x;
+      sv += y;
+      coloured += col[x];
+      u_min = std::min(u_min, x);
+      u_max = std::max(u_max, x);
+      v_min = std::min(v_min, y);
+      v_max = std::max(v_max, y);
+    }
+  }
+  if (n < settings_.min_area_px || n > settings_.max_area_px) return false;
+  const double color_fraction = static_cast<double>(coloured) / static_cast<double>(n);
+  if (settings_.color_gate && color_fraction < settings_.gate_min_fraction) return false;
+
+  double quality = c.quality;
+  if (c.contour < 0) {
+    // A lone Hough circle: how much of its outline (inside the frame) lies on an edge.
+    int sampled = 0, supported = 0;
+    const int steps = std::max(16, static_cast<int>(std::ceil(2 * kPi * c.radius)));
+    for (int i = 0; i < steps; ++i) {
+      const double t = 2 * kPi * i / steps;
+      const int ix = static_cast<int>(std::lround(c.centre.x + c.radius * std::cos(t)));
+      const int iy = static_cast<int>(std::lround(c.centre.y + c.radius * std::sin(t)));
+      if (ix < 1 || iy < 1 || ix >= w - 1 || iy >= h - 1) continue;
+      ++sampled;
+      supported += closed_.at<std::uint8_t>(iy, ix) != 0;
+    }
+    if (sampled == 0) return false;
+    quality = static_cast<double>(supported) / sampled;
+    if (quality < settings_.min_edge_support) return false;
+  }
+
+  out.centre_px = Eigen::Vector2d(roi.x + static_cast<double>(su) / static_cast<double>(n),
+                                  roi.y + static_cast<double>(sv) / static_cast<double>(n));
+  out.box = PixelBox{roi.x + u_min, roi.y + v_min, roi.x + u_max, roi.y + v_max};
+  out.pixel_count = static_cast<int>(n);
+  out.confidence = std::clamp(quality * (settings_.color_gate ? color_fraction : 1.0), 0.0, 1.0);
+  out.score = out.confidence * static_cast<double>(n);
+  out.shape = c.shape;
+  return true;
+}
+
+std::vector<Detection> HoughShapeCore::detect(const Image& image, Image* edge_mask) {
+  if (image.format == PixelFormat::mono8) {
+    throw std::invalid_argument("hough_shape needs an rgb8 or ycbcr_ers7 frame, got mono8");
+  }
+  std::vector<Detection> marks;
+  if (image.empty()) {
+    if (edge_mask != nullptr) *edge_mask = Image::make(0, 0, PixelFormat::mono8);
+    return marks;
+  }
+  const int w = image.width;
+  const int h = image.height;
+
+  // 1. Evidence image.
+  cv::Mat evidence;
+  if (image.format == PixelFormat::ycbcr_ers7) {
+    evidence = vision::band(
+        image, settings_.channel == EvidenceChannel::redness ? vision::Band::cr : vision::Band::y);
+  } else {
+    channel_.create(h, w, CV_8UC1);
+    for (int v = 0; v < h; ++v) {
+      const std::uint8_t* p = image.row(v);
+      std::uint8_t* o = channel_.ptr<std::uint8_t>(v);
+      if (settings_.channel == EvidenceChannel::redness) {
+        for (int u = 0; u < w; ++u) o[u] = vision::chroma_red(p[3 * u], p[3 * u + 1], p[3 * u + 2]);
+      } else {
+        for (int u = 0; u < w; ++u) o[u] = vision::luma(p[3 * u], p[3 * u + 1], p[3 * u + 2]);
+      }
+    }
+    evidence = channel_;
+  }
+  if (settings_.blur_sigma_px > 0) {
+    cv::GaussianBlur(evidence, blurred_, cv::Size(5, 5), settings_.blur_sigma_px);
+  } else {
+    evidence.copyTo(blurred_);
+  }
+
+  // 3. Edges, closed at the frame border.
+  cv::Canny(blurred_, edges_, settings_.canny_high / 2.0, settings_.canny_high);
+  if (edge_mask != nullptr) {
+    *edge_mask = Image::make(w, h, PixelFormat::mono8);
+    edges_.copyTo(vision::as_mat(*edge_mask));
+  }
+  edges_.copyTo(closed_);
+  cv::rectangle(closed_, cv::Point(0, 0), cv::Point(w - 1, h - 1), cv::Scalar(255), 1);
+  cv::dilate(closed_, closed_, cv::Mat());
+
+  std::vector<Candidate> candidates;
+  circles_.clear();
+  if (settings_.discs) hough_circles(blurred_, circles_);
+  std::vector<bool> circle_used(circles_.size(), false);
+
+  contours_.clear();
+  hierarchy_.clear();
+  cv::findContours(closed_, contours_, hierarchy_, cv::RETR_CCOMP, cv::CHAIN_APPROX_NONE);
+  for (std::size_t i = 0; i < contours_.size(); ++i) {
+    if (hierarchy_[i][3] < 0) continue;  // outer boundaries of edge rings: not a region
+    const std::vector<cv::Point>& contour = contours_[i];
+    const double area = cv::contourArea(contour);
+    if (area < 0.25 * settings_.min_area_px || area > settings_.max_area_px) continue;
+    Candidate c;
+    c.contour = static_cast<int>(i);
+    // Model choice: the square (refined quadrilateral) or the ellipse, whichever outline fits
+    // the region better (mean distance, px). Quality = 1 / (1 + residual).
+    const double sq = settings_.squares ? square_residual(contour, area, w, h) : -1;
+    const double el = settings_.discs ? ellipse_residual(contour, w, h) : -1;
+    if (sq >= 0 && (el < 0 || sq <= el)) {
+      c.shape = "square";
+      c.quality = 1.0 / (1.0 + sq);
+    } else if (el >= 0) {
+      c.shape = "disc";
+      c.quality = 1.0 / (1.0 + el);
+    }
+    if (settings_.discs) {
+      // A Hough circle centred in the region confirms a disc (and is not a candidate of its own).
+      for (std::size_t k = 0; k < circles_.size(); ++k) {
+        const cv::Point2f centre(circles_[k][0], circles_[k][1]);
+        if (cv::pointPolygonTest(contour, centre, false) < 0) continue;
+        circle_used[k] = true;
+        if (c.quality == 0) {
+          c.shape = "disc";
+          c.quality = settings_.min_edge_support;
+        }
+      }
+    }
+    if (c.quality > 0) candidates.push_back(c);
+  }
+  for (std::size_t k = 0; k < circles_.size(); ++k) {
+    if (circle_used[k]) continue;
+    Candidate c;
+    c.shape = "disc";
+    c.centre = cv::Point2f(circles_[k][0], circles_[k][1]);
+    c.radius = circles_[k][2];
+    candidates.push_back(c);
+  }
+  if (candidates.empty()) return marks;
+
+  // The colour test, once per frame, only when some shape needs it.
+  color_mask_.create(h, w, CV_8UC1);
+  vision::classify_rows(image, 0, h, color_, color_mask_.ptr<std::uint8_t>(0));
+
+  std::vector<Detection> found;
+  for (const Candidate& c : candidates) {
+    Detection d;
+    if (evaluate(image, c, d)) found.push_back(std::move(d));
+  }
+  std::stable_sort(found.begin(), found.end(),
+                   [](const Detection& a, const Detection& b) { return a.score > b.score; });
+  for (const Detection& d : found) {
+    bool overlaps = false;
+    for (const Detection& m : marks) {
+      const auto inside = [](const Eigen::Vector2d& p, const PixelBox& b) {
+        return p.x() >= b.u_min && p.x() <= b.u_max && p.y() >= b.v_min && p.y() <= b.v_max;
+      };
+      overlaps = overlaps || inside(d.centre_px, m.box) || inside(m.centre_px, d.box);
+    }
+    if (overlaps) continue;
+    marks.push_back(d);
+    if (static_cast<int>(marks.size()) >= settings_.max_marks) break;
+  }
+  return marks;
+}
+
+}  // namespace pawprint::plugins::detection

@@ -42,6 +42,16 @@ cv::Vec3f floor_colour(Floor floor, int u, int v) {
       const bool dark = (static_cast<long>(std::floor(a)) + static_cast<long>(std::floor(b))) & 1;
       return dark ? cv::Vec3f{45, 45, 50} : cv::Vec3f{225, 225, 220};
     }
+    case Floor::terracotta: {
+      // Reddish-brown tiles with grey grout: close to the mark's hue, much less saturated.
+      if (u % 26 < 2 || v % 26 < 2) return {150, 145, 135};
+      const float f = static_cast<float>(1.0 + 0.05 * std::sin(u / 7.0 + v / 11.0));
+      return {172 * f, 88 * f, 62 * f};
+    }
+    case Floor::red_carpet: {
+      const float f = static_cast<float>(1.0 + 0.08 * std::sin(u / 3.0) * std::sin(v / 4.0));
+      return {150 * f, 36 * f, 40 * f};
+    }
   }
   return {0, 0, 0};
 }
@@ -56,7 +66,7 @@ cv::Mat coverage(const FlatObject& object, const Camera& camera, const Eigen::Ma
   }
   // About one texel per supersampled pixel where the object is largest in the image.
   const int tex = std::clamp(static_cast<int>(extent * kSupersample * 1.25 * 1.5), 256, 4096);
-  const double texels_per_m = tex / (1.25 * object.size_m);
+  const double texels_per_m = tex / (1.25 * object.size_m * std::max(1.0, object.aspect));
   const double c = (tex - 1) / 2.0;
   cv::Mat texture(tex, tex, CV_8UC1, cv::Scalar(0));
   constexpr int kShift = 8;
@@ -66,7 +76,7 @@ cv::Mat coverage(const FlatObject& object, const Camera& camera, const Eigen::Ma
     std::vector<cv::Point> corners;
     for (auto [du, dv] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}) {
       corners.emplace_back(static_cast<int>(std::lround((c + du * half) * one)),
-                           static_cast<int>(std::lround((c + dv * half) * one)));
+                           static_cast<int>(std::lround((c + dv * half * object.aspect) * one)));
     }
     cv::fillConvexPoly(texture, corners, cv::Scalar(255), cv::LINE_8, kShift);
   } else {
@@ -133,6 +143,10 @@ const char* floor_name(Floor floor) {
       return "wood";
     case Floor::checker:
       return "checker";
+    case Floor::terracotta:
+      return "terracotta";
+    case Floor::red_carpet:
+      return "red_carpet";
   }
   return "?";
 }
@@ -173,7 +187,7 @@ std::vector<Eigen::Vector2d> projected_outline(const FlatObject& object, const C
   const double half = object.size_m / 2;
   if (object.shape == Shape::square) {
     for (auto [x, y] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}})
-      out.push_back(project(x * half, y * half));
+      out.push_back(project(x * half, y * half * object.aspect));
   } else {
     for (int i = 0; i < n; ++i) {
       const double t = 2 * kPi * i / n;
@@ -210,34 +224,22 @@ Scene render(const SceneSpec& spec) {
   for (const FlatObject& d : spec.distractors) {
     composite(img, coverage(d, cam, object_homography(d, cam)), d.colour, 1.0);
   }
+  std::vector<cv::Mat> alphas;
   for (const FlatObject& m : spec.marks) {
-    const Eigen::Matrix3d h = object_homography(m, cam);
-    const cv::Mat alpha = coverage(m, cam, h);
-    composite(img, alpha, m.colour, 1.0);
-    Truth t;
-    t.shape = m.shape;
-    t.homography = h;
-    const Eigen::Vector3d pc = h * Eigen::Vector3d(0, 0, 1);
-    t.projected_centre_px = Eigen::Vector2d(pc.x() / pc.z(), pc.y() / pc.z());
-    double sum = 0, su = 0, sv = 0;
-    for (int v = 0; v < alpha.rows; ++v) {
-      const float* a = alpha.ptr<float>(v);
-      for (int u = 0; u < alpha.cols; ++u) {
-        sum += a[u];
-        su += a[u] * u;
-        sv += a[u] * v;
-      }
-    }
-    if (sum <= 0)
-      throw std::logic_error("scene '" + spec.name + "': a mark is entirely out of the frame");
-    t.area_px = sum;
-    t.centre_px = Eigen::Vector2d(su / sum, sv / sum);
-    double whole = 0;
-    polygon_centroid(projected_outline(m, cam), &whole);
-    t.visible_fraction = std::min(1.0, sum / whole);
-    scene.truth.push_back(t);
+    alphas.push_back(coverage(m, cam, object_homography(m, cam)));
+    composite(img, alphas.back(), m.colour, 1.0);
   }
-  img *= spec.light;  // reflected light; the light sources below are emissive
+  // Reflected light (a uniform level or a left-to-right ramp); the light sources below are
+  // emissive.
+  for (int v = 0; v < cam.height; ++v) {
+    auto* p = img.ptr<cv::Vec3f>(v);
+    for (int u = 0; u < cam.width; ++u) {
+      const double t = cam.width > 1 ? static_cast<double>(u) / (cam.width - 1) : 0.0;
+      const double level =
+          spec.light_right >= 0 ? spec.light + t * (spec.light_right - spec.light) : spec.light;
+      p[u] *= static_cast<float>(level);
+    }
+  }
   for (const LightBlob& b : spec.lights) {
     cv::Mat alpha(cam.height, cam.width, CV_32F);
     for (int v = 0; v < cam.height; ++v) {
@@ -252,6 +254,40 @@ Scene render(const SceneSpec& spec) {
       }
     }
     composite(img, alpha, b.colour, 1.0);
+  }
+  if (spec.motion_blur_px > 1) {
+    // The camera moved during the exposure: a horizontal smear, applied to the marks' coverage
+    // too, so the truth is the centroid of what the camera saw.
+    const cv::Size k(spec.motion_blur_px, 1);
+    cv::blur(img, img, k, cv::Point(-1, -1), cv::BORDER_REPLICATE);
+    for (cv::Mat& a : alphas) cv::blur(a, a, k, cv::Point(-1, -1), cv::BORDER_CONSTANT);
+  }
+  for (std::size_t i = 0; i < spec.marks.size(); ++i) {
+    const FlatObject& m = spec.marks[i];
+    const cv::Mat& alpha = alphas[i];
+    Truth t;
+    t.shape = m.shape;
+    t.homography = object_homography(m, cam);
+    const Eigen::Vector3d pc = t.homography * Eigen::Vector3d(0, 0, 1);
+    t.projected_centre_px = Eigen::Vector2d(pc.x() / pc.z(), pc.y() / pc.z());
+    double sum = 0, su = 0, sv = 0;
+    for (int v = 0; v < alpha.rows; ++v) {
+      const float* a = alpha.ptr<float>(v);
+      for (int u = 0; u < alpha.cols; ++u) {
+        sum += a[u];
+        su += a[u] * u;
+        sv += a[u] * v;
+      }
+    }
+    if (sum <= 0) {
+      throw std::logic_error("scene '" + spec.name + "': a mark is entirely out of the frame");
+    }
+    t.area_px = sum;
+    t.centre_px = Eigen::Vector2d(su / sum, sv / sum);
+    double whole = 0;
+    polygon_centroid(projected_outline(m, cam), &whole);
+    t.visible_fraction = std::min(1.0, sum / whole);
+    scene.truth.push_back(t);
   }
   std::mt19937 rng(spec.seed);
   std::normal_distribution<float> noise(0.0f, static_cast<float>(spec.noise_sigma));
@@ -469,6 +505,89 @@ std::vector<SceneSpec> standard_scenes() {
     s.marks.push_back(mark(Shape::disc, 0.035, 0.2, {40.3, 40.6}));
     s.marks.push_back(mark(Shape::square, 0.03, 0.25, {160.8, 50.2}));
     s.marks.push_back(mark(Shape::disc, 0.025, 0.3, {110.1, 130.4}));
+    add(s);
+  }
+  // Hard cases, built to find each detector's limits.
+  {
+    SceneSpec s = scene("hard", "square_15mm_at_40cm");
+    s.marks.push_back(mark(Shape::square, 0.015, 0.4, {120.3, 60.6}));
+    add(s);
+  }
+  {
+    SceneSpec s = scene("hard", "disc_15mm_at_40cm");
+    s.marks.push_back(mark(Shape::disc, 0.015, 0.4, {120.3, 60.6}));
+    add(s);
+  }
+  for (Shape sh : shapes) {
+    SceneSpec s = scene("hard", std::string(shape_name(sh)) + "_very_dim");
+    s.light = 0.22;
+    s.noise_sigma = 3;
+    s.marks.push_back(mark(sh, 0.03, 0.2, {88.4, 77.1}));
+    add(s);
+  }
+  for (Shape sh : shapes) {
+    SceneSpec s = scene("hard", std::string(shape_name(sh)) + "_noise_25");
+    s.noise_sigma = 25;
+    s.marks.push_back(mark(sh, 0.03, 0.2, {111.6, 86.2}));
+    add(s);
+  }
+  for (Shape sh : shapes) {
+    SceneSpec s = scene("hard", std::string(shape_name(sh)) + "_on_terracotta");
+    s.floor = Floor::terracotta;
+    s.noise_sigma = 4;
+    s.marks.push_back(mark(sh, 0.03, 0.2, {97.2, 83.3}));
+    add(s);
+  }
+  for (Shape sh : shapes) {
+    SceneSpec s = scene("hard", std::string(shape_name(sh)) + "_on_red_carpet");
+    s.floor = Floor::red_carpet;
+    s.marks.push_back(mark(sh, 0.03, 0.2, {97.2, 83.3}));
+    add(s);
+  }
+  {
+    SceneSpec s = scene("hard", "empty_terracotta");
+    s.floor = Floor::terracotta;
+    s.noise_sigma = 4;
+    add(s);
+  }
+  {
+    // A strip of red tape is not a mark.
+    SceneSpec s = scene("hard", "red_strip_only");
+    FlatObject strip = mark(Shape::square, 0.006, 0.2, {100.0, 80.0}, 50, 30);
+    strip.aspect = 8;
+    strip.colour = kRed;
+    s.distractors.push_back(strip);
+    add(s);
+  }
+  {
+    SceneSpec s = scene("hard", "square_and_red_strip");
+    FlatObject strip = mark(Shape::square, 0.006, 0.2, {150.0, 60.0}, 50, 30);
+    strip.aspect = 8;
+    strip.colour = kRed;
+    s.distractors.push_back(strip);
+    s.marks.push_back(mark(Shape::square, 0.03, 0.2, {60.5, 100.4}));
+    add(s);
+  }
+  {
+    SceneSpec s = scene("hard", "square_and_disc_touching");
+    // 3 cm at 20 cm is 28.8 px wide: the disc touches the square's side.
+    s.marks.push_back(mark(Shape::square, 0.03, 0.2, {88.0, 80.3}));
+    s.marks.push_back(mark(Shape::disc, 0.03, 0.2, {116.6, 80.3}));
+    add(s);
+  }
+  for (Shape sh : shapes) {
+    SceneSpec s = scene("hard", std::string(shape_name(sh)) + "_motion_blur_9px");
+    s.motion_blur_px = 9;
+    s.marks.push_back(mark(sh, 0.03, 0.2, {101.7, 79.4}));
+    add(s);
+  }
+  for (Shape sh : shapes) {
+    SceneSpec s = scene("hard", std::string(shape_name(sh)) + "_light_ramp");
+    s.light = 0.3;
+    s.light_right = 1.4;
+    s.noise_sigma = 4;
+    s.marks.push_back(mark(sh, 0.03, 0.2, {45.2, 85.7}));
+    s.marks.push_back(mark(sh, 0.03, 0.2, {165.8, 70.1}));
     add(s);
   }
   return out;

@@ -19,7 +19,7 @@
 namespace pawprint::scenes {
 
 enum class Shape { square, disc };
-enum class Floor { grey, green, wood, checker };
+enum class Floor { grey, green, wood, checker, terracotta, red_carpet };
 const char* shape_name(Shape shape);
 const char* floor_name(Floor floor);
 
@@ -37,10 +37,11 @@ struct Camera {
 /// A flat square or disc on the floor.
 struct FlatObject {
   Shape shape = Shape::square;
-  double size_m = 0.03;                ///< side of the square, diameter of the disc
-  double distance_m = 0.20;            ///< camera centre to the object's centre
-  double depression_deg = 45;          ///< line of sight below the horizontal
-  double yaw_deg = 0;                  ///< rotation of the object about the floor normal
+  double size_m = 0.03;        ///< side of the square, diameter of the disc
+  double aspect = 1.0;         ///< squares only: the other side is size_m × aspect (a strip)
+  double distance_m = 0.20;    ///< camera centre to the object's centre
+  double depression_deg = 45;  ///< line of sight below the horizontal
+  double yaw_deg = 0;          ///< rotation of the object about the floor normal
   Eigen::Vector2d at_px{103.5, 79.5};  ///< where the object's centre projects
   vision::Rgb colour{200, 30, 30};     ///< reflectance (the colour under light = 1)
 };
@@ -58,6 +59,8 @@ struct SceneSpec {
   std::string group;
   Floor floor = Floor::grey;
   double light = 1.0;        ///< multiplies every reflected colour (dim < 1 < bright), clipped
+  double light_right = -1;   ///< if >= 0: the light level at the right edge (a linear ramp)
+  int motion_blur_px = 0;    ///< horizontal box blur of this length (the head turning), 0 = none
   double noise_sigma = 3.0;  ///< Gaussian noise per channel, 8-bit units
   std::uint32_t seed = 1;
   std::vector<FlatObject> marks;        ///< red marks: each must be found

@@ -18,8 +18,19 @@ namespace {
 // plugin → scene → why (keep in step with plugins/detection/<plugin>/README.md).
 const std::map<std::string, std::map<std::string, std::string>>& known_bad() {
   static const std::map<std::string, std::map<std::string, std::string>> table = {
-      {"color_mask", {}},
-      {"hough_shape", {}},
+      {"color_mask",
+       {{"disc_15mm_at_40cm", "31 px: fewer than min_window_fill × k² = 33 pixels in any window"},
+        {"square_on_red_carpet", "the floor passes the colour test: one huge region"},
+        {"disc_on_red_carpet", "the floor passes the colour test: one huge region"},
+        {"red_strip_only", "red tape is red: colour alone cannot reject it"},
+        {"square_and_red_strip", "red tape is red: colour alone cannot reject it"},
+        {"square_and_disc_touching", "touching marks are one connected region"}}},
+      {"hough_shape",
+       {{"square_15mm_at_40cm", "below min_area_px = 40: as small as fragments of red clutter"},
+        {"disc_15mm_at_40cm", "below min_area_px = 40: as small as fragments of red clutter"},
+        {"square_noise_25", "noise breaks the edges: the mark falls apart into small regions"},
+        {"disc_noise_25", "noise breaks the edges: the mark falls apart into small regions"},
+        {"square_and_disc_touching", "no edge between them: one region, neither shape"}}},
   };
   return table;
 }

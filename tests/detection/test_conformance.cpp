@@ -22,7 +22,8 @@ CameraFrame frame_of(const Image& image) {
 
 // Every detector must find a clean mark and must never report what is not a mark.
 bool required(const scenes::SceneSpec& s) {
-  if (s.marks.empty()) return true;  // floors, lights, orange and pink things: nothing to report
+  if (s.group == "hard") return false;  // built to find limits; see the plugins' READMEs
+  if (s.marks.empty()) return true;     // floors, lights, orange and pink things: nothing to report
   const scenes::FlatObject& m = s.marks[0];
   return s.marks.size() == 1 && s.floor == scenes::Floor::grey && s.light == 1.0 &&
          s.noise_sigma <= 3 && s.distractors.empty() && s.lights.empty() && m.distance_m >= 0.15 &&
@@ -169,9 +170,14 @@ TEST_P(DetectorConformance, RgbAndYCbCrFramesAgree) {
   for (const scenes::Scene& scene : scenes::standard_set()) {
     const auto a = detector->detect(frame_of(scene.rgb), nullptr);
     const auto b = detector->detect(frame_of(vision::rgb_to_ycbcr_ers7(scene.rgb)), nullptr);
+    // Same marks, in any order (near-equal scores may swap).
     bool same = a.size() == b.size();
+    std::vector<bool> used(b.size(), false);
     for (std::size_t k = 0; same && k < a.size(); ++k) {
-      same = (a[k].centre_px - b[k].centre_px).norm() <= 0.5;
+      same = false;
+      for (std::size_t j = 0; j < b.size() && !same; ++j) {
+        if (!used[j] && (a[k].centre_px - b[j].centre_px).norm() <= 0.5) used[j] = same = true;
+      }
       ++compared;
     }
     if (!same) {

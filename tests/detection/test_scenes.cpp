@@ -60,7 +60,7 @@ TEST(Scenes, TheSetCoversWhatTheIssueAsksFor) {
     distractors += !spec.distractors.empty();
   }
   for (const char* g : {"distance", "size", "position", "perspective", "partial", "lighting",
-                        "noise", "floor", "light", "distractor", "none", "several"}) {
+                        "noise", "floor", "light", "distractor", "none", "several", "hard"}) {
     EXPECT_TRUE(groups.count(g)) << g;
   }
   EXPECT_GE(partial, 6);

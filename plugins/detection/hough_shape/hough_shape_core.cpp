@@ -21,6 +21,9 @@ constexpr double kPi = 3.14159265358979323846;
 // one pixel before their pixels are counted.
 constexpr int kGrowPx = 1;
 
+constexpr double kMaxSquareAspect = 3.0;
+constexpr double kMaxInteriorEdges = 0.1;  // lone circles: edge pixels allowed in the inner 60%
+
 bool near_border(const cv::Point& p, int w, int h) {
   return p.x <= 1 || p.y <= 1 || p.x >= w - 2 || p.y >= h - 2;
 }
@@ -135,6 +138,17 @@ double HoughShapeCore::square_residual(const std::vector<cv::Point>& contour, do
     const double fill = area / std::max(1.0, cv::contourArea(approx));
     if (fill <= 0.85 || fill >= 1.4) continue;
     const std::vector<cv::Point2f> polygon = refine_polygon(contour, approx);
+    if (!touches_border) {
+      // A square seen from 25° above the floor is foreshortened 2.4 : 1 at most; a strip of tape
+      // is much longer than wide.
+      double shortest = 1e9, longest = 0;
+      for (std::size_t i = 0; i < polygon.size(); ++i) {
+        const double side = cv::norm(polygon[(i + 1) % polygon.size()] - polygon[i]);
+        shortest = std::min(shortest, side);
+        longest = std::max(longest, side);
+      }
+      if (longest > kMaxSquareAspect * shortest) continue;
+    }
     return residual_to_polygon(contour, polygon, w, h);
   }
   return -1;
@@ -235,6 +249,18 @@ bool HoughShapeCore::evaluate(const Image& image, const Candidate& c, Detection&
     if (sampled == 0) return false;
     quality = static_cast<double>(supported) / sampled;
     if (quality < settings_.min_edge_support) return false;
+    // A disc has no edges inside: noise, strips and textures do.
+    int inside = 0, edged = 0;
+    const double r_in = 0.6 * c.radius;
+    for (int y = static_cast<int>(std::ceil(c.centre.y - r_in)); y <= c.centre.y + r_in; ++y) {
+      for (int x = static_cast<int>(std::ceil(c.centre.x - r_in)); x <= c.centre.x + r_in; ++x) {
+        if (x < 0 || y < 0 || x >= w || y >= h) continue;
+        if (std::hypot(x - c.centre.x, y - c.centre.y) > r_in) continue;
+        ++inside;
+        edged += edges_.at<std::uint8_t>(y, x) != 0;
+      }
+    }
+    if (inside > 0 && edged > kMaxInteriorEdges * inside) return false;
   }
 
   out.centre_px = Eigen::Vector2d(roi.x + static_cast<double>(su) / static_cast<double>(n),
@@ -319,22 +345,17 @@ std::vector<Detection> HoughShapeCore::detect(const Image& image, Image* edge_ma
       c.shape = "disc";
       c.quality = 1.0 / (1.0 + el);
     }
-    if (settings_.discs) {
-      // A Hough circle centred in the region confirms a disc (and is not a candidate of its own).
+    if (c.quality > 0 && settings_.discs) {
+      // Hough circles centred in a region already recognised are the same mark.
       for (std::size_t k = 0; k < circles_.size(); ++k) {
         const cv::Point2f centre(circles_[k][0], circles_[k][1]);
-        if (cv::pointPolygonTest(contour, centre, false) < 0) continue;
-        circle_used[k] = true;
-        if (c.quality == 0) {
-          c.shape = "disc";
-          c.quality = settings_.min_edge_support;
-        }
+        if (cv::pointPolygonTest(contour, centre, false) >= 0) circle_used[k] = true;
       }
     }
     if (c.quality > 0) candidates.push_back(c);
   }
   for (std::size_t k = 0; k < circles_.size(); ++k) {
-    if (circle_used[k]) continue;
+    if (circle_used[k] || circles_[k][2] < settings_.min_radius_px) continue;
     Candidate c;
     c.shape = "disc";
     c.centre = cv::Point2f(circles_[k][0], circles_[k][1]);

@@ -46,7 +46,7 @@ struct HoughShapeSettings {
   int max_radius_px = 45;
   int circle_votes = 12;       ///< HoughCircles accumulator threshold (param2)
   double min_distance_px = 6;  ///< HoughCircles: least distance between circle centres
-  int min_area_px = 20;
+  int min_area_px = 40;
   int max_area_px = 12000;
   double polygon_epsilon = 0.05;  ///< approxPolyDP tolerance, fraction of the contour's perimeter
   double min_edge_support = 0.6;  ///< lone Hough circles: fraction of the outline on edges

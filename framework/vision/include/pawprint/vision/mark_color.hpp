@@ -36,7 +36,7 @@ const char* color_space_name(ColorSpace space);  ///< "auto", "rgb", "ycbcr"
 
 /// Thresholds on 8-bit R, G, B. Defaults: a red mark from dim to bright light.
 struct RgbThresholds {
-  int r_min = 60;
+  int r_min = 40;
   int g_max = 120;
   int b_max = 120;
   double max_g_over_r = 0.40;

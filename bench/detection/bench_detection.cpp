@@ -15,6 +15,7 @@
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "hough_shape_core.hpp"
 #include "pawprint/core/errors.hpp"
 #include "pawprint/runtime/registry.hpp"
 #include "pawprint/vision/color.hpp"
@@ -51,7 +52,8 @@ const CameraFrame& ycbcr_frame() {
   return frame;
 }
 
-std::unique_ptr<Detector> make_detector(const std::string& name) {
+std::unique_ptr<Detector> make_detector(const std::string& name,
+                                        const std::map<std::string, ParamValue>& overrides = {}) {
   const PluginInfo* info = Registry::instance().find(Detector::kStage, name);
   if (info == nullptr)
     throw std::runtime_error("detection plugin '" + name + "' is not registered");
@@ -59,7 +61,9 @@ std::unique_ptr<Detector> make_detector(const std::string& name) {
   PluginContext context;
   context.instance = "bench";
   context.plugin = name;
-  detector->configure(default_params(info->schema()), context);
+  ParamSet params = default_params(info->schema());
+  for (const auto& [key, value] : overrides) params.set(key, value, true);
+  detector->configure(params, context);
   detector->activate();
   return detector;
 }
@@ -95,8 +99,9 @@ void BM_Floor_ReadEveryByte(benchmark::State& state) {
 }
 BENCHMARK(BM_Floor_ReadEveryByte);
 
-void run_detector(benchmark::State& state, const char* name, const CameraFrame& frame) {
-  auto detector = make_detector(name);
+void run_detector(benchmark::State& state, const char* name, const CameraFrame& frame,
+                  const std::map<std::string, ParamValue>& overrides = {}) {
+  auto detector = make_detector(name, overrides);
   std::size_t found = 0;
   for (auto _ : state) {
     auto d = detector->detect(frame, nullptr);
@@ -135,6 +140,35 @@ void BM_Naive_SlidingWindow_k9(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Naive_SlidingWindow_k9)->Unit(benchmark::kMillisecond);
+
+void BM_HoughShape_RGB(benchmark::State& state) { run_detector(state, "hough_shape", rgb_frame()); }
+BENCHMARK(BM_HoughShape_RGB);
+void BM_HoughShape_YCbCr(benchmark::State& state) {
+  run_detector(state, "hough_shape", ycbcr_frame());
+}
+BENCHMARK(BM_HoughShape_YCbCr);
+
+// With the colour gate off, hough_shape searches the whole frame for shapes.
+void BM_HoughShape_RGB_NoGate(benchmark::State& state) {
+  run_detector(state, "hough_shape", rgb_frame(), {{"color_gate", false}});
+}
+BENCHMARK(BM_HoughShape_RGB_NoGate);
+
+// cv::HoughCircles alone, with the plugin's parameters, on the whole frame's blurred redness (the
+// plugin's evidence image; the blur and the colour conversion are not charged to it).
+void BM_OpenCV_HoughCircles_alone(benchmark::State& state) {
+  const plugins::detection::HoughShapeSettings defaults;
+  const plugins::detection::HoughShapeCore core(defaults);
+  cv::Mat evidence;
+  cv::GaussianBlur(vision::band(ycbcr_frame().image, vision::Band::cr), evidence, cv::Size(5, 5),
+                   defaults.blur_sigma_px);
+  std::vector<cv::Vec4f> circles;
+  for (auto _ : state) {
+    core.hough_circles(evidence, circles);
+    benchmark::DoNotOptimize(circles.data());
+  }
+}
+BENCHMARK(BM_OpenCV_HoughCircles_alone);
 
 // Collects every run's time so that the ratios can be printed from the same run.
 class RatioReporter : public benchmark::ConsoleReporter {

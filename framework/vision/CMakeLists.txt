@@ -14,4 +14,4 @@ target_include_directories(pawprint_vision PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/in
 target_link_libraries(pawprint_vision PUBLIC pawprint_framework ${OpenCV_LIBS})
 target_include_directories(pawprint_vision SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 # The per-pixel kernels are written for the vectoriser, which GCC runs from -O3 on.
-set_source_files_properties(src/mark_color.cpp PROPERTIES COMPILE_OPTIONS "-O3")
+set_source_files_properties(src/mark_color.cpp src/color.cpp PROPERTIES COMPILE_OPTIONS "-O3")

@@ -126,6 +126,19 @@ TEST(ColorModel, InverseMatchesTheExactFormula) {
   EXPECT_LE(worst, 1);
 }
 
+TEST(ColorModel, RowFunctionsEqualThePixelFunctions) {
+  std::vector<std::uint8_t> rgb(3 * 4099);
+  std::mt19937 rng(3);
+  for (auto& b : rgb) b = static_cast<std::uint8_t>(rng() & 255);
+  std::vector<std::uint8_t> cr(4099), y(4099);
+  chroma_red_row(rgb.data(), cr.data(), 4099);
+  luma_row(rgb.data(), y.data(), 4099);
+  for (int u = 0; u < 4099; ++u) {
+    ASSERT_EQ(cr[u], chroma_red(rgb[3 * u], rgb[3 * u + 1], rgb[3 * u + 2])) << u;
+    ASSERT_EQ(y[u], luma(rgb[3 * u], rgb[3 * u + 1], rgb[3 * u + 2])) << u;
+  }
+}
+
 TEST(ColorModel, WholeImageConversionUsesTheBandLayout) {
   const Image rgb = gradient_rgb(13, 7);
   const Image ycc = rgb_to_ycbcr_ers7(rgb);

@@ -5,6 +5,35 @@
 
 namespace pawprint::vision {
 
+// Vectorised by the compiler (-O3; the interleaved loads need SSSE3 or later, hence the AVX2 clone
+// on x86-64). 32-bit arithmetic: the same expressions as the constexpr per-pixel functions.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__SANITIZE_ADDRESS__) && \
+    !defined(__clang__)
+#define PAWPRINT_COLOR_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define PAWPRINT_COLOR_CLONES
+#endif
+
+PAWPRINT_COLOR_CLONES
+void chroma_red_row(const std::uint8_t* __restrict rgb, std::uint8_t* __restrict out, int n) {
+  for (int u = 0; u < n; ++u) {
+    const int x = ((detail::kCrR * rgb[3 * u] + detail::kCrG * rgb[3 * u + 1] +
+                    detail::kCrB * rgb[3 * u + 2] + detail::kHalf + detail::kBias) >>
+                   16) -
+                  512 + 128;
+    out[u] = static_cast<std::uint8_t>(x < 0 ? 0 : (x > 255 ? 255 : x));
+  }
+}
+
+PAWPRINT_COLOR_CLONES
+void luma_row(const std::uint8_t* __restrict rgb, std::uint8_t* __restrict out, int n) {
+  for (int u = 0; u < n; ++u) {
+    out[u] = static_cast<std::uint8_t>((detail::kYr * rgb[3 * u] + detail::kYg * rgb[3 * u + 1] +
+                                        detail::kYb * rgb[3 * u + 2] + detail::kHalf) >>
+                                       16);
+  }
+}
+
 Image rgb_to_ycbcr_ers7(const Image& rgb) {
   if (rgb.format != PixelFormat::rgb8) {
     throw std::invalid_argument("rgb_to_ycbcr_ers7: the input must be rgb8");

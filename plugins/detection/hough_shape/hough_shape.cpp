@@ -18,8 +18,9 @@ class HoughShapeDetector final : public Detector {
     s.choice("channel", {"redness", "luma"}, "redness",
              "image the edges are taken from: redness = Cr (only reddish things have edges), "
              "luma = Y (every edge; relies on the colour gate)");
-    s.number("blur_sigma_px", d.blur_sigma_px, "Gaussian blur before edges (0: none)")
-        .range(0.0, 5.0);
+    s.number("blur_sigma_px", d.blur_sigma_px,
+             "Gaussian blur before edges, 5-tap separable kernel (0: none)")
+        .range(0.0, 2.0);
     s.integer("canny_high", d.canny_high,
               "Canny upper threshold on the 3×3 Sobel gradient (lower = half); also HoughCircles' "
               "param1")

@@ -22,6 +22,7 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr int kGrowPx = 1;
 
 constexpr double kMaxSquareAspect = 3.0;
+constexpr int kSearchMarginPx = 6;  // around the mark-coloured pixels (edges, blur, dilation)
 constexpr double kMaxInteriorEdges = 0.1;  // lone circles: edge pixels allowed in the inner 60%
 
 bool near_border(const cv::Point& p, int w, int h) {
@@ -45,6 +46,52 @@ HoughShapeCore::HoughShapeCore(const HoughShapeSettings& s)
   if (!(s.blur_sigma_px >= 0)) throw std::invalid_argument("blur_sigma_px must be >= 0");
   if (s.max_marks < 1) throw std::invalid_argument("max_marks must be >= 1");
   if (!s.discs && !s.squares) throw std::invalid_argument("enable discs, squares or both");
+  if (s.blur_sigma_px > 2) throw std::invalid_argument("blur_sigma_px must be <= 2 (5 taps)");
+  // Taps of a sampled Gaussian, scaled to sum to 256 (first pass keeps 4 more bits: >> 4, then
+  // >> 12 in the second). sigma 0: no blur.
+  if (s.blur_sigma_px <= 0) {
+    blur_taps_[0] = blur_taps_[1] = 0;
+    blur_taps_[2] = 256;
+  } else {
+    double g[3];
+    for (int i = 0; i < 3; ++i) g[i] = std::exp(-(i * i) / (2 * s.blur_sigma_px * s.blur_sigma_px));
+    const double total = g[0] + 2 * g[1] + 2 * g[2];
+    blur_taps_[1] = static_cast<int>(std::lround(256 * g[1] / total));
+    blur_taps_[0] = static_cast<int>(std::lround(256 * g[2] / total));
+    blur_taps_[2] = 256 - 2 * blur_taps_[0] - 2 * blur_taps_[1];
+  }
+}
+
+void HoughShapeCore::blur(const cv::Mat& in, cv::Mat& out) {
+  // Separable 5-tap Gaussian in integers (weights sum to 256 per pass); replicated borders. The
+  // search region is small, and OpenCV's GaussianBlur costs more to set up than this does to run.
+  const int rows = in.rows, cols = in.cols;
+  out.create(rows, cols, CV_8UC1);
+  if (blur_taps_[2] == 256) {
+    in.copyTo(out);
+    return;
+  }
+  tmp_.resize(static_cast<std::size_t>(rows) * cols);
+  const int* k = blur_taps_;
+  for (int y = 0; y < rows; ++y) {
+    const std::uint8_t* r[5];
+    for (int i = 0; i < 5; ++i) r[i] = in.ptr<std::uint8_t>(std::clamp(y + i - 2, 0, rows - 1));
+    std::uint16_t* t = tmp_.data() + static_cast<std::size_t>(y) * cols;
+    for (int x = 0; x < cols; ++x) {
+      t[x] = static_cast<std::uint16_t>(
+          (k[0] * (r[0][x] + r[4][x]) + k[1] * (r[1][x] + r[3][x]) + k[2] * r[2][x] + 8) >> 4);
+    }
+  }
+  for (int y = 0; y < rows; ++y) {
+    const std::uint16_t* t = tmp_.data() + static_cast<std::size_t>(y) * cols;
+    std::uint8_t* o = out.ptr<std::uint8_t>(y);
+    for (int x = 0; x < cols; ++x) {
+      const int x0 = std::max(x - 2, 0), x1 = std::max(x - 1, 0);
+      const int x3 = std::min(x + 1, cols - 1), x4 = std::min(x + 2, cols - 1);
+      o[x] = static_cast<std::uint8_t>(
+          (k[0] * (t[x0] + t[x4]) + k[1] * (t[x1] + t[x3]) + k[2] * t[x] + (1 << 11)) >> 12);
+    }
+  }
 }
 
 void HoughShapeCore::hough_circles(const cv::Mat& image, std::vector<cv::Vec4f>& circles) const {
@@ -60,10 +107,20 @@ double residual_to_polygon(const std::vector<cv::Point>& contour,
                            const std::vector<cv::Point2f>& polygon, int w, int h) {
   double sum = 0;
   int n = 0;
+  const std::size_t k = polygon.size();
   for (const cv::Point& p : contour) {
     if (near_border(p, w, h)) continue;
-    sum += std::abs(cv::pointPolygonTest(
-        polygon, cv::Point2f(static_cast<float>(p.x), static_cast<float>(p.y)), true));
+    double best = 1e18;
+    for (std::size_t i = 0; i < k; ++i) {
+      const cv::Point2f a = polygon[i], b = polygon[(i + 1) % k];
+      const double dx = b.x - a.x, dy = b.y - a.y;
+      const double len2 = dx * dx + dy * dy;
+      double t = len2 > 0 ? ((p.x - a.x) * dx + (p.y - a.y) * dy) / len2 : 0.0;
+      t = std::clamp(t, 0.0, 1.0);
+      const double ex = a.x + t * dx - p.x, ey = a.y + t * dy - p.y;
+      best = std::min(best, ex * ex + ey * ey);
+    }
+    sum += std::sqrt(best);
     ++n;
   }
   return n > 0 ? sum / n : 1e9;
@@ -161,16 +218,34 @@ double HoughShapeCore::ellipse_residual(const std::vector<cv::Point>& contour, i
     if (!near_border(p, w, h)) pts.emplace_back(static_cast<float>(p.x), static_cast<float>(p.y));
   }
   if (pts.size() < 8) return -1;
-  const cv::RotatedRect e = cv::fitEllipse(pts);
-  const double a = e.size.width / 2.0;
-  const double b = e.size.height / 2.0;
+  cv::Point2f centre;
+  double a = 0, b = 0, t = 0;
+  if (pts.size() == contour.size()) {
+    // A whole outline: the ellipse with the polygon's area moments (no fit needed). Its axes are
+    // 2 sqrt(eigenvalues of the covariance).
+    const cv::Moments m = cv::moments(contour);
+    if (m.m00 <= 0) return -1;
+    centre = cv::Point2f(static_cast<float>(m.m10 / m.m00), static_cast<float>(m.m01 / m.m00));
+    const double cxx = m.mu20 / m.m00, cyy = m.mu02 / m.m00, cxy = m.mu11 / m.m00;
+    const double mean = (cxx + cyy) / 2,
+                 diff = std::sqrt((cxx - cyy) * (cxx - cyy) / 4 + cxy * cxy);
+    a = 2 * std::sqrt(std::max(0.0, mean + diff));
+    b = 2 * std::sqrt(std::max(0.0, mean - diff));
+    t = 0.5 * std::atan2(2 * cxy, cxx - cyy);
+  } else {
+    // Cut by the frame: fit the visible arc.
+    const cv::RotatedRect e = cv::fitEllipse(pts);
+    centre = e.center;
+    a = e.size.width / 2.0;
+    b = e.size.height / 2.0;
+    t = e.angle * kPi / 180.0;
+  }
   if (!(a > 1 && b > 1) || std::min(a, b) / std::max(a, b) < 0.25) return -1;
-  const double t = e.angle * kPi / 180.0;
   const double ct = std::cos(t), st = std::sin(t);
   // Mean radial deviation in the ellipse's normalised coordinates, in pixels of the mean radius.
   double dev = 0;
   for (const cv::Point2f& p : pts) {
-    const double x = p.x - e.center.x, y = p.y - e.center.y;
+    const double x = p.x - centre.x, y = p.y - centre.y;
     const double xr = (ct * x + st * y) / a, yr = (-st * x + ct * y) / b;
     dev += std::abs(std::sqrt(xr * xr + yr * yr) - 1.0);
   }
@@ -244,7 +319,7 @@ bool HoughShapeCore::evaluate(const Image& image, const Candidate& c, Detection&
       const int iy = static_cast<int>(std::lround(c.centre.y + c.radius * std::sin(t)));
       if (ix < 1 || iy < 1 || ix >= w - 1 || iy >= h - 1) continue;
       ++sampled;
-      supported += closed_.at<std::uint8_t>(iy, ix) != 0;
+      supported += pixel(closed_, ix, iy) != 0;
     }
     if (sampled == 0) return false;
     quality = static_cast<double>(supported) / sampled;
@@ -257,7 +332,7 @@ bool HoughShapeCore::evaluate(const Image& image, const Candidate& c, Detection&
         if (x < 0 || y < 0 || x >= w || y >= h) continue;
         if (std::hypot(x - c.centre.x, y - c.centre.y) > r_in) continue;
         ++inside;
-        edged += edges_.at<std::uint8_t>(y, x) != 0;
+        edged += pixel(edges_, x, y) != 0;
       }
     }
     if (inside > 0 && edged > kMaxInteriorEdges * inside) return false;
@@ -273,6 +348,39 @@ bool HoughShapeCore::evaluate(const Image& image, const Candidate& c, Detection&
   return true;
 }
 
+std::uint8_t HoughShapeCore::pixel(const cv::Mat& in_roi, int x, int y) const {
+  const int rx = x - roi_.x, ry = y - roi_.y;
+  if (rx < 0 || ry < 0 || rx >= roi_.width || ry >= roi_.height) return 0;
+  return in_roi.at<std::uint8_t>(ry, rx);
+}
+
+cv::Rect HoughShapeCore::search_region(int w, int h) {
+  if (!settings_.color_gate) return cv::Rect(0, 0, w, h);
+  // Rows and columns with at least two mark-coloured pixels (single pixels are noise). A shape
+  // that is at least gate_min_fraction mark-coloured lies within half its size of them.
+  row_hits_.assign(h, 0);
+  col_hits_.assign(w, 0);
+  std::uint16_t* __restrict cols = col_hits_.data();
+  for (int v = 0; v < h; ++v) {
+    const std::uint8_t* __restrict m = color_mask_.ptr<std::uint8_t>(v);
+    unsigned n = 0;
+    for (int u = 0; u < w; ++u) n += m[u];
+    row_hits_[v] = static_cast<int>(n);
+    if (n == 0) continue;
+    for (int u = 0; u < w; ++u) cols[u] = static_cast<std::uint16_t>(cols[u] + m[u]);
+  }
+  int v0 = 0, v1 = h - 1, u0 = 0, u1 = w - 1;
+  while (v0 < h && row_hits_[v0] < 2) ++v0;
+  while (v1 >= 0 && row_hits_[v1] < 2) --v1;
+  while (u0 < w && col_hits_[u0] < 2) ++u0;
+  while (u1 >= 0 && col_hits_[u1] < 2) --u1;
+  if (v0 > v1 || u0 > u1) return {};
+  const int mu = std::max(kSearchMarginPx, (u1 - u0 + 1) / 2);
+  const int mv = std::max(kSearchMarginPx, (v1 - v0 + 1) / 2);
+  return cv::Rect(cv::Point(u0 - mu, v0 - mv), cv::Point(u1 + mu + 1, v1 + mv + 1)) &
+         cv::Rect(0, 0, w, h);
+}
+
 std::vector<Detection> HoughShapeCore::detect(const Image& image, Image* edge_mask) {
   if (image.format == PixelFormat::mono8) {
     throw std::invalid_argument("hough_shape needs an rgb8 or ycbcr_ers7 frame, got mono8");
@@ -285,48 +393,69 @@ std::vector<Detection> HoughShapeCore::detect(const Image& image, Image* edge_ma
   const int w = image.width;
   const int h = image.height;
 
-  // 1. Evidence image.
+  // The colour test first: it is cheap, and with the gate on it bounds where a mark can be.
+  color_mask_.create(h, w, CV_8UC1);
+  vision::classify_rows(image, 0, h, color_, color_mask_.ptr<std::uint8_t>(0));
+  const cv::Rect roi = search_region(w, h);
+  roi_ = roi;
+  if (roi.empty()) {
+    if (edge_mask != nullptr) *edge_mask = Image::make(w, h, PixelFormat::mono8);
+    return marks;
+  }
+
+  // 1. Evidence image (inside the search region).
   cv::Mat evidence;
   if (image.format == PixelFormat::ycbcr_ers7) {
-    evidence = vision::band(
-        image, settings_.channel == EvidenceChannel::redness ? vision::Band::cr : vision::Band::y);
+    evidence =
+        vision::band(image, settings_.channel == EvidenceChannel::redness ? vision::Band::cr
+                                                                          : vision::Band::y)(roi);
   } else {
-    channel_.create(h, w, CV_8UC1);
-    for (int v = 0; v < h; ++v) {
-      const std::uint8_t* p = image.row(v);
+    channel_.create(roi.height, roi.width, CV_8UC1);
+    for (int v = 0; v < roi.height; ++v) {
+      const std::uint8_t* p = image.row(roi.y + v) + 3 * roi.x;
       std::uint8_t* o = channel_.ptr<std::uint8_t>(v);
       if (settings_.channel == EvidenceChannel::redness) {
-        for (int u = 0; u < w; ++u) o[u] = vision::chroma_red(p[3 * u], p[3 * u + 1], p[3 * u + 2]);
+        vision::chroma_red_row(p, o, roi.width);
       } else {
-        for (int u = 0; u < w; ++u) o[u] = vision::luma(p[3 * u], p[3 * u + 1], p[3 * u + 2]);
+        vision::luma_row(p, o, roi.width);
       }
     }
     evidence = channel_;
   }
-  if (settings_.blur_sigma_px > 0) {
-    cv::GaussianBlur(evidence, blurred_, cv::Size(5, 5), settings_.blur_sigma_px);
-  } else {
-    evidence.copyTo(blurred_);
-  }
+  blur(evidence, blurred_);
 
-  // 3. Edges, closed at the frame border.
+  // 2. Edges, closed at the frame border (not at the sides of the search region: nothing that
+  // could be a mark reaches them).
   cv::Canny(blurred_, edges_, settings_.canny_high / 2.0, settings_.canny_high);
   if (edge_mask != nullptr) {
     *edge_mask = Image::make(w, h, PixelFormat::mono8);
-    edges_.copyTo(vision::as_mat(*edge_mask));
+    edges_.copyTo(vision::as_mat(*edge_mask)(roi));
   }
   edges_.copyTo(closed_);
-  cv::rectangle(closed_, cv::Point(0, 0), cv::Point(w - 1, h - 1), cv::Scalar(255), 1);
-  cv::dilate(closed_, closed_, cv::Mat());
+  cv::Mat& closed = closed_;
+  const cv::Scalar on(255);
+  if (roi.x == 0) cv::line(closed, {0, 0}, {0, roi.height - 1}, on);
+  if (roi.y == 0) cv::line(closed, {0, 0}, {roi.width - 1, 0}, on);
+  if (roi.x + roi.width == w)
+    cv::line(closed, {roi.width - 1, 0}, {roi.width - 1, roi.height - 1}, on);
+  if (roi.y + roi.height == h)
+    cv::line(closed, {0, roi.height - 1}, {roi.width - 1, roi.height - 1}, on);
+  cv::dilate(closed, closed, cv::Mat());
 
   std::vector<Candidate> candidates;
   circles_.clear();
-  if (settings_.discs) hough_circles(blurred_, circles_);
+  if (settings_.discs) {
+    hough_circles(blurred_, circles_);
+    for (cv::Vec4f& k : circles_) {
+      k[0] += static_cast<float>(roi.x);
+      k[1] += static_cast<float>(roi.y);
+    }
+  }
   std::vector<bool> circle_used(circles_.size(), false);
 
   contours_.clear();
   hierarchy_.clear();
-  cv::findContours(closed_, contours_, hierarchy_, cv::RETR_CCOMP, cv::CHAIN_APPROX_NONE);
+  cv::findContours(closed, contours_, hierarchy_, cv::RETR_CCOMP, cv::CHAIN_APPROX_NONE, roi.tl());
   for (std::size_t i = 0; i < contours_.size(); ++i) {
     if (hierarchy_[i][3] < 0) continue;  // outer boundaries of edge rings: not a region
     const std::vector<cv::Point>& contour = contours_[i];
@@ -363,10 +492,6 @@ std::vector<Detection> HoughShapeCore::detect(const Image& image, Image* edge_ma
     candidates.push_back(c);
   }
   if (candidates.empty()) return marks;
-
-  // The colour test, once per frame, only when some shape needs it.
-  color_mask_.create(h, w, CV_8UC1);
-  vision::classify_rows(image, 0, h, color_, color_mask_.ptr<std::uint8_t>(0));
 
   std::vector<Detection> found;
   for (const Candidate& c : candidates) {

@@ -1,6 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
 // The shape detector without the plugin shell: the seed report's "shape recognition" (§1.2.2).
 //
+//  0. The mark colour test over the frame. With the colour gate on (the default), a shape must be
+//     mostly mark-coloured, so the search below runs only in the box around the mark-coloured
+//     pixels (widened by half its size); a frame without any is done. With the gate off the
+//     search covers the whole frame.
 //  1. Evidence image: the redness (Cr) or the luma (Y) of the frame, one byte per pixel. On an
 //     ERS-7 YCbCr frame both are bands of the frame itself (a view, no copy); on RGB they are
 //     computed with the colour model of vision/color.hpp. Gaussian blur.
@@ -66,9 +70,7 @@ class HoughShapeCore {
   std::vector<Detection> detect(const Image& image, Image* edge_mask = nullptr);
 
   const HoughShapeSettings& settings() const { return settings_; }
-  /// The blurred evidence image of the last detect() (for the benchmark's "HoughCircles alone").
-  const cv::Mat& evidence() const { return blurred_; }
-  /// The parameters passed to cv::HoughCircles, so a caller can run it alone on evidence().
+  /// cv::HoughCircles with this detector's parameters (the benchmark runs it alone).
   void hough_circles(const cv::Mat& image, std::vector<cv::Vec4f>& circles) const;
 
  private:
@@ -84,16 +86,25 @@ class HoughShapeCore {
   double square_residual(const std::vector<cv::Point>& contour, double area, int w, int h) const;
   double ellipse_residual(const std::vector<cv::Point>& contour, int w, int h) const;
   bool evaluate(const Image& image, const Candidate& c, Detection& out);
+  cv::Rect search_region(int w, int h);
+  void blur(const cv::Mat& in, cv::Mat& out);
+  /// A pixel of an image covering roi_ (0 outside it), by frame coordinates.
+  std::uint8_t pixel(const cv::Mat& in_roi, int x, int y) const;
 
   HoughShapeSettings settings_;
   vision::CompiledMarkColor color_;
+  int blur_taps_[3] = {0, 0, 256};  // outer, middle, centre weights of the 5-tap Gaussian
+  std::vector<std::uint16_t> tmp_;
   cv::Mat channel_;  // evidence image computed from RGB
   cv::Mat blurred_;
-  cv::Mat edges_;
+  cv::Rect roi_;        // the search region of the last frame
+  cv::Mat edges_;       // Canny edges of roi_
   cv::Mat closed_;      // edges with the frame border, dilated
   cv::Mat region_;      // scratch for rasterising one shape
   cv::Mat color_mask_;  // 1 where the mark colour test passes
   std::vector<cv::Vec4f> circles_;
+  std::vector<int> row_hits_;
+  std::vector<std::uint16_t> col_hits_;
   std::vector<std::vector<cv::Point>> contours_;
   std::vector<cv::Vec4i> hierarchy_;
 };

@@ -83,6 +83,11 @@ constexpr Rgb ycbcr_to_rgb(std::uint8_t y, std::uint8_t cb, std::uint8_t cr) {
              detail::clamp_u8(((yy + detail::kBcb * cbo) >> 16) - 512)};
 }
 
+/// chroma_red() / luma() of n interleaved RGB pixels (vectorised; identical to the per-pixel
+/// functions).
+void chroma_red_row(const std::uint8_t* rgb, std::uint8_t* out, int n);
+void luma_row(const std::uint8_t* rgb, std::uint8_t* out, int n);
+
 /// Converts a whole rgb8 image to the ERS-7 band layout (PixelFormat::ycbcr_ers7).
 /// Throws std::invalid_argument for any other input format.
 Image rgb_to_ycbcr_ers7(const Image& rgb);

@@ -1,0 +1,74 @@
+// SPDX-License-Identifier: Apache-2.0
+// Exact closed-form inverse kinematics of a three-revolute leg whose first two axes intersect
+// (the ERS-7 rotator and elevator meet at the shoulder/hip point S). Nothing else is assumed: the
+// knee axis may sit anywhere (the ERS-7 knee is 9 mm along the J2 axis and 4.7 mm outboard) and
+// the foot may be anywhere on the shank (the ball centre is tilted 4.41°/11.54° off the shank).
+//
+// With v = target − S, rotations about axes through S keep |v|, so
+//   1. |v|² = K + A·cos q3 + B·sin q3 gives q3 = φ ± acos((|v|² − K)/√(A²+B²))   (Paden–Kahan 3)
+//   2. for each q3, Rot(ω1,q1)·Rot(ω2,q2)·c(q3) = v gives two (q1, q2)             (Paden–Kahan 2)
+// That is at most four solutions; the one inside the joint limits closest to the current angles
+// (Euclidean distance in joint space) is returned. No iteration anywhere.
+#pragma once
+
+#include <array>
+
+#include <Eigen/Core>
+
+#include "pawprint/core/leg_solver.hpp"
+#include "pawprint/kinematics/robot_model.hpp"
+
+namespace pawprint {
+
+class LegIk {
+ public:
+  /// Throws std::invalid_argument if the J1 and J2 axes do not intersect (closer than 1e-9 m).
+  LegIk(const LegSpec& leg, double ball_radius_m);
+
+  /// See LegSolver::solve. `current_rad` picks the branch; non-finite entries count as 0.
+  IkResult solve(const Eigen::Vector3d& target_m, FootPoint point,
+                 const LegAngles& current_rad) const;
+  /// Forward kinematics of the same chain (ball centre or contact point).
+  Eigen::Vector3d forward(const LegAngles& angles_rad, FootPoint point) const;
+
+  /// Every solution of the unconstrained problem for the ball centre (0 to 4, limits ignored).
+  /// For tests and tools.
+  int all_solutions(const Eigen::Vector3d& ball_target_m, std::array<LegAngles, 4>& out) const;
+
+  const Eigen::Vector3d& intersection_m() const { return s_; }  ///< where J1 and J2 meet
+  /// Distance range |ball − S| the leg can take (limits ignored).
+  double min_reach_m() const { return reach_min_; }
+  double max_reach_m() const { return reach_max_; }
+
+ private:
+  struct Candidate {
+    double c[3];  // cos q1..q3
+    double s[3];  // sin q1..q3
+    double q3;
+  };
+  Eigen::Vector3d forward_cs(const double* c, const double* s) const;
+  bool in_limits_cs(int joint, double c, double s) const;
+  double to_angle(int joint, double c, double s) const;
+  int candidates(const Eigen::Vector3d& v, double current_q1, double current_q2,
+                 double current_q3, Candidate* out, bool clamp_gamma) const;
+
+  LegSpec spec_;
+  double ball_radius_m_ = 0.0;
+  // Axes and points (zero pose).
+  Eigen::Vector3d w1_, w2_, w3_, s_, a3_;
+  Eigen::Vector3d w1xw2_;
+  double w12_ = 0.0, w1xw2_sq_ = 0.0;
+  // Knee: c(q3) = u + cw·cos q3 + sw·sin q3 + kw, with u = a3 − S.
+  Eigen::Vector3d u_, cw_, sw_, kw_;
+  double k_ = 0.0, r_ = 0.0, cphi_ = 1.0, sphi_ = 0.0, phi_ = 0.0;
+  double reach_min_ = 0.0, reach_max_ = 0.0;
+  // Limits as (mid, cos(half + tolerance)) for tests on (cos, sin) pairs.
+  std::array<double, 3> lim_cmid_{}, lim_smid_{}, lim_cos_half_{};
+  std::array<bool, 3> lim_full_{};
+  // Rodrigues terms for the forward chain.
+  std::array<Eigen::Matrix3d, 3> k1_, k2_;
+  std::array<Eigen::Vector3d, 3> p_;
+  Eigen::Vector3d ball0_;
+};
+
+}  // namespace pawprint

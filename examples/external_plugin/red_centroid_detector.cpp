@@ -27,7 +27,8 @@ class RedCentroid final : public pawprint::Detector {
     if (im.format != pawprint::PixelFormat::rgb8) {
       throw pawprint::PluginError("red_centroid handles rgb8 frames only");
     }
-    if (mask != nullptr) *mask = pawprint::Image::make(im.width, im.height, pawprint::PixelFormat::mono8);
+    if (mask != nullptr)
+      *mask = pawprint::Image::make(im.width, im.height, pawprint::PixelFormat::mono8);
     double su = 0.0, sv = 0.0;
     pawprint::Detection d;
     d.box = {im.width, im.height, -1, -1};

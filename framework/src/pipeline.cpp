@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "pawprint/core/errors.hpp"
+#include "pawprint/kinematics/robot_model.hpp"
 #include "pawprint/runtime/plugin_library.hpp"
 
 namespace pawprint {
@@ -30,7 +31,7 @@ struct Declaration {
 struct Validated {
   SchedulerSettings scheduler;
   std::vector<Declaration> declarations;
-  std::filesystem::path config_dir;
+  std::shared_ptr<const RobotModel> robot;
 };
 
 bool snake_case(const std::string& s) {
@@ -137,6 +138,9 @@ Validated validate(const ConfigNode& root) {
         const auto resolved = description.resolve_path(*path);
         if (!std::filesystem::exists(resolved)) {
           description.error("no such file '" + resolved.string() + "'");
+        } else {
+          // Its own errors carry its own file name, line and column.
+          v.robot = load_robot_model(resolved, diagnostics);
         }
       }
     }
@@ -229,6 +233,7 @@ std::unique_ptr<Pipeline> Pipeline::build(const ConfigNode& root, const Clock& c
   // configure, it is destroyed whole and the caller keeps what it had (atomic load).
   auto pipeline = std::unique_ptr<Pipeline>(new Pipeline(root.file()));
   pipeline->scheduler_ = v.scheduler;
+  pipeline->robot_ = v.robot;
   const std::filesystem::path config_dir = root.file().empty()
                                                ? std::filesystem::path()
                                                : std::filesystem::path(root.file()).parent_path();

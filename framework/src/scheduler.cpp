@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "pawprint/core/errors.hpp"
+#include "pawprint/kinematics/stance.hpp"
 
 namespace pawprint {
 
@@ -18,6 +19,13 @@ Scheduler::Scheduler(Pipeline& pipeline, Clock& clock) : pipeline_(pipeline), cl
                       pipeline.config_file().string());
   }
   instances_ = pipeline.instances();
+  // With a robot description, mapping gets the live view: head-chain camera pose and the floor of
+  // the current stance.
+  if (auto robot = pipeline.robot()) {
+    view_geometry_ = [robot](const SensorSnapshot& sensors, const CameraFrame& frame) {
+      return std::optional<ViewGeometry>(view_geometry(*robot, sensors.joint_rad, frame.head));
+    };
+  }
 }
 
 const StageInstance& Scheduler::instance_of(const std::string& stage) const {

@@ -46,13 +46,15 @@ bool matches(const std::string& text, const std::string& pattern) {
   bool first = true;
   while (true) {
     const std::size_t dots = pattern.find("...", start);
-    const std::string part = pattern.substr(start, dots == std::string::npos ? std::string::npos : dots - start);
+    const std::string part =
+        pattern.substr(start, dots == std::string::npos ? std::string::npos : dots - start);
     if (first) {
       if (text.compare(0, part.size(), part) != 0) return false;
       pos = part.size();
       first = false;
     } else if (dots == std::string::npos) {
-      return text.size() >= pos + part.size() && text.compare(text.size() - part.size(), part.size(), part) == 0;
+      return text.size() >= pos + part.size() &&
+             text.compare(text.size() - part.size(), part.size(), part) == 0;
     } else {
       const std::size_t found = text.find(part, pos);
       if (found == std::string::npos) return false;
@@ -81,7 +83,8 @@ TEST_P(ConfigErrors, ReportsExactlyTheExpectedDiagnostics) {
   for (const auto& item : d.items()) got.push_back(item.to_string());
   ASSERT_EQ(got.size(), c.expected.size()) << d.to_string();
   for (std::size_t i = 0; i < got.size(); ++i) {
-    EXPECT_TRUE(matches(got[i], c.expected[i])) << "got:      " << got[i] << "\nexpected: " << c.expected[i];
+    EXPECT_TRUE(matches(got[i], c.expected[i]))
+        << "got:      " << got[i] << "\nexpected: " << c.expected[i];
   }
   // Loading reports the same errors and builds nothing.
   SimClock clock;
@@ -108,7 +111,8 @@ TEST_P(ConfigErrors, PawprintCheckPrintsThemAndExitsTwo) {
   std::istringstream stream(output);
   for (std::string line; std::getline(stream, line);) lines.push_back(line);
   for (const auto& expected : c.expected) {
-    const bool found = std::any_of(lines.begin(), lines.end(), [&](const std::string& l) { return matches(l, expected); });
+    const bool found = std::any_of(lines.begin(), lines.end(),
+                                   [&](const std::string& l) { return matches(l, expected); });
     EXPECT_TRUE(found) << "missing: " << expected << "\noutput:\n" << output;
   }
 }

@@ -38,8 +38,8 @@ namespace {
 // Every config shipped in configs/ must validate (a user's first contact with the project).
 TEST(ShippedConfigs, AllValidate) {
   int checked = 0;
-  for (const auto& entry :
-       std::filesystem::recursive_directory_iterator(std::string(PAWPRINT_SOURCE_DIR) + "/configs")) {
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(
+           std::string(PAWPRINT_SOURCE_DIR) + "/configs")) {
     if (entry.path().extension() != ".yaml") continue;
     if (entry.path().parent_path().filename() == "robots") continue;  // robot descriptions
     if (entry.path().parent_path().filename() == "worlds") continue;  // simulator worlds

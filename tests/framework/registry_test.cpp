@@ -3,6 +3,7 @@
 
 #include "pawprint/core/errors.hpp"
 #include "pawprint/core/events.hpp"
+#include "pawprint/kinematics/robot_model.hpp"
 #include "pawprint/runtime/registry.hpp"
 
 namespace pawprint {
@@ -55,7 +56,9 @@ TEST(Registry, ListIsInStageOrderThenByName) {
   const auto all = Registry::instance().list();
   ASSERT_GE(all.size(), 2u);
   const auto& stages = Registry::stages();
-  auto rank = [&](const std::string& s) { return std::find(stages.begin(), stages.end(), s) - stages.begin(); };
+  auto rank = [&](const std::string& s) {
+    return std::find(stages.begin(), stages.end(), s) - stages.begin();
+  };
   for (std::size_t i = 1; i < all.size(); ++i) {
     const bool ordered = rank(all[i - 1]->stage) < rank(all[i]->stage) ||
                          (all[i - 1]->stage == all[i]->stage && all[i - 1]->name < all[i]->name);
@@ -63,9 +66,13 @@ TEST(Registry, ListIsInStageOrderThenByName) {
   }
 }
 
-// Every built-in plugin must validate and configure with its defaults (a plugin that needs a
-// robot description gets none here and must say so with a PluginError, not crash).
+// Every built-in plugin must validate and configure with its defaults, given the repository's
+// robot description.
 TEST(Registry, EveryBuiltInPluginConfiguresWithItsDefaults) {
+  Diagnostics robot_diagnostics;
+  auto robot = load_robot_model(std::string(PAWPRINT_SOURCE_DIR) + "/configs/robots/ers7.yaml",
+                                robot_diagnostics);
+  ASSERT_TRUE(robot) << robot_diagnostics.to_string();
   int checked = 0;
   for (const PluginInfo* info : Registry::instance().list()) {
     if (is_test_double(*info)) continue;
@@ -81,14 +88,12 @@ TEST(Registry, EveryBuiltInPluginConfiguresWithItsDefaults) {
     context.instance = "test";
     context.plugin = info->name;
     context.events = &events;
-    try {
+    context.robot = robot;
+    EXPECT_NO_THROW({
       plugin->configure(default_params(schema), context);
       plugin->activate();
       plugin->deactivate();
-    } catch (const PluginError& e) {
-      // Acceptable only for the documented reason: no robot description in this context.
-      EXPECT_NE(std::string(e.what()).find("robot"), std::string::npos) << e.what();
-    }
+    });
     ++checked;
   }
   EXPECT_GE(checked, 1);

@@ -20,15 +20,20 @@ struct Trace {
     connections.emplace_back(e.frame_captured.connect([this](const CameraFrame& f) {
       lines.push_back(fmt::format("frame {} t={:.6f}", f.sequence, f.timestamp_s));
     }));
-    connections.emplace_back(e.marks_detected.connect([this](const std::vector<Detection>& d, const CameraFrame&) {
-      std::string s = fmt::format("detected {}", d.size());
-      for (const auto& x : d) s += fmt::format(" ({:.4f},{:.4f})", x.centre_px.x(), x.centre_px.y());
-      lines.push_back(s);
-    }));
-    connections.emplace_back(e.mark_seen.connect([this](const Detection&) { lines.push_back("mark_seen"); }));
+    connections.emplace_back(
+        e.marks_detected.connect([this](const std::vector<Detection>& d, const CameraFrame&) {
+          std::string s = fmt::format("detected {}", d.size());
+          for (const auto& x : d)
+            s += fmt::format(" ({:.4f},{:.4f})", x.centre_px.x(), x.centre_px.y());
+          lines.push_back(s);
+        }));
+    connections.emplace_back(
+        e.mark_seen.connect([this](const Detection&) { lines.push_back("mark_seen"); }));
     connections.emplace_back(e.mark_lost.connect([this] { lines.push_back("mark_lost"); }));
     connections.emplace_back(e.joint_command_sent.connect([this](const JointCommand& c) {
-      lines.push_back(fmt::format("command pan={:.6f} n={}", c.target_rad[index_of(JointId::head_pan)].value_or(-9), c.count()));
+      lines.push_back(fmt::format("command pan={:.6f} n={}",
+                                  c.target_rad[index_of(JointId::head_pan)].value_or(-9),
+                                  c.count()));
     }));
     connections.emplace_back(e.plugin_fault.connect([this](const Fault& f) {
       lines.push_back("fault " + f.stage + " " + f.instance + " " + f.plugin + ": " + f.what);
@@ -92,7 +97,8 @@ TEST(Scheduler, RunUntilStopsWhenThePredicateHolds) {
   auto p = load_pipeline_text(kConfig, "u.yaml", clock);
   Scheduler s(*p, clock);
   bool seen = false;
-  boost::signals2::scoped_connection c = p->events().mark_seen.connect([&](const Detection&) { seen = true; });
+  boost::signals2::scoped_connection c =
+      p->events().mark_seen.connect([&](const Detection&) { seen = true; });
   EXPECT_EQ(s.run_until([&] { return seen; }, 1000), BehaviorStatus::running);
   EXPECT_EQ(s.ticks(), 5u);
 }
@@ -100,14 +106,16 @@ TEST(Scheduler, RunUntilStopsWhenThePredicateHolds) {
 TEST(Scheduler, ThrowingBehaviourBecomesAFaultAndAFailure) {
   SimClock clock;
   auto p = load_pipeline_text(
-      "backend: { plugin: test_backend }\nbehavior: { plugin: throws_in_tick, params: { throw_at_tick: 3 } }\n",
+      "backend: { plugin: test_backend }\nbehavior: { plugin: throws_in_tick, params: { "
+      "throw_at_tick: 3 } }\n",
       "f.yaml", clock);
   Trace trace(p->events());
   Scheduler s(*p, clock);
   EXPECT_EQ(s.run_for(50), BehaviorStatus::failed);
   EXPECT_EQ(s.ticks(), 3u);  // ticks 0..2 completed; tick 3 failed
   ASSERT_GE(trace.lines.size(), 2u);
-  EXPECT_EQ(trace.lines[trace.lines.size() - 2], "fault behavior behavior throws_in_tick: tick exploded on purpose");
+  EXPECT_EQ(trace.lines[trace.lines.size() - 2],
+            "fault behavior behavior throws_in_tick: tick exploded on purpose");
   EXPECT_EQ(trace.lines.back(), "finished failed");
   EXPECT_EQ(s.tick(), BehaviorStatus::failed);  // stays failed, no crash
 }
@@ -119,7 +127,8 @@ TEST(Scheduler, ThrowingDetectorBecomesAFault) {
       "behavior: { plugin: test_script }\n",
       "f.yaml", clock);
   std::vector<Fault> faults;
-  boost::signals2::scoped_connection c = p->events().plugin_fault.connect([&](const Fault& f) { faults.push_back(f); });
+  boost::signals2::scoped_connection c =
+      p->events().plugin_fault.connect([&](const Fault& f) { faults.push_back(f); });
   Scheduler s(*p, clock);
   EXPECT_EQ(s.run_for(5), BehaviorStatus::failed);
   ASSERT_EQ(faults.size(), 1u);
@@ -129,12 +138,15 @@ TEST(Scheduler, ThrowingDetectorBecomesAFault) {
 
 TEST(Scheduler, TwoProducersForOneJointAreRejected) {
   SimClock clock;
-  auto p = load_pipeline_text("backend: { plugin: test_backend }\nbehavior: { plugin: claims_same_joint }\n",
-                              "c.yaml", clock);
+  auto p = load_pipeline_text(
+      "backend: { plugin: test_backend }\nbehavior: { plugin: claims_same_joint }\n", "c.yaml",
+      clock);
   std::vector<Fault> faults;
   int commands = 0;
-  boost::signals2::scoped_connection c1 = p->events().plugin_fault.connect([&](const Fault& f) { faults.push_back(f); });
-  boost::signals2::scoped_connection c2 = p->events().joint_command_sent.connect([&](const JointCommand&) { ++commands; });
+  boost::signals2::scoped_connection c1 =
+      p->events().plugin_fault.connect([&](const Fault& f) { faults.push_back(f); });
+  boost::signals2::scoped_connection c2 =
+      p->events().joint_command_sent.connect([&](const JointCommand&) { ++commands; });
   Scheduler s(*p, clock);
   EXPECT_EQ(s.tick(), BehaviorStatus::failed);
   ASSERT_EQ(faults.size(), 1u);
@@ -157,19 +169,21 @@ backend: { plugin: test_backend, params: { frame_every_ticks: 1000 } }
 behavior:
   plugin: hold_posture
   params: { head_rad: [-0.5, 0.3, 0.2], front_leg_rad: [0.1, 0.2, 1.0], max_speed_rad_s: 0.5, hold_s: 0.5 }
-)", "h.yaml", clock);
+)",
+                              "h.yaml", clock);
   Scheduler s(*p, clock);
   JointVector previous{};
   double worst_speed = 0.0;
   std::optional<JointCommand> last;
-  boost::signals2::scoped_connection c = p->events().joint_command_sent.connect([&](const JointCommand& cmd) {
-    for (std::size_t i = 0; i < kJointCount; ++i) {
-      if (!cmd.target_rad[i]) continue;
-      worst_speed = std::max(worst_speed, std::fabs(*cmd.target_rad[i] - previous[i]) / 0.032);
-      previous[i] = *cmd.target_rad[i];
-    }
-    last = cmd;
-  });
+  boost::signals2::scoped_connection c =
+      p->events().joint_command_sent.connect([&](const JointCommand& cmd) {
+        for (std::size_t i = 0; i < kJointCount; ++i) {
+          if (!cmd.target_rad[i]) continue;
+          worst_speed = std::max(worst_speed, std::fabs(*cmd.target_rad[i] - previous[i]) / 0.032);
+          previous[i] = *cmd.target_rad[i];
+        }
+        last = cmd;
+      });
   EXPECT_EQ(s.run_for(1000), BehaviorStatus::succeeded);
   EXPECT_LE(worst_speed, 0.5 + 1e-9);
   ASSERT_TRUE(last.has_value());

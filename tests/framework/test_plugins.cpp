@@ -15,7 +15,8 @@ CameraFrame synthetic_frame(std::uint64_t tick, bool mark_visible, double time_s
   frame.timestamp_s = time_s;
   frame.sequence = tick;
   if (mark_visible) {
-    const int u0 = 20 + static_cast<int>((tick * 7) % 160), v0 = 30 + static_cast<int>((tick * 3) % 110);
+    const int u0 = 20 + static_cast<int>((tick * 7) % 160),
+              v0 = 30 + static_cast<int>((tick * 3) % 110);
     for (int v = v0; v < v0 + 12; ++v) {
       for (int u = u0; u < u0 + 12; ++u) {
         std::uint8_t* p = frame.image.row(v) + 3 * u;
@@ -153,9 +154,7 @@ class ThrowsInConfigure final : public Behavior {
   BehaviorStatus tick(TickContext&) override { return BehaviorStatus::running; }
 
  protected:
-  void on_configure(const ParamSet&) override {
-    throw PluginError("cannot configure on purpose");
-  }
+  void on_configure(const ParamSet&) override { throw PluginError("cannot configure on purpose"); }
 };
 
 class ThrowsInTick final : public Behavior {

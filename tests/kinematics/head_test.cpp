@@ -18,9 +18,9 @@ using test::mm;
 TEST(CameraPose, ZeroPoseLooksForwardFromFacts) {
   const CameraPose c = ers7()->camera_pose(HeadAngles{});
   EXPECT_LT((c.position_m - mm(148.56, 0, 84.90)).norm(), 0.006 * kMm) << c.position_m.transpose();
-  EXPECT_LT((c.axes.col(2) - Eigen::Vector3d::UnitX()).norm(), 1e-12);   // optical axis +x
-  EXPECT_LT((c.axes.col(0) + Eigen::Vector3d::UnitY()).norm(), 1e-12);   // image right = −y
-  EXPECT_LT((c.axes.col(1) + Eigen::Vector3d::UnitZ()).norm(), 1e-12);   // image down = −z
+  EXPECT_LT((c.axes.col(2) - Eigen::Vector3d::UnitX()).norm(), 1e-12);  // optical axis +x
+  EXPECT_LT((c.axes.col(0) + Eigen::Vector3d::UnitY()).norm(), 1e-12);  // image right = −y
+  EXPECT_LT((c.axes.col(1) + Eigen::Vector3d::UnitZ()).norm(), 1e-12);  // image down = −z
 }
 
 TEST(CameraPose, WebotsDefaultPostureFromFacts) {
@@ -56,16 +56,17 @@ TEST(CameraIntrinsics, FromFieldOfViewAndCalibration) {
   EXPECT_FALSE(cam.use_calibrated);
   EXPECT_NEAR(k.fx_px, 191.9, 0.05);  // ers7_facts.md §2.5: 104 / tan(28.45°)
   EXPECT_NEAR(k.fy_px, 80.0 / std::tan(22.6 * kDeg), 1e-9);
-  EXPECT_DOUBLE_EQ(k.cx_px, 104.0);
-  EXPECT_DOUBLE_EQ(k.cy_px, 80.0);
+  EXPECT_DOUBLE_EQ(k.cx_px, 103.5);  // (208 − 1) / 2: pixel centres at integers
+  EXPECT_DOUBLE_EQ(k.cy_px, 79.5);
   ASSERT_TRUE(cam.calibrated.has_value());
   EXPECT_DOUBLE_EQ(cam.calibrated->fx_px, 198.807);
   EXPECT_DOUBLE_EQ(cam.calibrated->cy_px, 85.0399);
   EXPECT_DOUBLE_EQ(cam.calibrated->distortion[1], 0.38485);
-  // The image edges are the half fields of view.
-  const Eigen::Vector3d edge = pixel_ray(k, {208.0, 80.0});
+  // The image edges (outer pixel boundaries, half a pixel beyond the outer centres) are the half
+  // fields of view.
+  const Eigen::Vector3d edge = pixel_ray(k, {207.5, 79.5});
   EXPECT_NEAR(std::atan2(edge.x(), edge.z()), 28.45 * kDeg, 1e-12);
-  const Eigen::Vector3d top = pixel_ray(k, {104.0, 0.0});
+  const Eigen::Vector3d top = pixel_ray(k, {103.5, -0.5});
   EXPECT_NEAR(std::atan2(-top.y(), top.z()), 22.6 * kDeg, 1e-12);
   const Eigen::Vector3d p(0.03, -0.02, 0.4);
   const auto uv = project(k, p);

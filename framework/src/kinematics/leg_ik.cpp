@@ -74,7 +74,8 @@ LegIk::LegIk(const LegSpec& leg, double ball_radius_m) : spec_(leg), ball_radius
   const Eigen::Vector3d q1 = p_[0] + t1 * w1_;
   const Eigen::Vector3d q2 = p_[1] + t2 * w2_;
   if ((q1 - q2).norm() > 1e-9) {
-    throw std::invalid_argument(who + ": the exact IK needs the j1 and j2 axes to intersect; they " +
+    throw std::invalid_argument(who +
+                                ": the exact IK needs the j1 and j2 axes to intersect; they " +
                                 "pass " + std::to_string((q1 - q2).norm() * 1e3) + " mm apart");
   }
   s_ = 0.5 * (q1 + q2);
@@ -138,8 +139,10 @@ double LegIk::to_angle(int joint, double c, double s) const {
   const JointLimits& l = spec_.joints[joint].limits;
   double q = std::atan2(s, c);
   // The representative nearest the limit interval.
-  if (q < l.min_rad - kLimitTolerance) q += kTwoPi * std::ceil((l.min_rad - kLimitTolerance - q) / kTwoPi);
-  if (q > l.max_rad + kLimitTolerance) q -= kTwoPi * std::ceil((q - l.max_rad - kLimitTolerance) / kTwoPi);
+  if (q < l.min_rad - kLimitTolerance)
+    q += kTwoPi * std::ceil((l.min_rad - kLimitTolerance - q) / kTwoPi);
+  if (q > l.max_rad + kLimitTolerance)
+    q -= kTwoPi * std::ceil((q - l.max_rad - kLimitTolerance) / kTwoPi);
   return q;
 }
 
@@ -251,8 +254,10 @@ IkResult LegIk::solve(const Eigen::Vector3d& target_m, FootPoint point,
     // Cheap tests first: q3 is an angle already, q1 and q2 are (cos, sin) pairs.
     const JointLimits& l3 = spec_.joints[2].limits;
     double q3 = cand.q3;
-    if (q3 < l3.min_rad - kLimitTolerance) q3 += kTwoPi * std::ceil((l3.min_rad - kLimitTolerance - q3) / kTwoPi);
-    if (q3 > l3.max_rad + kLimitTolerance) q3 -= kTwoPi * std::ceil((q3 - l3.max_rad - kLimitTolerance) / kTwoPi);
+    if (q3 < l3.min_rad - kLimitTolerance)
+      q3 += kTwoPi * std::ceil((l3.min_rad - kLimitTolerance - q3) / kTwoPi);
+    if (q3 > l3.max_rad + kLimitTolerance)
+      q3 -= kTwoPi * std::ceil((q3 - l3.max_rad - kLimitTolerance) / kTwoPi);
     if (!l3.contains(q3, kLimitTolerance)) continue;
     if (!in_limits_cs(1, cand.c[1], cand.s[1]) || !in_limits_cs(0, cand.c[0], cand.s[0])) continue;
     const LegAngles q(to_angle(0, cand.c[0], cand.s[0]), to_angle(1, cand.c[1], cand.s[1]), q3);
@@ -308,7 +313,8 @@ IkResult LegIk::solve(const Eigen::Vector3d& target_m, FootPoint point,
     // the best approximate solutions bound the distance from above.
     const int m = candidates(v, current[0], current[1], current[2], cands, true);
     double miss = std::numeric_limits<double>::infinity();
-    for (int i = 0; i < m; ++i) miss = std::min(miss, (forward_cs(cands[i].c, cands[i].s) - ball).norm());
+    for (int i = 0; i < m; ++i)
+      miss = std::min(miss, (forward_cs(cands[i].c, cands[i].s) - ball).norm());
     result.residual_m = std::isfinite(miss) ? miss : 0.0;
   }
   return result;

@@ -225,8 +225,7 @@ Eigen::Vector3d RobotModel::centre_of_mass(const JointVector& joints) const {
     t = t * joint_transform(d_.head.joints[k], hq[k]);
     for (const PointMass& m : d_.head.joints[k].masses) moment += m.mass_kg * apply(t, m.com_m);
   }
-  return total_mass_kg_ > 0.0 ? Eigen::Vector3d(moment / total_mass_kg_)
-                              : Eigen::Vector3d::Zero();
+  return total_mass_kg_ > 0.0 ? Eigen::Vector3d(moment / total_mass_kg_) : Eigen::Vector3d::Zero();
 }
 
 LegAngles leg_angles(const JointVector& joints, Leg leg) {

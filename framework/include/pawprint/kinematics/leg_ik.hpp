@@ -49,8 +49,8 @@ class LegIk {
   Eigen::Vector3d forward_cs(const double* c, const double* s) const;
   bool in_limits_cs(int joint, double c, double s) const;
   double to_angle(int joint, double c, double s) const;
-  int candidates(const Eigen::Vector3d& v, double current_q1, double current_q2,
-                 double current_q3, Candidate* out, bool clamp_gamma) const;
+  int candidates(const Eigen::Vector3d& v, double current_q1, double current_q2, double current_q3,
+                 Candidate* out, bool clamp_gamma) const;
 
   LegSpec spec_;
   double ball_radius_m_ = 0.0;

@@ -55,19 +55,20 @@ struct JointSpec {
 
 struct LegSpec {
   Leg leg = Leg::LF;
-  std::array<JointSpec, 3> joints;  ///< j1 rotator, j2 elevator, j3 knee
+  std::array<JointSpec, 3> joints;                          ///< j1 rotator, j2 elevator, j3 knee
   Eigen::Vector3d ball_centre_m = Eigen::Vector3d::Zero();  ///< zero pose
 };
 
 struct HeadSpec {
-  std::array<JointSpec, 3> joints;  ///< tilt, pan, nod
+  std::array<JointSpec, 3> joints;                              ///< tilt, pan, nod
   Eigen::Vector3d camera_position_m = Eigen::Vector3d::Zero();  ///< zero pose
   /// Columns image-right, image-down, optical axis at the zero pose (orthonormal, right-handed).
   Eigen::Matrix3d camera_axes = Eigen::Matrix3d::Identity();
 };
 
-/// Pinhole intrinsics. Pixel coordinates: u right, v down, (0, 0) at the top-left corner of the
-/// top-left pixel (so pixel (i, j) has its centre at (i + 0.5, j + 0.5)).
+/// Pinhole intrinsics. Pixel coordinates as in core/image.hpp: u right, v down, pixel centres at
+/// integer coordinates (the top-left pixel's centre is (0, 0)), so a W×H image's centre is
+/// ((W−1)/2, (H−1)/2).
 /// A camera-frame direction (x right, y down, z optical) projects to
 ///   u = cx + fx·x/z,  v = cy + fy·y/z.
 struct PinholeIntrinsics {
@@ -120,7 +121,7 @@ class LegIk;  // pawprint/kinematics/leg_ik.hpp
 
 /// Knee, ball centre and contact point of a leg (body frame, metres).
 struct LegPoints {
-  Eigen::Vector3d knee_m = Eigen::Vector3d::Zero();         ///< on the J3 axis
+  Eigen::Vector3d knee_m = Eigen::Vector3d::Zero();  ///< on the J3 axis
   Eigen::Vector3d ball_centre_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d contact_m = Eigen::Vector3d::Zero();  ///< ball centre − radius · body z
 };

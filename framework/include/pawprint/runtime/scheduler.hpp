@@ -25,7 +25,8 @@ namespace pawprint {
 class Scheduler {
  public:
   /// Computes the view geometry (camera pose, floor plane) for mapping from the sensors and the
-  /// frame's head angles. Without one, the mapping stage is skipped.
+  /// frame's head angles. Set by default from the pipeline's robot description (kinematics);
+  /// without one, the mapping stage is skipped.
   using ViewGeometryFn =
       std::function<std::optional<ViewGeometry>(const SensorSnapshot&, const CameraFrame&)>;
 

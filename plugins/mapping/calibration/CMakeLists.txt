@@ -1,0 +1,1 @@
+pawprint_add_plugin(NAME calibration STAGE mapping SOURCES calibration_mapper.cpp)

@@ -1,0 +1,1 @@
+pawprint_add_test(test_mapping SOURCES calibration_test.cpp)

@@ -18,9 +18,9 @@ using test::mm;
 TEST(CameraPose, ZeroPoseLooksForwardFromFacts) {
   const CameraPose c = ers7()->camera_pose(HeadAngles{});
   EXPECT_LT((c.position_m - mm(148.56, 0, 84.90)).norm(), 0.006 * kMm) << c.position_m.transpose();
-  EXPECT_LT((c.axes.col(2) - Eigen::Vector3d::UnitX()).norm(), 1e-12);   // optical axis +x
-  EXPECT_LT((c.axes.col(0) + Eigen::Vector3d::UnitY()).norm(), 1e-12);   // image right = −y
-  EXPECT_LT((c.axes.col(1) + Eigen::Vector3d::UnitZ()).norm(), 1e-12);   // image down = −z
+  EXPECT_LT((c.axes.col(2) - Eigen::Vector3d::UnitX()).norm(), 1e-12);  // optical axis +x
+  EXPECT_LT((c.axes.col(0) + Eigen::Vector3d::UnitY()).norm(), 1e-12);  // image right = −y
+  EXPECT_LT((c.axes.col(1) + Eigen::Vector3d::UnitZ()).norm(), 1e-12);  // image down = −z
 }
 
 TEST(CameraPose, WebotsDefaultPostureFromFacts) {

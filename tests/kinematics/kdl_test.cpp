@@ -46,7 +46,8 @@ KDL::Frame dh(const Dh& p) {
 KDL::Chain chain_from_kin(const std::array<Dh, 3>& joints, const std::vector<Dh>& tip) {
   KDL::Chain chain;
   chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::None), dh(joints[0])));
-  for (int k = 1; k < 3; ++k) chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::RotZ), dh(joints[k])));
+  for (int k = 1; k < 3; ++k)
+    chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::RotZ), dh(joints[k])));
   KDL::Frame f = KDL::Frame::Identity();
   for (const Dh& t : tip) f = f * dh(t);
   chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::RotZ), f));
@@ -56,10 +57,10 @@ KDL::Chain chain_from_kin(const std::array<Dh, 3>& joints, const std::vector<Dh>
 // Tekkotsu project/ms/config/ERS-7.kin (commit 6b7ea9af): θ, d, α, r of the three leg joints and
 // of the foot frame (θ = foot angle, d = lateral 4.7 mm, r = distance to the ball centre).
 const std::array<std::array<Dh, 3>, 4> kKinLegs{{
-    {{{0, 0, 90, 65}, {-90, -62.5, -90, 0}, {0, 9, 90, 69.5}}},    // LFr
-    {{{0, 0, 90, 65}, {-90, 62.5, 90, 0}, {0, -9, -90, 69.5}}},    // RFr
-    {{{0, 0, -90, -65}, {90, 62.5, 90, 0}, {0, -9, -90, 69.5}}},   // LBk
-    {{{0, 0, -90, -65}, {90, -62.5, -90, 0}, {0, 9, 90, 69.5}}},   // RBk
+    {{{0, 0, 90, 65}, {-90, -62.5, -90, 0}, {0, 9, 90, 69.5}}},   // LFr
+    {{{0, 0, 90, 65}, {-90, 62.5, 90, 0}, {0, -9, -90, 69.5}}},   // RFr
+    {{{0, 0, -90, -65}, {90, 62.5, 90, 0}, {0, -9, -90, 69.5}}},  // LBk
+    {{{0, 0, -90, -65}, {90, -62.5, -90, 0}, {0, 9, 90, 69.5}}},  // RBk
 }};
 const std::array<Dh, 4> kKinFeet{{{-4.4088, -4.7, 0, 65.434},
                                   {-4.4088, 4.7, 0, 65.434},
@@ -143,9 +144,9 @@ TEST(Kdl, HeadChainFromTheDescriptionAgrees) {
   std::mt19937 rng(14);
   for (int i = 0; i < 2000; ++i) {
     const HeadAngles h = test::random_head(*m, rng);
-    ASSERT_LT(fk_error(chain, m->camera_pose(h).position_m,
-                       LegAngles(h.tilt_rad, h.pan_rad, h.nod_rad)),
-              1e-9);
+    ASSERT_LT(
+        fk_error(chain, m->camera_pose(h).position_m, LegAngles(h.tilt_rad, h.pan_rad, h.nod_rad)),
+        1e-9);
   }
 }
 

@@ -15,7 +15,9 @@ namespace pawprint::test {
 constexpr double kMm = 1e-3;
 constexpr double kDeg = M_PI / 180.0;
 
-inline std::string ers7_path() { return std::string(PAWPRINT_SOURCE_DIR) + "/configs/robots/ers7.yaml"; }
+inline std::string ers7_path() {
+  return std::string(PAWPRINT_SOURCE_DIR) + "/configs/robots/ers7.yaml";
+}
 
 inline std::shared_ptr<const RobotModel> ers7() {
   static const std::shared_ptr<const RobotModel> model = [] {

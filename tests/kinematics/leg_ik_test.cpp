@@ -110,9 +110,9 @@ TEST(LegIk, UnreachableTargetsGiveOutOfReachAndNoCommand) {
     double max_reach = 0.0, min_reach = 1.0;
     for (int i = 0; i <= 200000; ++i) {
       const double q3 = -M_PI + 2 * M_PI * i / 200000.0;
-      const double r = (m->foot_point(leg, LegAngles(0, 0, q3), FootPoint::ball_centre) -
-                        ik.intersection_m())
-                           .norm();
+      const double r =
+          (m->foot_point(leg, LegAngles(0, 0, q3), FootPoint::ball_centre) - ik.intersection_m())
+              .norm();
       max_reach = std::max(max_reach, r);
       min_reach = std::min(min_reach, r);
     }
@@ -138,7 +138,7 @@ TEST(LegIk, OutOfLimitTargetsGiveJointLimit) {
   for (const Leg leg : kAllLegs) {
     // Elevator 40° inward (limit −10°), knee bent backwards (limit −25°), rotator beyond its range.
     for (const LegAngles& q : {LegAngles(0, -40 * kDeg, 0.3), LegAngles(0.2, 0.1, -60 * kDeg),
-                              LegAngles(is_front(leg) ? -150 * kDeg : 150 * kDeg, 0.2, 0.4)}) {
+                               LegAngles(is_front(leg) ? -150 * kDeg : 150 * kDeg, 0.2, 0.4)}) {
       const Eigen::Vector3d p = m->foot_point(leg, q, FootPoint::ball_centre);
       std::array<LegAngles, 4> sols;
       const int n = m->leg_ik(leg).all_solutions(p, sols);
@@ -203,9 +203,10 @@ TEST(LegIk, TargetsOnTheLimitsAreOk) {
   const auto m = ers7();
   for (const Leg leg : kAllLegs) {
     const auto& j = m->leg(leg).joints;
-    for (const LegAngles& q : {LegAngles(j[0].limits.min_rad, j[1].limits.min_rad, j[2].limits.min_rad),
-                              LegAngles(j[0].limits.max_rad, j[1].limits.max_rad, j[2].limits.max_rad),
-                              LegAngles(0.0, j[1].limits.min_rad, j[2].limits.max_rad)}) {
+    for (const LegAngles& q :
+         {LegAngles(j[0].limits.min_rad, j[1].limits.min_rad, j[2].limits.min_rad),
+          LegAngles(j[0].limits.max_rad, j[1].limits.max_rad, j[2].limits.max_rad),
+          LegAngles(0.0, j[1].limits.min_rad, j[2].limits.max_rad)}) {
       const Eigen::Vector3d p = m->foot_point(leg, q, FootPoint::ball_centre);
       const IkResult r = m->solve_leg(leg, p, FootPoint::ball_centre, q);
       ASSERT_EQ(r.status, IkStatus::ok) << leg_name(leg) << " " << q.transpose();

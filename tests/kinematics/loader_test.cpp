@@ -90,7 +90,8 @@ TEST(RobotLoader, ReportsEveryErrorWithPositionAndKeyPath) {
 
 TEST(RobotLoader, RejectsLegsWhoseFirstAxesDoNotMeet) {
   // Moving the LF elevator 3 mm down puts its axis off the rotator axis: no closed form.
-  const std::string text = edit(shipped_text(), "  LF:", "offset_mm: [0, 62.5, 0]", "offset_mm: [0, 62.5, -3]");
+  const std::string text =
+      edit(shipped_text(), "  LF:", "offset_mm: [0, 62.5, 0]", "offset_mm: [0, 62.5, -3]");
   Diagnostics d;
   EXPECT_EQ(load_robot_model_text(text, "skew.yaml", d), nullptr);
   const Diagnostic* e = find(d, "legs.LF.j2");

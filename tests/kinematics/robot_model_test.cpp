@@ -19,17 +19,21 @@ constexpr double kFactsTol = 0.006 * kMm;
 
 void expect_near(const Eigen::Vector3d& got, const Eigen::Vector3d& want, double tol,
                  const std::string& what) {
-  EXPECT_LT((got - want).norm(), tol) << what << ": got " << got.transpose() / kMm
-                                      << " mm, want " << want.transpose() / kMm << " mm";
+  EXPECT_LT((got - want).norm(), tol) << what << ": got " << got.transpose() / kMm << " mm, want "
+                                      << want.transpose() / kMm << " mm";
 }
 
 TEST(RobotModel, ZeroPoseBallCentresMatchFacts) {
   const auto m = ers7();
   const LegAngles zero = LegAngles::Zero();
-  expect_near(m->leg_points(Leg::LF, zero).ball_centre_m, mm(68.97, 67.20, -134.74), kFactsTol, "LF");
-  expect_near(m->leg_points(Leg::RF, zero).ball_centre_m, mm(68.97, -67.20, -134.74), kFactsTol, "RF");
-  expect_near(m->leg_points(Leg::LH, zero).ball_centre_m, mm(-60.47, 67.20, -135.78), kFactsTol, "LH");
-  expect_near(m->leg_points(Leg::RH, zero).ball_centre_m, mm(-60.47, -67.20, -135.78), kFactsTol, "RH");
+  expect_near(m->leg_points(Leg::LF, zero).ball_centre_m, mm(68.97, 67.20, -134.74), kFactsTol,
+              "LF");
+  expect_near(m->leg_points(Leg::RF, zero).ball_centre_m, mm(68.97, -67.20, -134.74), kFactsTol,
+              "RF");
+  expect_near(m->leg_points(Leg::LH, zero).ball_centre_m, mm(-60.47, 67.20, -135.78), kFactsTol,
+              "LH");
+  expect_near(m->leg_points(Leg::RH, zero).ball_centre_m, mm(-60.47, -67.20, -135.78), kFactsTol,
+              "RH");
 }
 
 TEST(RobotModel, ZeroPoseKneesAndContactsMatchFacts) {

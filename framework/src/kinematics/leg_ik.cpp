@@ -19,22 +19,23 @@ constexpr double kLimitTolerance = 1e-9;
 // ERS-7's size that is a few picometres of distance).
 constexpr double kReachTolerance = 1e-10;
 
-Eigen::Matrix3d cross_matrix(const Eigen::Vector3d& w) {
-  Eigen::Matrix3d k;
-  k << 0.0, -w.z(), w.y(), w.z(), 0.0, -w.x(), -w.y(), w.x(), 0.0;
-  return k;
-}
-
 double finite_or_zero(double x) { return std::isfinite(x) ? x : 0.0; }
 
-// The angle that rotates `from` into `to` about unit axis `w`, as (cos, sin). Returns false if
-// either vector is (nearly) parallel to the axis, where every angle is a solution.
-bool rotation_cs(const Eigen::Vector3d& w, const Eigen::Vector3d& from, const Eigen::Vector3d& to,
-                 double& c, double& s) {
-  const Eigen::Vector3d fp = from - w * w.dot(from);
-  const Eigen::Vector3d tp = to - w * w.dot(to);
-  const double cc = fp.dot(tp);
-  const double ss = w.dot(fp.cross(tp));
+// atan2 to ~1e-5 rad, a few times cheaper than std::atan2. Only used to rank candidates; the
+// returned angles always come from std::atan2.
+double rough_atan2(double y, double x) {
+  const double ax = std::abs(x), ay = std::abs(y);
+  const double hi = std::max(ax, ay), lo = std::min(ax, ay);
+  const double a = hi > 0.0 ? lo / hi : 0.0;
+  const double a2 = a * a;
+  double r = ((-0.0464964749 * a2 + 0.15931422) * a2 - 0.327622764) * a2 * a + a;
+  if (ay > ax) r = M_PI_2 - r;
+  if (x < 0.0) r = M_PI - r;
+  return y < 0.0 ? -r : r;
+}
+
+// (cos, sin) from an unnormalised pair; false when both are ~0 (every angle is a solution).
+bool normalise_cs(double cc, double ss, double& c, double& s) {
   const double n = std::sqrt(cc * cc + ss * ss);
   if (!(n > 1e-24)) return false;  // both perpendicular parts below ~1e-12 m
   c = cc / n;
@@ -44,29 +45,23 @@ bool rotation_cs(const Eigen::Vector3d& w, const Eigen::Vector3d& from, const Ei
 
 }  // namespace
 
-double JointLimits::clamp(double q_rad) const {
-  if (std::isnan(q_rad)) return std::clamp(0.0, min_rad, max_rad);
-  return std::clamp(q_rad, min_rad, max_rad);
-}
-
 LegIk::LegIk(const LegSpec& leg, double ball_radius_m) : spec_(leg), ball_radius_m_(ball_radius_m) {
   const std::string who = std::string("leg ") + std::string(leg_name(leg.leg));
-  w1_ = leg.joints[0].axis.normalized();
-  w2_ = leg.joints[1].axis.normalized();
-  w3_ = leg.joints[2].axis.normalized();
   for (int i = 0; i < 3; ++i) {
     p_[i] = leg.joints[i].point_m;
-    const Eigen::Vector3d w = leg.joints[i].axis.normalized();
-    k1_[i] = cross_matrix(w);
-    k2_[i] = k1_[i] * k1_[i];
+    axis_[i] = leg.joints[i].axis.normalized();
+    limits_[i] = leg.joints[i].limits;
   }
+  w1_ = axis_[0];
+  w2_ = axis_[1];
+  w3_ = axis_[2];
   ball0_ = leg.ball_centre_m;
 
   // Closest points of the J1 and J2 axis lines: they must meet for the closed form.
   w12_ = w1_.dot(w2_);
-  w1xw2_ = w1_.cross(w2_);
-  w1xw2_sq_ = w1xw2_.squaredNorm();
-  if (w1xw2_sq_ < 1e-12) throw std::invalid_argument(who + ": the j1 and j2 axes are parallel");
+  n_ = w1_.cross(w2_);
+  n_sq_ = n_.squaredNorm();
+  if (n_sq_ < 1e-12) throw std::invalid_argument(who + ": the j1 and j2 axes are parallel");
   const Eigen::Vector3d d = p_[1] - p_[0];
   const double denom = 1.0 - w12_ * w12_;
   const double t1 = (w1_.dot(d) - w12_ * w2_.dot(d)) / denom;
@@ -74,20 +69,24 @@ LegIk::LegIk(const LegSpec& leg, double ball_radius_m) : spec_(leg), ball_radius
   const Eigen::Vector3d q1 = p_[0] + t1 * w1_;
   const Eigen::Vector3d q2 = p_[1] + t2 * w2_;
   if ((q1 - q2).norm() > 1e-9) {
-    throw std::invalid_argument(who + ": the exact IK needs the j1 and j2 axes to intersect; they " +
+    throw std::invalid_argument(who +
+                                ": the exact IK needs the j1 and j2 axes to intersect; they " +
                                 "pass " + std::to_string((q1 - q2).norm() * 1e3) + " mm apart");
   }
   s_ = 0.5 * (q1 + q2);
-  a3_ = p_[2];
+  m1_ = w2_ - w12_ * w1_;
+  m2_ = w1_ - w12_ * w2_;
+  n1_ = w1_.cross(n_);
+  n2_ = n_.cross(w2_);
+  inv_det_ = 1.0 / (w12_ * w12_ - 1.0);
 
-  // c(q3) = ball − S at q1 = q2 = 0 = u + kw + cw·cos q3 + sw·sin q3 (Rodrigues about the knee).
-  const Eigen::Vector3d w = ball0_ - a3_;
-  u_ = a3_ - s_;
-  kw_ = w3_ * w3_.dot(w);
-  cw_ = w - kw_;
+  // c(q3) = ball − S at q1 = q2 = 0 (Rodrigues about the knee axis through p3).
+  const Eigen::Vector3d w = ball0_ - p_[2];
+  const Eigen::Vector3d kw = w3_ * w3_.dot(w);
+  u_ = p_[2] - s_ + kw;
+  cw_ = w - kw;
   sw_ = w3_.cross(w);
-  u_ += kw_;  // fold the constant part in
-  k_ = u_.squaredNorm() + cw_.squaredNorm();
+  k_ = u_.squaredNorm() + cw_.squaredNorm();  // cw ⟂ sw, both ⟂ w3
   const double a = 2.0 * u_.dot(cw_);
   const double b = 2.0 * u_.dot(sw_);
   r_ = std::hypot(a, b);
@@ -98,7 +97,7 @@ LegIk::LegIk(const LegSpec& leg, double ball_radius_m) : spec_(leg), ball_radius
   reach_max_ = std::sqrt(k_ + r_);
 
   for (int i = 0; i < 3; ++i) {
-    const JointLimits& l = leg.joints[i].limits;
+    const JointLimits& l = limits_[i];
     const double mid = 0.5 * (l.min_rad + l.max_rad);
     const double half = 0.5 * (l.max_rad - l.min_rad) + kLimitTolerance;
     lim_cmid_[i] = std::cos(mid);
@@ -112,7 +111,8 @@ Eigen::Vector3d LegIk::forward_cs(const double* c, const double* s) const {
   Eigen::Vector3d x = ball0_;
   for (int i = 2; i >= 0; --i) {
     const Eigen::Vector3d r = x - p_[i];
-    x = p_[i] + r + s[i] * (k1_[i] * r) + (1.0 - c[i]) * (k2_[i] * r);
+    const Eigen::Vector3d wr = axis_[i].cross(r);
+    x = p_[i] + r + s[i] * wr + (1.0 - c[i]) * axis_[i].cross(wr);
   }
   return x;
 }
@@ -128,37 +128,32 @@ Eigen::Vector3d LegIk::forward(const LegAngles& angles_rad, FootPoint point) con
   return x;
 }
 
-bool LegIk::in_limits_cs(int joint, double c, double s) const {
-  if (lim_full_[joint]) return true;
-  // q is within half-width of mid ⇔ cos(q − mid) ≥ cos(half): no atan2 needed.
-  return c * lim_cmid_[joint] + s * lim_smid_[joint] >= lim_cos_half_[joint];
+LegAngles LegIk::exact_angles(const Candidate& c) const {
+  return LegAngles(wrap_into_limits(0, std::atan2(c.s[0], c.c[0]), kLimitTolerance),
+                   wrap_into_limits(1, std::atan2(c.s[1], c.c[1]), kLimitTolerance),
+                   wrap_into_limits(2, c.q3, kLimitTolerance));
 }
 
-double LegIk::to_angle(int joint, double c, double s) const {
-  const JointLimits& l = spec_.joints[joint].limits;
-  double q = std::atan2(s, c);
-  // The representative nearest the limit interval.
-  if (q < l.min_rad - kLimitTolerance) q += kTwoPi * std::ceil((l.min_rad - kLimitTolerance - q) / kTwoPi);
-  if (q > l.max_rad + kLimitTolerance) q -= kTwoPi * std::ceil((q - l.max_rad - kLimitTolerance) / kTwoPi);
-  return q;
-}
-
-int LegIk::candidates(const Eigen::Vector3d& v, double current_q1, double current_q2,
-                      double current_q3, Candidate* out, bool clamp_gamma) const {
+int LegIk::candidates(const Eigen::Vector3d& v, const LegAngles& current, Mode mode, Candidate* out,
+                      bool* any_solution) const {
+  const bool filter = mode == Mode::in_limits;
+  const bool approximate = mode == Mode::approximate;
+  if (any_solution) *any_solution = false;
   const double d2 = v.squaredNorm();
-  // q3 from the distance |v| (Paden–Kahan subproblem 3).
+
+  // q3 from the distance |v| (Paden–Kahan subproblem 3): |c(q3)|² = k + r·cos(q3 − φ).
   double q3s[2], c3s[2], s3s[2];
   int n3 = 0;
   if (r_ < 1e-15) {
     // |v| does not depend on q3: any q3 (keep the current one) if the distance matches.
-    if (std::abs(std::sqrt(d2) - std::sqrt(k_)) > 1e-12 && !clamp_gamma) return 0;
-    q3s[0] = current_q3;
-    c3s[0] = std::cos(current_q3);
-    s3s[0] = std::sin(current_q3);
+    if (std::abs(std::sqrt(d2) - std::sqrt(k_)) > 1e-12 && !approximate) return 0;
+    q3s[0] = current[2];
+    c3s[0] = std::cos(current[2]);
+    s3s[0] = std::sin(current[2]);
     n3 = 1;
   } else {
     double x = (d2 - k_) / r_;
-    if (std::abs(x) > 1.0 + kReachTolerance && !clamp_gamma) return 0;
+    if (std::abs(x) > 1.0 + kReachTolerance && !approximate) return 0;
     x = std::clamp(x, -1.0, 1.0);
     const double beta = std::acos(x);
     const double sb = std::sqrt(std::max(0.0, 1.0 - x * x));
@@ -174,34 +169,41 @@ int LegIk::candidates(const Eigen::Vector3d& v, double current_q1, double curren
     }
   }
 
-  int n = 0;
-  const double inv = 1.0 / (w12_ * w12_ - 1.0);
+  // (q1, q2) with Rot(w1,q1)·Rot(w2,q2)·c = v (Paden–Kahan subproblem 2). With
+  // z = Rot(w2,q2)·c = α·w1 + β·w2 ± γ·n, the two rotations reduce to scalar products.
   const double w1v = w1_.dot(v);
+  const double v1 = v.dot(m1_), v2 = v.dot(n_), v4 = v.dot(n1_);
+  int n = 0;
   for (int k = 0; k < n3; ++k) {
     const Eigen::Vector3d c = u_ + c3s[k] * cw_ + s3s[k] * sw_;
-    // (q1, q2) with Rot(w1,q1)·Rot(w2,q2)·c = v (Paden–Kahan subproblem 2).
     const double w2c = w2_.dot(c);
-    const double alpha = (w12_ * w2c - w1v) * inv;
-    const double beta = (w12_ * w1v - w2c) * inv;
+    const double alpha = (w12_ * w2c - w1v) * inv_det_;
+    const double beta = (w12_ * w1v - w2c) * inv_det_;
     const double norm2 = 0.5 * (c.squaredNorm() + d2);
-    double g2 = (norm2 - alpha * alpha - beta * beta - 2.0 * alpha * beta * w12_) / w1xw2_sq_;
+    double g2 = (norm2 - alpha * alpha - beta * beta - 2.0 * alpha * beta * w12_) / n_sq_;
     if (g2 < 0.0) {
-      if (g2 < -1e-10 * norm2 && !clamp_gamma) continue;
+      if (g2 < -1e-10 * norm2 && !approximate) continue;
       g2 = 0.0;
     }
+    if (any_solution) *any_solution = true;
+    if (filter &&
+        !limits_[2].contains(wrap_into_limits(2, q3s[k], kLimitTolerance), kLimitTolerance))
+      continue;
     const double gamma = std::sqrt(g2);
-    const int ng = gamma > 0.0 ? 2 : 1;
-    for (int g = 0; g < ng; ++g) {
-      const Eigen::Vector3d z = alpha * w1_ + beta * w2_ + (g == 0 ? gamma : -gamma) * w1xw2_;
+    const double a1 = c.dot(m2_), a2 = c.dot(n_), b2 = c.dot(n2_);
+    for (int g = 0; g < (gamma > 0.0 ? 2 : 1); ++g) {
+      const double gs = g == 0 ? gamma : -gamma;
       Candidate& cand = out[n];
-      if (!rotation_cs(w2_, c, z, cand.c[1], cand.s[1])) {
-        cand.c[1] = std::cos(current_q2);
-        cand.s[1] = std::sin(current_q2);
+      if (!normalise_cs(alpha * a1 + gs * a2, alpha * a2 + gs * b2, cand.c[1], cand.s[1])) {
+        cand.c[1] = std::cos(current[1]);
+        cand.s[1] = std::sin(current[1]);
       }
-      if (!rotation_cs(w1_, z, v, cand.c[0], cand.s[0])) {
-        cand.c[0] = std::cos(current_q1);
-        cand.s[0] = std::sin(current_q1);
+      if (filter && !in_limits_cs(1, cand.c[1], cand.s[1])) continue;
+      if (!normalise_cs(beta * v1 + gs * v2, beta * v2 + gs * v4, cand.c[0], cand.s[0])) {
+        cand.c[0] = std::cos(current[0]);
+        cand.s[0] = std::sin(current[0]);
       }
+      if (filter && !in_limits_cs(0, cand.c[0], cand.s[0])) continue;
       cand.c[2] = c3s[k];
       cand.s[2] = s3s[k];
       cand.q3 = q3s[k];
@@ -214,7 +216,7 @@ int LegIk::candidates(const Eigen::Vector3d& v, double current_q1, double curren
 int LegIk::all_solutions(const Eigen::Vector3d& ball_target_m,
                          std::array<LegAngles, 4>& out) const {
   Candidate cands[4];
-  const int n = candidates(ball_target_m - s_, 0.0, 0.0, 0.0, cands, false);
+  const int n = candidates(ball_target_m - s_, LegAngles::Zero(), Mode::all, cands, nullptr);
   for (int i = 0; i < n; ++i) {
     out[i] = LegAngles(std::atan2(cands[i].s[0], cands[i].c[0]),
                        std::atan2(cands[i].s[1], cands[i].c[1]),
@@ -227,9 +229,7 @@ IkResult LegIk::solve(const Eigen::Vector3d& target_m, FootPoint point,
                       const LegAngles& current_rad) const {
   IkResult result;
   LegAngles current;
-  for (int i = 0; i < 3; ++i) {
-    current[i] = spec_.joints[i].limits.clamp(finite_or_zero(current_rad[i]));
-  }
+  for (int i = 0; i < 3; ++i) current[i] = limits_[i].clamp(finite_or_zero(current_rad[i]));
   result.angles_rad = current;
   if (!target_m.allFinite()) {
     result.status = IkStatus::out_of_reach;
@@ -241,35 +241,31 @@ IkResult LegIk::solve(const Eigen::Vector3d& target_m, FootPoint point,
   const Eigen::Vector3d v = ball - s_;
 
   Candidate cands[4];
-  const int n = candidates(v, current[0], current[1], current[2], cands, false);
-
-  int best = -1;
-  double best_d2 = std::numeric_limits<double>::infinity();
-  LegAngles best_q = current;
-  for (int i = 0; i < n; ++i) {
-    const Candidate& cand = cands[i];
-    // Cheap tests first: q3 is an angle already, q1 and q2 are (cos, sin) pairs.
-    const JointLimits& l3 = spec_.joints[2].limits;
-    double q3 = cand.q3;
-    if (q3 < l3.min_rad - kLimitTolerance) q3 += kTwoPi * std::ceil((l3.min_rad - kLimitTolerance - q3) / kTwoPi);
-    if (q3 > l3.max_rad + kLimitTolerance) q3 -= kTwoPi * std::ceil((q3 - l3.max_rad - kLimitTolerance) / kTwoPi);
-    if (!l3.contains(q3, kLimitTolerance)) continue;
-    if (!in_limits_cs(1, cand.c[1], cand.s[1]) || !in_limits_cs(0, cand.c[0], cand.s[0])) continue;
-    const LegAngles q(to_angle(0, cand.c[0], cand.s[0]), to_angle(1, cand.c[1], cand.s[1]), q3);
-    const double dist2 = (q - current).squaredNorm();
-    if (dist2 < best_d2) {
-      best_d2 = dist2;
-      best = i;
-      best_q = q;
+  bool any = false;
+  const int n = candidates(v, current, Mode::in_limits, cands, &any);
+  if (n > 0) {
+    // Closest to the current angles (Euclidean in joint space), ranked on cheap angles.
+    int best = 0;
+    double best_d2 = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < n && n > 1; ++i) {
+      // The rough angles may sit up to 1e-5 rad outside a limit: wrap with room for that.
+      const double e0 =
+          wrap_into_limits(0, rough_atan2(cands[i].s[0], cands[i].c[0]), 1e-4) - current[0];
+      const double e1 =
+          wrap_into_limits(1, rough_atan2(cands[i].s[1], cands[i].c[1]), 1e-4) - current[1];
+      const double e2 = wrap_into_limits(2, cands[i].q3, kLimitTolerance) - current[2];
+      const double d2 = e0 * e0 + e1 * e1 + e2 * e2;
+      if (d2 < best_d2) {
+        best_d2 = d2;
+        best = i;
+      }
     }
-  }
-
-  if (best >= 0) {
+    const LegAngles q = exact_angles(cands[best]);
     LegAngles clamped;
     bool moved = false;
     for (int i = 0; i < 3; ++i) {
-      clamped[i] = spec_.joints[i].limits.clamp(best_q[i]);
-      moved = moved || clamped[i] != best_q[i];
+      clamped[i] = limits_[i].clamp(q[i]);
+      moved = moved || clamped[i] != q[i];
     }
     const Eigen::Vector3d reached =
         moved ? forward(clamped, FootPoint::ball_centre) : forward_cs(cands[best].c, cands[best].s);
@@ -282,20 +278,18 @@ IkResult LegIk::solve(const Eigen::Vector3d& target_m, FootPoint point,
     }
   }
 
-  if (n > 0) {
+  if (any) {
     // Solutions exist but none is inside the limits: report how far the nearest clamped one
     // lands (an upper bound on the distance to what the limits allow).
     result.status = IkStatus::joint_limit;
+    const int m = candidates(v, current, Mode::all, cands, nullptr);
     double miss = std::numeric_limits<double>::infinity();
-    for (int i = 0; i < n; ++i) {
-      LegAngles q;
-      for (int j = 0; j < 2; ++j) {
-        q[j] = spec_.joints[j].limits.clamp(to_angle(j, cands[i].c[j], cands[i].s[j]));
-      }
-      q[2] = spec_.joints[2].limits.clamp(to_angle(2, cands[i].c[2], cands[i].s[2]));
+    for (int i = 0; i < m; ++i) {
+      LegAngles q = exact_angles(cands[i]);
+      for (int j = 0; j < 3; ++j) q[j] = limits_[j].clamp(q[j]);
       miss = std::min(miss, (forward(q, FootPoint::ball_centre) - ball).norm());
     }
-    result.residual_m = miss;
+    result.residual_m = std::isfinite(miss) ? miss : 0.0;
     return result;
   }
 
@@ -306,9 +300,10 @@ IkResult LegIk::solve(const Eigen::Vector3d& target_m, FootPoint point,
   } else {
     // The distance is right but the direction is not reachable (too close to the J1 axis):
     // the best approximate solutions bound the distance from above.
-    const int m = candidates(v, current[0], current[1], current[2], cands, true);
+    const int m = candidates(v, current, Mode::approximate, cands, nullptr);
     double miss = std::numeric_limits<double>::infinity();
-    for (int i = 0; i < m; ++i) miss = std::min(miss, (forward_cs(cands[i].c, cands[i].s) - ball).norm());
+    for (int i = 0; i < m; ++i)
+      miss = std::min(miss, (forward_cs(cands[i].c, cands[i].s) - ball).norm());
     result.residual_m = std::isfinite(miss) ? miss : 0.0;
   }
   return result;

@@ -11,6 +11,7 @@
 #include <Eigen/Geometry>
 
 #include "pawprint/core/config_node.hpp"
+#include "pawprint/core/errors.hpp"
 #include "pawprint/kinematics/robot_model.hpp"
 
 namespace pawprint {
@@ -79,12 +80,16 @@ std::vector<PointMass> read_masses(const ConfigNode& n, const Eigen::Vector3d& o
       if (auto s = name.as_string()) m.name = *s;
     }
     if (auto mass = e["mass_kg"]; mass.present()) {
-      if (auto v = read_positive(mass)) m.mass_kg = *v;
-      else ok = false;
+      if (auto v = read_positive(mass))
+        m.mass_kg = *v;
+      else
+        ok = false;
     }
     if (auto com = e["com_mm"]; com.present()) {
-      if (auto v = read_vec3(com)) m.com_m = origin + *v * kMm;
-      else ok = false;
+      if (auto v = read_vec3(com))
+        m.com_m = origin + *v * kMm;
+      else
+        ok = false;
     }
     if (ok) out.push_back(m);
   }
@@ -151,8 +156,8 @@ void read_leg(const ConfigNode& n, LegSpec& leg) {
   }
   // Straight down from the knee axis point, turned about the knee axis.
   const Eigen::Vector3d down = -Eigen::Vector3d::UnitZ();
-  leg.ball_centre_m = leg.joints[2].point_m +
-                      length * (Eigen::AngleAxisd(angle, leg.joints[2].axis) * down);
+  leg.ball_centre_m =
+      leg.joints[2].point_m + length * (Eigen::AngleAxisd(angle, leg.joints[2].axis) * down);
 }
 
 void read_head(const ConfigNode& n, HeadSpec& head) {
@@ -184,8 +189,9 @@ void read_head(const ConfigNode& n, HeadSpec& head) {
   axes << *cols[0], *cols[1], *cols[2];
   if ((axes.transpose() * axes - Eigen::Matrix3d::Identity()).norm() > 1e-6 ||
       axes.determinant() < 0.0) {
-    cam.error("right, down and optical_axis must be orthogonal and right-handed "
-              "(right × down = optical_axis)");
+    cam.error(
+        "right, down and optical_axis must be orthogonal and right-handed "
+        "(right × down = optical_axis)");
     return;
   }
   head.camera_axes = axes;
@@ -225,8 +231,10 @@ void read_camera(const ConfigNode& n, CameraSpec& cam) {
   PinholeIntrinsics& fov = cam.from_fov;
   fov.width_px = cam.width_px;
   fov.height_px = cam.height_px;
-  if (cam.horizontal_fov_rad > 0.0) fov.fx_px = 0.5 * cam.width_px / std::tan(0.5 * cam.horizontal_fov_rad);
-  if (cam.vertical_fov_rad > 0.0) fov.fy_px = 0.5 * cam.height_px / std::tan(0.5 * cam.vertical_fov_rad);
+  if (cam.horizontal_fov_rad > 0.0)
+    fov.fx_px = 0.5 * cam.width_px / std::tan(0.5 * cam.horizontal_fov_rad);
+  if (cam.vertical_fov_rad > 0.0)
+    fov.fy_px = 0.5 * cam.height_px / std::tan(0.5 * cam.vertical_fov_rad);
   fov.cx_px = 0.5 * cam.width_px;
   fov.cy_px = 0.5 * cam.height_px;
 
@@ -292,12 +300,16 @@ void read_other_joints(const ConfigNode& n, RobotDescription& d) {
     OtherJointSpec spec;
     bool ok = j.require("limits_deg") & j.require("max_speed_rad_s");
     if (auto l = j["limits_deg"]; l.present()) {
-      if (auto v = read_limits_deg(l)) spec.limits = *v;
-      else ok = false;
+      if (auto v = read_limits_deg(l))
+        spec.limits = *v;
+      else
+        ok = false;
     }
     if (auto s = j["max_speed_rad_s"]; s.present()) {
-      if (auto v = read_positive(s)) spec.max_speed_rad_s = *v;
-      else ok = false;
+      if (auto v = read_positive(s))
+        spec.max_speed_rad_s = *v;
+      else
+        ok = false;
     }
     if (ok) d.other_joints[id] = spec;
   }
@@ -341,7 +353,8 @@ void read_postures(const ConfigNode& n, RobotDescription& d) {
     JointVector q{};
     // Joints not given are 0, or the nearest limit when 0 is outside it (tail tilt, mouth).
     for (std::size_t i = 0; i < kJointCount; ++i) {
-      if (const JointLimits* l = limits_of(d, static_cast<JointId>(i)); l && l->min_rad < l->max_rad) {
+      if (const JointLimits* l = limits_of(d, static_cast<JointId>(i));
+          l && l->min_rad < l->max_rad) {
         q[i] = l->clamp(0.0);
       }
     }
@@ -380,8 +393,8 @@ std::shared_ptr<const RobotModel> read_model(const ConfigNode& root, Diagnostics
   root.entries();  // duplicate keys
   root.check_keys({"schema_version", "name", "ball_radius_mm", "legs", "head", "camera", "body",
                    "other_joints", "postures", "default_posture"});
-  for (const char* key : {"schema_version", "name", "ball_radius_mm", "legs", "head", "camera",
-                          "other_joints"}) {
+  for (const char* key :
+       {"schema_version", "name", "ball_radius_mm", "legs", "head", "camera", "other_joints"}) {
     root.require(key);
   }
   RobotDescription d;
@@ -442,6 +455,13 @@ std::shared_ptr<const RobotModel> load_robot_model(const std::filesystem::path& 
   auto root = load_yaml_file(file, diagnostics);
   if (!root) return nullptr;
   return read_model(*root, diagnostics, file);
+}
+
+std::shared_ptr<const RobotModel> load_robot_model_or_throw(const std::filesystem::path& file) {
+  Diagnostics diagnostics;
+  auto model = load_robot_model(file, diagnostics);
+  if (!model) throw ConfigError(std::move(diagnostics));
+  return model;
 }
 
 std::shared_ptr<const RobotModel> load_robot_model_text(const std::string& text,

@@ -225,8 +225,7 @@ Eigen::Vector3d RobotModel::centre_of_mass(const JointVector& joints) const {
     t = t * joint_transform(d_.head.joints[k], hq[k]);
     for (const PointMass& m : d_.head.joints[k].masses) moment += m.mass_kg * apply(t, m.com_m);
   }
-  return total_mass_kg_ > 0.0 ? Eigen::Vector3d(moment / total_mass_kg_)
-                              : Eigen::Vector3d::Zero();
+  return total_mass_kg_ > 0.0 ? Eigen::Vector3d(moment / total_mass_kg_) : Eigen::Vector3d::Zero();
 }
 
 LegAngles leg_angles(const JointVector& joints, Leg leg) {
@@ -252,12 +251,13 @@ void set_head_angles(JointVector& joints, const HeadAngles& head) {
   joints[index_of(JointId::head_nod)] = head.nod_rad;
 }
 
-std::filesystem::path default_robot_description_path() {
+std::filesystem::path default_robot_description_path(const std::filesystem::path& hint) {
   namespace fs = std::filesystem;
   const fs::path relative = fs::path("configs") / "robots" / "ers7.yaml";
   if (const char* env = std::getenv("PAWPRINT_SOURCE_DIR"); env != nullptr && *env != '\0') {
     return fs::path(env) / relative;
   }
+  if (std::error_code ec; !hint.empty() && fs::exists(hint / relative, ec)) return hint / relative;
   auto search_up = [&](fs::path dir) -> std::optional<fs::path> {
     std::error_code ec;
     for (int depth = 0; depth < 12 && !dir.empty(); ++depth) {

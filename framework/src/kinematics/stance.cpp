@@ -153,8 +153,7 @@ std::vector<Eigen::Vector2d> convex_hull(std::vector<Eigen::Vector2d> pts) {
 double polygon_margin(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector2d& p) {
   if (poly.empty()) return -std::numeric_limits<double>::infinity();
   if (poly.size() < 3) {
-    const Eigen::Vector2d q =
-        poly.size() == 1 ? poly[0] : closest_on_segment(poly[0], poly[1], p);
+    const Eigen::Vector2d q = poly.size() == 1 ? poly[0] : closest_on_segment(poly[0], poly[1], p);
     return -(q - p).norm();
   }
   bool inside = true;
@@ -291,7 +290,8 @@ LiftShift shift_for_lift(const RobotModel& model, const JointVector& joints, Leg
     return r;
   }
   std::vector<Eigen::Vector2d> inset;
-  for (const auto& v : tri) inset.push_back(incentre + (v - incentre) * (1.0 - goal_margin / inradius));
+  for (const auto& v : tri)
+    inset.push_back(incentre + (v - incentre) * (1.0 - goal_margin / inradius));
 
   // Goals in order of shift size: the nearest point of the inset triangle first, then its
   // boundary every millimetre, in case the nearest one needs more than the joint limits allow.
@@ -302,7 +302,8 @@ LiftShift shift_for_lift(const RobotModel& model, const JointVector& joints, Leg
       const Eigen::Vector2d& s = inset[i];
       const Eigen::Vector2d& e = inset[(i + 1) % 3];
       const int steps = std::max(1, static_cast<int>((e - s).norm() / 1e-3));
-      for (int k = 0; k < steps; ++k) ring.push_back(s + (e - s) * (static_cast<double>(k) / steps));
+      for (int k = 0; k < steps; ++k)
+        ring.push_back(s + (e - s) * (static_cast<double>(k) / steps));
     }
     std::sort(ring.begin(), ring.end(), [&](const Eigen::Vector2d& x, const Eigen::Vector2d& y) {
       return (x - p0).squaredNorm() < (y - p0).squaredNorm();
@@ -332,9 +333,8 @@ LiftShift shift_for_lift(const RobotModel& model, const JointVector& joints, Leg
                                               FootPoint::ball_centre, leg_angles(q, leg));
           if (!ik.ok()) {
             if (first_failure.empty()) {
-              first_failure = std::string(leg_name(leg)) + " cannot follow a " +
-                              mm(shift.norm()) + " shift (" +
-                              std::string(ik_status_name(ik.status)) + ", misses by " +
+              first_failure = std::string(leg_name(leg)) + " cannot follow a " + mm(shift.norm()) +
+                              " shift (" + std::string(ik_status_name(ik.status)) + ", misses by " +
                               mm(ik.residual_m) + ")";
             }
             feasible = false;
@@ -397,10 +397,10 @@ PawChoice choose_reaching_paw(const RobotModel& model, const JointVector& joints
       continue;
     }
     // After the shift the floor target sits −shift away in the body frame.
-    const Eigen::Vector3d ball_target = target_m +
-                                        model.ball_radius_m() * o.balance.stance.floor.normal -
-                                        o.balance.shift_m;
-    o.reach = model.solve_leg(o.leg, ball_target, FootPoint::ball_centre, leg_angles(joints, o.leg));
+    const Eigen::Vector3d ball_target =
+        target_m + model.ball_radius_m() * o.balance.stance.floor.normal - o.balance.shift_m;
+    o.reach =
+        model.solve_leg(o.leg, ball_target, FootPoint::ball_centre, leg_angles(joints, o.leg));
     if (!o.reach.ok()) {
       o.reason = name + " cannot reach the target after a " + mm(o.balance.shift_m.norm()) +
                  " balance shift (" + std::string(ik_status_name(o.reach.status)) + ", misses by " +
@@ -419,8 +419,8 @@ PawChoice choose_reaching_paw(const RobotModel& model, const JointVector& joints
     const PawOption& other = left ? rgt : l;
     choice.chosen = w.leg;
     choice.reason = std::string(leg_name(w.leg)) + ": both paws can reach; it is " +
-                    mm(other.distance_m - w.distance_m) + " closer (" + mm(w.distance_m) +
-                    " vs " + mm(other.distance_m) + ")";
+                    mm(other.distance_m - w.distance_m) + " closer (" + mm(w.distance_m) + " vs " +
+                    mm(other.distance_m) + ")";
   } else if (l.usable || rgt.usable) {
     const PawOption& w = l.usable ? l : rgt;
     const PawOption& other = l.usable ? rgt : l;

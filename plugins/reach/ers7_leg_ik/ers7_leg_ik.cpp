@@ -17,8 +17,8 @@ class Ers7LegIk final : public LegSolver {
   static ParamSchema schema() {
     ParamSchema s;
     // Required: with one instance per leg, a default would silently give four left fronts.
-    s.required("leg", ParamType::choice, "the leg this instance solves for").choices = {
-        "LF", "RF", "LH", "RH"};
+    s.required("leg", ParamType::choice, "the leg this instance solves for").choices = {"LF", "RF",
+                                                                                        "LH", "RH"};
     return s;
   }
   static const char* description() {

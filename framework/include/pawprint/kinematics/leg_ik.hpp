@@ -12,6 +12,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 
 #include <Eigen/Core>
 
@@ -46,28 +47,45 @@ class LegIk {
     double s[3];  // sin q1..q3
     double q3;
   };
+  enum class Mode {
+    all,          // every exact solution, limits ignored
+    in_limits,    // only those inside every limit (j3 and j2 are tested before j1 is solved)
+    approximate,  // also best-effort ones where none is exact (for out-of-reach residuals)
+  };
+  int candidates(const Eigen::Vector3d& v, const LegAngles& current, Mode mode, Candidate* out,
+                 bool* any_solution) const;
   Eigen::Vector3d forward_cs(const double* c, const double* s) const;
-  bool in_limits_cs(int joint, double c, double s) const;
-  double to_angle(int joint, double c, double s) const;
-  int candidates(const Eigen::Vector3d& v, double current_q1, double current_q2,
-                 double current_q3, Candidate* out, bool clamp_gamma) const;
+  LegAngles exact_angles(const Candidate& c) const;
+  // Inline (not exported from the shared library) so the hot loop can inline them.
+  bool in_limits_cs(int joint, double c, double s) const {
+    // q is within half-width of mid ⇔ cos(q − mid) ≥ cos(half): no atan2 needed.
+    return lim_full_[joint] || c * lim_cmid_[joint] + s * lim_smid_[joint] >= lim_cos_half_[joint];
+  }
+  double wrap_into_limits(int joint, double q, double tolerance) const {
+    // The representative of q (mod 2π) in [min − tolerance, min − tolerance + 2π).
+    const double lo = limits_[joint].min_rad - tolerance;
+    if (q < lo || q >= lo + 2.0 * M_PI) q -= 2.0 * M_PI * std::floor((q - lo) / (2.0 * M_PI));
+    return q;
+  }
 
   LegSpec spec_;
   double ball_radius_m_ = 0.0;
-  // Axes and points (zero pose).
-  Eigen::Vector3d w1_, w2_, w3_, s_, a3_;
-  Eigen::Vector3d w1xw2_;
-  double w12_ = 0.0, w1xw2_sq_ = 0.0;
-  // Knee: c(q3) = u + cw·cos q3 + sw·sin q3 + kw, with u = a3 − S.
-  Eigen::Vector3d u_, cw_, sw_, kw_;
+  std::array<JointLimits, 3> limits_;
+  // Axes (zero pose), S = where j1 and j2 meet, and the fixed vectors of the two-axis
+  // subproblem: n = w1 × w2, m1 = w2 − (w1·w2) w1, m2 = w1 − (w1·w2) w2, n1 = w1 × n, n2 = n × w2.
+  Eigen::Vector3d w1_, w2_, w3_, s_;
+  Eigen::Vector3d n_, m1_, m2_, n1_, n2_;
+  double w12_ = 0.0, n_sq_ = 0.0, inv_det_ = 0.0;
+  // Knee: c(q3) = ball − S at q1 = q2 = 0 = u + cw·cos q3 + sw·sin q3, and
+  // |c|² = k + r·cos(q3 − φ).
+  Eigen::Vector3d u_, cw_, sw_;
   double k_ = 0.0, r_ = 0.0, cphi_ = 1.0, sphi_ = 0.0, phi_ = 0.0;
   double reach_min_ = 0.0, reach_max_ = 0.0;
-  // Limits as (mid, cos(half + tolerance)) for tests on (cos, sin) pairs.
+  // Limits as cos/sin of the middle and cos(half-width + tolerance): a test on (cos, sin) pairs.
   std::array<double, 3> lim_cmid_{}, lim_smid_{}, lim_cos_half_{};
   std::array<bool, 3> lim_full_{};
-  // Rodrigues terms for the forward chain.
-  std::array<Eigen::Matrix3d, 3> k1_, k2_;
-  std::array<Eigen::Vector3d, 3> p_;
+  // The forward chain: unit axes and axis points.
+  std::array<Eigen::Vector3d, 3> axis_, p_;
   Eigen::Vector3d ball0_;
 };
 

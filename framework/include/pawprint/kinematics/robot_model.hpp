@@ -33,7 +33,10 @@ struct JointLimits {
     return q_rad >= min_rad - tolerance_rad && q_rad <= max_rad + tolerance_rad;
   }
   /// Clamps into the limits; a NaN becomes the value closest to 0 inside the limits.
-  double clamp(double q_rad) const;
+  double clamp(double q_rad) const {
+    if (q_rad != q_rad) q_rad = 0.0;  // NaN
+    return q_rad < min_rad ? min_rad : (q_rad > max_rad ? max_rad : q_rad);
+  }
 };
 
 /// A point mass that moves with a link. `com_m` is its position at the zero pose (body frame).
@@ -55,12 +58,12 @@ struct JointSpec {
 
 struct LegSpec {
   Leg leg = Leg::LF;
-  std::array<JointSpec, 3> joints;  ///< j1 rotator, j2 elevator, j3 knee
+  std::array<JointSpec, 3> joints;                          ///< j1 rotator, j2 elevator, j3 knee
   Eigen::Vector3d ball_centre_m = Eigen::Vector3d::Zero();  ///< zero pose
 };
 
 struct HeadSpec {
-  std::array<JointSpec, 3> joints;  ///< tilt, pan, nod
+  std::array<JointSpec, 3> joints;                              ///< tilt, pan, nod
   Eigen::Vector3d camera_position_m = Eigen::Vector3d::Zero();  ///< zero pose
   /// Columns image-right, image-down, optical axis at the zero pose (orthonormal, right-handed).
   Eigen::Matrix3d camera_axes = Eigen::Matrix3d::Identity();
@@ -120,7 +123,7 @@ class LegIk;  // pawprint/kinematics/leg_ik.hpp
 
 /// Knee, ball centre and contact point of a leg (body frame, metres).
 struct LegPoints {
-  Eigen::Vector3d knee_m = Eigen::Vector3d::Zero();         ///< on the J3 axis
+  Eigen::Vector3d knee_m = Eigen::Vector3d::Zero();  ///< on the J3 axis
   Eigen::Vector3d ball_centre_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d contact_m = Eigen::Vector3d::Zero();  ///< ball centre − radius · body z
 };
@@ -193,9 +196,15 @@ std::shared_ptr<const RobotModel> load_robot_model_text(const std::string& text,
                                                         const std::string& file_label,
                                                         Diagnostics& diagnostics);
 
-/// Where the repository's configs/robots/ers7.yaml is: $PAWPRINT_SOURCE_DIR if set, else the
-/// first configs/robots/ers7.yaml found walking up from the running executable, else from the
-/// current directory. Returns the path even if it does not exist (the loader then reports it).
-std::filesystem::path default_robot_description_path();
+/// load_robot_model, but throws ConfigError holding every diagnostic instead of returning null.
+std::shared_ptr<const RobotModel> load_robot_model_or_throw(const std::filesystem::path& file);
+
+/// Where the repository's configs/robots/ers7.yaml is, first match of:
+/// $PAWPRINT_SOURCE_DIR/configs/robots/ers7.yaml; `source_dir_hint`/configs/robots/ers7.yaml (a
+/// compile-time PAWPRINT_SOURCE_DIR, say); configs/robots/ers7.yaml found walking up from the
+/// running executable; the same walking up from the current directory. Returns a path even if
+/// none exists (the loader then reports it).
+std::filesystem::path default_robot_description_path(
+    const std::filesystem::path& source_dir_hint = {});
 
 }  // namespace pawprint

@@ -25,7 +25,8 @@ struct Stance {
   FloorPlane floor;            ///< body frame, normal up
   double body_height_m = 0.0;  ///< height of the body origin above the floor
   double roll_rad = 0.0;       ///< body attitude over the floor: about +x (right side down)
-  double pitch_rad = 0.0;      ///< about +y (nose down); floor normal = (−sin p, sin r cos p, cos r cos p)
+  double pitch_rad =
+      0.0;  ///< about +y (nose down); floor normal = (−sin p, sin r cos p, cos r cos p)
   std::array<Eigen::Vector3d, 4> ball_centre_m;  ///< indexed by Leg
   std::array<Eigen::Vector3d, 4> contact_m;      ///< ball centre − radius · floor normal
   std::array<double, 4> clearance_m{};  ///< ball bottom above the floor; 0 for the feet on it
@@ -71,9 +72,9 @@ Balance compute_balance(const RobotModel& model, const JointVector& joints,
                         std::optional<Leg> lifted = std::nullopt);
 
 enum class ShiftStatus {
-  ok,                 ///< shift found (possibly zero)
-  margin_too_large,   ///< the support triangle has no point that far inside
-  joint_limit,        ///< no shift the three legs can make inside their limits
+  ok,                ///< shift found (possibly zero)
+  margin_too_large,  ///< the support triangle has no point that far inside
+  joint_limit,       ///< no shift the three legs can make inside their limits
 };
 std::string_view shift_status_name(ShiftStatus status);
 
@@ -93,7 +94,7 @@ struct LiftShift {
   /// −lowered_m along the floor normal. The three standing feet move by −shift in the body frame.
   /// The lifted leg keeps its angles, so it moves with the body: raise it before lowering.
   Eigen::Vector3d shift_m = Eigen::Vector3d::Zero();
-  double lowered_m = 0.0;  ///< how far the body had to come down for the feet to follow
+  double lowered_m = 0.0;      ///< how far the body had to come down for the feet to follow
   JointVector joints_after{};  ///< three legs re-solved; everything else as given
   std::array<Eigen::Vector3d, 4> ball_centre_after_m;  ///< body frame, after the shift
   std::array<Eigen::Vector3d, 4> contact_after_m;
@@ -111,10 +112,10 @@ LiftShift shift_for_lift(const RobotModel& model, const JointVector& joints, Leg
 /// One front paw as a candidate to reach a floor target.
 struct PawOption {
   Leg leg = Leg::LF;
-  bool usable = false;       ///< a balance shift exists and the paw reaches after it
-  double distance_m = 0.0;   ///< from the paw's contact point now to the target
-  LiftShift balance;         ///< the shift that lifting this paw needs
-  IkResult reach;            ///< ball centre over the target, after that shift
+  bool usable = false;      ///< a balance shift exists and the paw reaches after it
+  double distance_m = 0.0;  ///< from the paw's contact point now to the target
+  LiftShift balance;        ///< the shift that lifting this paw needs
+  IkResult reach;           ///< ball centre over the target, after that shift
   std::string reason;
 };
 struct PawChoice {

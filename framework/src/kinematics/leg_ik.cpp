@@ -36,10 +36,11 @@ double rough_atan2(double y, double x) {
 
 // (cos, sin) from an unnormalised pair; false when both are ~0 (every angle is a solution).
 bool normalise_cs(double cc, double ss, double& c, double& s) {
-  const double n = std::sqrt(cc * cc + ss * ss);
-  if (!(n > 1e-24)) return false;  // both perpendicular parts below ~1e-12 m
-  c = cc / n;
-  s = ss / n;
+  const double n2 = cc * cc + ss * ss;
+  if (!(n2 > 1e-48)) return false;  // both perpendicular parts below ~1e-12 m
+  const double inv = 1.0 / std::sqrt(n2);
+  c = cc * inv;
+  s = ss * inv;
   return true;
 }
 
@@ -134,11 +135,10 @@ LegAngles LegIk::exact_angles(const Candidate& c) const {
                    wrap_into_limits(2, c.q3, kLimitTolerance));
 }
 
-int LegIk::candidates(const Eigen::Vector3d& v, const LegAngles& current, Mode mode, Candidate* out,
-                      bool* any_solution) const {
+int LegIk::candidates(const Eigen::Vector3d& v, const LegAngles& current, Mode mode,
+                      Candidate* out) const {
   const bool filter = mode == Mode::in_limits;
   const bool approximate = mode == Mode::approximate;
-  if (any_solution) *any_solution = false;
   const double d2 = v.squaredNorm();
 
   // q3 from the distance |v| (Paden–Kahan subproblem 3): |c(q3)|² = k + r·cos(q3 − φ).
@@ -175,6 +175,12 @@ int LegIk::candidates(const Eigen::Vector3d& v, const LegAngles& current, Mode m
   const double v1 = v.dot(m1_), v2 = v.dot(n_), v4 = v.dot(n1_);
   int n = 0;
   for (int k = 0; k < n3; ++k) {
+    // Outside the knee limits nothing else matters here; solve() asks again (Mode::all) to tell
+    // joint_limit from out_of_reach when no candidate is left.
+    if (filter &&
+        !limits_[2].contains(wrap_into_limits(2, q3s[k], kLimitTolerance), kLimitTolerance)) {
+      continue;
+    }
     const Eigen::Vector3d c = u_ + c3s[k] * cw_ + s3s[k] * sw_;
     const double w2c = w2_.dot(c);
     const double alpha = (w12_ * w2c - w1v) * inv_det_;
@@ -185,10 +191,6 @@ int LegIk::candidates(const Eigen::Vector3d& v, const LegAngles& current, Mode m
       if (g2 < -1e-10 * norm2 && !approximate) continue;
       g2 = 0.0;
     }
-    if (any_solution) *any_solution = true;
-    if (filter &&
-        !limits_[2].contains(wrap_into_limits(2, q3s[k], kLimitTolerance), kLimitTolerance))
-      continue;
     const double gamma = std::sqrt(g2);
     const double a1 = c.dot(m2_), a2 = c.dot(n_), b2 = c.dot(n2_);
     for (int g = 0; g < (gamma > 0.0 ? 2 : 1); ++g) {
@@ -216,7 +218,7 @@ int LegIk::candidates(const Eigen::Vector3d& v, const LegAngles& current, Mode m
 int LegIk::all_solutions(const Eigen::Vector3d& ball_target_m,
                          std::array<LegAngles, 4>& out) const {
   Candidate cands[4];
-  const int n = candidates(ball_target_m - s_, LegAngles::Zero(), Mode::all, cands, nullptr);
+  const int n = candidates(ball_target_m - s_, LegAngles::Zero(), Mode::all, cands);
   for (int i = 0; i < n; ++i) {
     out[i] = LegAngles(std::atan2(cands[i].s[0], cands[i].c[0]),
                        std::atan2(cands[i].s[1], cands[i].c[1]),
@@ -241,8 +243,7 @@ IkResult LegIk::solve(const Eigen::Vector3d& target_m, FootPoint point,
   const Eigen::Vector3d v = ball - s_;
 
   Candidate cands[4];
-  bool any = false;
-  const int n = candidates(v, current, Mode::in_limits, cands, &any);
+  const int n = candidates(v, current, Mode::in_limits, cands);
   if (n > 0) {
     // Closest to the current angles (Euclidean in joint space), ranked on cheap angles.
     int best = 0;
@@ -278,11 +279,11 @@ IkResult LegIk::solve(const Eigen::Vector3d& target_m, FootPoint point,
     }
   }
 
-  if (any) {
+  const int m = candidates(v, current, Mode::all, cands);
+  if (m > 0) {
     // Solutions exist but none is inside the limits: report how far the nearest clamped one
     // lands (an upper bound on the distance to what the limits allow).
     result.status = IkStatus::joint_limit;
-    const int m = candidates(v, current, Mode::all, cands, nullptr);
     double miss = std::numeric_limits<double>::infinity();
     for (int i = 0; i < m; ++i) {
       LegAngles q = exact_angles(cands[i]);
@@ -300,9 +301,9 @@ IkResult LegIk::solve(const Eigen::Vector3d& target_m, FootPoint point,
   } else {
     // The distance is right but the direction is not reachable (too close to the J1 axis):
     // the best approximate solutions bound the distance from above.
-    const int m = candidates(v, current, Mode::approximate, cands, nullptr);
+    const int a = candidates(v, current, Mode::approximate, cands);
     double miss = std::numeric_limits<double>::infinity();
-    for (int i = 0; i < m; ++i)
+    for (int i = 0; i < a; ++i)
       miss = std::min(miss, (forward_cs(cands[i].c, cands[i].s) - ball).norm());
     result.residual_m = std::isfinite(miss) ? miss : 0.0;
   }

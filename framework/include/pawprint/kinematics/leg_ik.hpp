@@ -52,8 +52,8 @@ class LegIk {
     in_limits,    // only those inside every limit (j3 and j2 are tested before j1 is solved)
     approximate,  // also best-effort ones where none is exact (for out-of-reach residuals)
   };
-  int candidates(const Eigen::Vector3d& v, const LegAngles& current, Mode mode, Candidate* out,
-                 bool* any_solution) const;
+  int candidates(const Eigen::Vector3d& v, const LegAngles& current, Mode mode,
+                 Candidate* out) const;
   Eigen::Vector3d forward_cs(const double* c, const double* s) const;
   LegAngles exact_angles(const Candidate& c) const;
   // Inline (not exported from the shared library) so the hot loop can inline them.

@@ -11,6 +11,7 @@
 #include <Eigen/Geometry>
 
 #include "pawprint/core/config_node.hpp"
+#include "pawprint/core/errors.hpp"
 #include "pawprint/kinematics/robot_model.hpp"
 
 namespace pawprint {
@@ -455,6 +456,13 @@ std::shared_ptr<const RobotModel> load_robot_model(const std::filesystem::path& 
   auto root = load_yaml_file(file, diagnostics);
   if (!root) return nullptr;
   return read_model(*root, diagnostics, file);
+}
+
+std::shared_ptr<const RobotModel> load_robot_model_or_throw(const std::filesystem::path& file) {
+  Diagnostics diagnostics;
+  auto model = load_robot_model(file, diagnostics);
+  if (!model) throw ConfigError(std::move(diagnostics));
+  return model;
 }
 
 std::shared_ptr<const RobotModel> load_robot_model_text(const std::string& text,

@@ -99,8 +99,7 @@ TEST(CalibrationMapper, FollowsAnyHeadPose) {
     for (int i = 0; i < 20; ++i) {
       const Eigen::Vector2d xy(std::uniform_real_distribution<double>(-0.2, 1.0)(rng),
                                std::uniform_real_distribution<double>(-0.6, 0.6)(rng));
-      const Eigen::Vector3d point =
-          floor.origin + xy.x() * floor.e1 + xy.y() * floor.e2;
+      const Eigen::Vector3d point = floor.origin + xy.x() * floor.e1 + xy.y() * floor.e2;
       const auto px = project(view, k, point);
       if (!px) continue;
       const FloorPoint f = mapper->to_floor(*px, view);
@@ -117,7 +116,8 @@ TEST(CalibrationMapper, FollowsAnyHeadPose) {
 TEST(CalibrationMapper, ExplicitIntrinsicsAndDistortionRoundTrip) {
   // Barrel distortion: distort an ideal point with the model, then the mapper must undo it.
   auto mapper = make_mapper(
-      "{ intrinsics: params, fx_px: 200, fy_px: 200, cx_px: 103.5, cy_px: 79.5, k1: -0.08, k2: 0.01 }");
+      "{ intrinsics: params, fx_px: 200, fy_px: 200, cx_px: 103.5, cy_px: 79.5, k1: -0.08, k2: "
+      "0.01 }");
   ViewGeometry view;
   view.camera = robot()->camera_pose(HeadAngles{-0.6, 0.2, 0.0});
   view.floor.offset_m = -0.14;

@@ -2,8 +2,8 @@
 // calibration: the camera-model mapper. A pixel becomes a ray through a pinhole camera (with
 // optional radial distortion) placed at the camera pose of the current head angles; the floor
 // point is where that ray meets the floor plane of the current stance. Because both come from the
-// live kinematics (ViewGeometry), it works for any head pose, not only the one it was calibrated in.
-// (The seed report's §3 treats (M·T)^-1 as mapping a pixel to a point; it maps it to a ray.)
+// live kinematics (ViewGeometry), it works for any head pose, not only the one it was calibrated
+// in. (The seed report's §3 treats (M·T)^-1 as mapping a pixel to a point; it maps it to a ray.)
 #include <cmath>
 
 #include "pawprint/core/errors.hpp"
@@ -59,7 +59,8 @@ class CalibrationMapper final : public FloorMapper {
         xy = distorted / (1.0 + k1_ * r2 + k2_ * r2 * r2);
       }
     }
-    const Eigen::Vector3d ray = (view.camera.axes * Eigen::Vector3d(xy.x(), xy.y(), 1.0)).normalized();
+    const Eigen::Vector3d ray =
+        (view.camera.axes * Eigen::Vector3d(xy.x(), xy.y(), 1.0)).normalized();
     const Eigen::Vector3d& n = view.floor.normal;
     const double down = -n.dot(ray);  // sine of the ray's depression below the horizon
     if (down <= sin_min_depression_) {

@@ -198,6 +198,12 @@ class RatioReporter : public benchmark::ConsoleReporter {
           "BM_OpenCV_HoughCircles_alone", "<=", 1.5);
     ratio("hough_shape YCbCr / HoughCircles alone", "BM_HoughShape_YCbCr",
           "BM_OpenCV_HoughCircles_alone", "<=", 1.5);
+    if (times_.count("BM_HoughShape_RGB_NoGate") && times_.count("BM_OpenCV_HoughCircles_alone")) {
+      std::printf(
+          "  %-42s %8.2f   (no target: the whole frame is searched)\n",
+          "hough_shape no colour gate / HoughCircles",
+          times_.at("BM_HoughShape_RGB_NoGate") / times_.at("BM_OpenCV_HoughCircles_alone"));
+    }
   }
 
  private:

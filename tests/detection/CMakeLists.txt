@@ -9,6 +9,7 @@ pawprint_add_test(test_detection
     test_vision.cpp
     test_scenes.cpp
     test_color_mask.cpp
+    test_hough_shape.cpp
     test_conformance.cpp
     test_cases.cpp
     test_detect_command.cpp

@@ -73,6 +73,9 @@ void run_table(const std::string& plugin) {
     }
     if (!a.pass || !b.pass) failing.insert(scene.spec.name);
     const bool expected_bad = bad.count(scene.spec.name) > 0;
+    // A detector that names shapes must name them right.
+    EXPECT_EQ(a.wrong_shape + b.wrong_shape, 0)
+        << plugin << " mislabels '" << scene.spec.name << "'";
     if (!expected_bad) {
       EXPECT_TRUE(a.pass && b.pass)
           << plugin << " fails '" << scene.spec.name << "' (rgb: " << cell(a, scene.truth.size())

@@ -101,7 +101,7 @@ inline constexpr vision::Rgb kRed{200, 30, 30};
 inline constexpr vision::Rgb kOrange{235, 130, 20};
 inline constexpr vision::Rgb kPink{255, 105, 180};
 
-/// The standard test set (about a hundred frames; see docs/detection.md for the list).
+/// The standard test set (118 frames in 13 groups; see docs/detection.md).
 std::vector<SceneSpec> standard_scenes();
 /// standard_scenes(), rendered once per process.
 const std::vector<Scene>& standard_set();

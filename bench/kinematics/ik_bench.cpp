@@ -10,6 +10,7 @@
 
 #include <chrono>
 #include <iostream>
+#include <limits>
 #include <random>
 
 #include <kdl/chain.hpp>
@@ -144,36 +145,48 @@ void BM_KdlLma(benchmark::State& state) {
 BENCHMARK(BM_KdlLma)->DenseRange(0, 3)->Unit(benchmark::kMicrosecond);
 
 // Both solvers on the same targets, timed in the same iterations: ns per solve and the ratio.
+// The machine is shared, so besides the means the best (least disturbed) chunk of 256 exact or
+// 16 KDL solves is reported too: `*_best` and `kdl_over_exact_best`.
 void BM_IkSpeedRatio(benchmark::State& state) {
   using clock = std::chrono::steady_clock;
+  auto ns = [](clock::time_point a, clock::time_point b) {
+    return std::chrono::duration<double, std::nano>(b - a).count();
+  };
   const Setup& s = setup();
   std::array<std::unique_ptr<KdlSolver>, 4> kdl;
   for (std::size_t l = 0; l < 4; ++l) kdl[l] = std::make_unique<KdlSolver>(s.legs[l].chain);
   double exact_ns = 0, kdl_ns = 0;
+  double exact_best = std::numeric_limits<double>::infinity(), kdl_best = exact_best;
   std::size_t exact_n = 0, kdl_n = 0, exact_ok = 0, kdl_ok = 0, kdl_inside = 0, offset = 0;
   for (auto _ : state) {
     for (std::size_t l = 0; l < 4; ++l) {
       const LegSetup& ls = s.legs[l];
       const LegIk& ik = s.model->leg_ik(ls.leg);
-      const auto t0 = clock::now();
-      for (const Eigen::Vector3d& t : ls.targets) {
-        const IkResult r = ik.solve(t, FootPoint::ball_centre, ls.seed);
-        benchmark::DoNotOptimize(r);
-        exact_ok += r.ok() && r.residual_m < 1e-9;
+      for (std::size_t chunk = 0; chunk < ls.targets.size(); chunk += 256) {
+        const auto t0 = clock::now();
+        for (std::size_t k = chunk; k < chunk + 256; ++k) {
+          const IkResult r = ik.solve(ls.targets[k], FootPoint::ball_centre, ls.seed);
+          benchmark::DoNotOptimize(r);
+          exact_ok += r.ok() && r.residual_m < 1e-9;
+        }
+        const double t = ns(t0, clock::now());
+        exact_ns += t;
+        exact_best = std::min(exact_best, t / 256);
       }
-      const auto t1 = clock::now();
-      exact_ns += std::chrono::duration<double, std::nano>(t1 - t0).count();
       exact_n += ls.targets.size();
-      // KDL is ~1000x slower: a rotating window of 64 of the same targets per iteration.
-      const auto t2 = clock::now();
-      for (std::size_t k = 0; k < 64; ++k) {
-        const int r =
-            kdl[l]->solve(s.model->leg(ls.leg), ls.targets[(offset + k) % kTargets], ls.seed);
-        kdl_ok += r >= 1;
-        kdl_inside += r == 2;
+      // KDL is ~100x slower: a rotating window of 64 of the same targets per iteration.
+      for (std::size_t chunk = 0; chunk < 64; chunk += 16) {
+        const auto t0 = clock::now();
+        for (std::size_t k = chunk; k < chunk + 16; ++k) {
+          const int r =
+              kdl[l]->solve(s.model->leg(ls.leg), ls.targets[(offset + k) % kTargets], ls.seed);
+          kdl_ok += r >= 1;
+          kdl_inside += r == 2;
+        }
+        const double t = ns(t0, clock::now());
+        kdl_ns += t;
+        kdl_best = std::min(kdl_best, t / 16);
       }
-      const auto t3 = clock::now();
-      kdl_ns += std::chrono::duration<double, std::nano>(t3 - t2).count();
       kdl_n += 64;
     }
     offset += 64;
@@ -183,11 +196,14 @@ void BM_IkSpeedRatio(benchmark::State& state) {
   state.counters["exact_ns"] = e;
   state.counters["kdl_ns"] = k;
   state.counters["kdl_over_exact"] = k / e;
+  state.counters["exact_ns_best"] = exact_best;
+  state.counters["kdl_ns_best"] = kdl_best;
+  state.counters["kdl_over_exact_best"] = kdl_best / exact_best;
   state.counters["exact_success"] = static_cast<double>(exact_ok) / static_cast<double>(exact_n);
   state.counters["kdl_success"] = static_cast<double>(kdl_ok) / static_cast<double>(kdl_n);
   state.counters["kdl_in_limits"] = static_cast<double>(kdl_inside) / static_cast<double>(kdl_n);
 }
-BENCHMARK(BM_IkSpeedRatio)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_IkSpeedRatio)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 
 void BM_LegForwardKinematics(benchmark::State& state) {
   const Setup& s = setup();

@@ -34,14 +34,20 @@ double rough_atan2(double y, double x) {
   return y < 0.0 ? -r : r;
 }
 
-// (cos, sin) from an unnormalised pair; false when both are ~0 (every angle is a solution).
-bool normalise_cs(double cc, double ss, double& c, double& s) {
-  const double n2 = cc * cc + ss * ss;
-  if (!(n2 > 1e-48)) return false;  // both perpendicular parts below ~1e-12 m
-  const double inv = 1.0 / std::sqrt(n2);
-  c = cc * inv;
-  s = ss * inv;
+// An angle as an unnormalised (cos, sin) pair (r·cos q, r·sin q), r > 0. Sets it and returns
+// false when both are ~0 (every angle is a solution): the caller then keeps its current angle.
+bool set_cs(double cc, double ss, double& c, double& s) {
+  if (!(cc * cc + ss * ss > 1e-48)) return false;  // both perpendicular parts below ~1e-12 m
+  c = cc;
+  s = ss;
   return true;
+}
+
+// Unit (cos, sin) in place.
+void normalise(double& c, double& s) {
+  const double inv = 1.0 / std::sqrt(c * c + s * s);
+  c *= inv;
+  s *= inv;
 }
 
 }  // namespace
@@ -62,6 +68,7 @@ LegIk::LegIk(const LegSpec& leg, double ball_radius_m) : spec_(leg), ball_radius
   w12_ = w1_.dot(w2_);
   n_ = w1_.cross(w2_);
   n_sq_ = n_.squaredNorm();
+  inv_n_sq_ = 1.0 / n_sq_;
   if (n_sq_ < 1e-12) throw std::invalid_argument(who + ": the j1 and j2 axes are parallel");
   const Eigen::Vector3d d = p_[1] - p_[0];
   const double denom = 1.0 - w12_ * w12_;
@@ -186,7 +193,7 @@ int LegIk::candidates(const Eigen::Vector3d& v, const LegAngles& current, Mode m
     const double alpha = (w12_ * w2c - w1v) * inv_det_;
     const double beta = (w12_ * w1v - w2c) * inv_det_;
     const double norm2 = 0.5 * (c.squaredNorm() + d2);
-    double g2 = (norm2 - alpha * alpha - beta * beta - 2.0 * alpha * beta * w12_) / n_sq_;
+    double g2 = (norm2 - alpha * alpha - beta * beta - 2.0 * alpha * beta * w12_) * inv_n_sq_;
     if (g2 < 0.0) {
       if (g2 < -1e-10 * norm2 && !approximate) continue;
       g2 = 0.0;
@@ -196,12 +203,12 @@ int LegIk::candidates(const Eigen::Vector3d& v, const LegAngles& current, Mode m
     for (int g = 0; g < (gamma > 0.0 ? 2 : 1); ++g) {
       const double gs = g == 0 ? gamma : -gamma;
       Candidate& cand = out[n];
-      if (!normalise_cs(alpha * a1 + gs * a2, alpha * a2 + gs * b2, cand.c[1], cand.s[1])) {
+      if (!set_cs(alpha * a1 + gs * a2, alpha * a2 + gs * b2, cand.c[1], cand.s[1])) {
         cand.c[1] = std::cos(current[1]);
         cand.s[1] = std::sin(current[1]);
       }
       if (filter && !in_limits_cs(1, cand.c[1], cand.s[1])) continue;
-      if (!normalise_cs(beta * v1 + gs * v2, beta * v2 + gs * v4, cand.c[0], cand.s[0])) {
+      if (!set_cs(beta * v1 + gs * v2, beta * v2 + gs * v4, cand.c[0], cand.s[0])) {
         cand.c[0] = std::cos(current[0]);
         cand.s[0] = std::sin(current[0]);
       }
@@ -268,8 +275,11 @@ IkResult LegIk::solve(const Eigen::Vector3d& target_m, FootPoint point,
       clamped[i] = limits_[i].clamp(q[i]);
       moved = moved || clamped[i] != q[i];
     }
+    Candidate& w = cands[best];
+    normalise(w.c[0], w.s[0]);  // only the winner needs unit pairs (for its FK)
+    normalise(w.c[1], w.s[1]);
     const Eigen::Vector3d reached =
-        moved ? forward(clamped, FootPoint::ball_centre) : forward_cs(cands[best].c, cands[best].s);
+        moved ? forward(clamped, FootPoint::ball_centre) : forward_cs(w.c, w.s);
     const double residual = (reached - ball).norm();
     if (residual <= 1e-6) {  // a safety net: the algebra above is exact to ~1e-15 m
       result.status = IkStatus::ok;
@@ -303,8 +313,11 @@ IkResult LegIk::solve(const Eigen::Vector3d& target_m, FootPoint point,
     // the best approximate solutions bound the distance from above.
     const int a = candidates(v, current, Mode::approximate, cands);
     double miss = std::numeric_limits<double>::infinity();
-    for (int i = 0; i < a; ++i)
+    for (int i = 0; i < a; ++i) {
+      normalise(cands[i].c[0], cands[i].s[0]);
+      normalise(cands[i].c[1], cands[i].s[1]);
       miss = std::min(miss, (forward_cs(cands[i].c, cands[i].s) - ball).norm());
+    }
     result.residual_m = std::isfinite(miss) ? miss : 0.0;
   }
   return result;

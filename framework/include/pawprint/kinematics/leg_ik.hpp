@@ -43,8 +43,8 @@ class LegIk {
 
  private:
   struct Candidate {
-    double c[3];  // cos q1..q3
-    double s[3];  // sin q1..q3
+    double c[3];  // r·cos q1..q3 (q1, q2 unnormalised until chosen; q3 unit)
+    double s[3];  // r·sin q1..q3
     double q3;
   };
   enum class Mode {
@@ -58,8 +58,13 @@ class LegIk {
   LegAngles exact_angles(const Candidate& c) const;
   // Inline (not exported from the shared library) so the hot loop can inline them.
   bool in_limits_cs(int joint, double c, double s) const {
-    // q is within half-width of mid ⇔ cos(q − mid) ≥ cos(half): no atan2 needed.
-    return lim_full_[joint] || c * lim_cmid_[joint] + s * lim_smid_[joint] >= lim_cos_half_[joint];
+    // For (c, s) = r·(cos q, sin q): q within half-width of mid ⇔ cos(q − mid) ≥ cos(half)
+    // ⇔ t ≥ h·r with t = c·cos mid + s·sin mid, h = cos(half). Squared: no atan2, no sqrt.
+    if (lim_full_[joint]) return true;
+    const double t = c * lim_cmid_[joint] + s * lim_smid_[joint];
+    const double h = lim_cos_half_[joint];
+    const double h2r2 = h * h * (c * c + s * s);
+    return h >= 0.0 ? (t >= 0.0 && t * t >= h2r2) : (t >= 0.0 || t * t <= h2r2);
   }
   double wrap_into_limits(int joint, double q, double tolerance) const {
     // The representative of q (mod 2π) in [min − tolerance, min − tolerance + 2π).
@@ -75,7 +80,7 @@ class LegIk {
   // subproblem: n = w1 × w2, m1 = w2 − (w1·w2) w1, m2 = w1 − (w1·w2) w2, n1 = w1 × n, n2 = n × w2.
   Eigen::Vector3d w1_, w2_, w3_, s_;
   Eigen::Vector3d n_, m1_, m2_, n1_, n2_;
-  double w12_ = 0.0, n_sq_ = 0.0, inv_det_ = 0.0;
+  double w12_ = 0.0, n_sq_ = 0.0, inv_n_sq_ = 0.0, inv_det_ = 0.0;
   // Knee: c(q3) = ball − S at q1 = q2 = 0 = u + cw·cos q3 + sw·sin q3, and
   // |c|² = k + r·cos(q3 − φ).
   Eigen::Vector3d u_, cw_, sw_;

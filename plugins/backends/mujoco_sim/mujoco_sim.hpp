@@ -1,0 +1,32 @@
+// SPDX-License-Identifier: Apache-2.0
+// The mujoco_sim backend plugin: the ERS-7 simulated in MuJoCo (see simulator.hpp, README.md).
+#pragma once
+
+#include <memory>
+
+#include "pawprint/core/robot_backend.hpp"
+#include "simulator.hpp"
+
+namespace pawprint::sim {
+
+class MujocoSim final : public RobotBackend {
+ public:
+  static ParamSchema schema();
+  static const char* description();
+
+  SensorSnapshot read() override;
+  std::optional<CameraFrame> grab_frame() override;
+  WriteReport write(const JointCommand& command) override;
+  void advance_to(double t_s) override;
+
+  /// The supervisor: ground truth, marks, reset. Valid after configure().
+  Simulator& simulator() { return *sim_; }
+
+ protected:
+  void on_configure(const ParamSet& params) override;
+
+ private:
+  std::unique_ptr<Simulator> sim_;
+};
+
+}  // namespace pawprint::sim

@@ -1,0 +1,1 @@
+pawprint_add_test(test_simulator SOURCES simulator_test.cpp)

@@ -126,6 +126,9 @@ std::string build_mjcf(const RobotModel& model, const World& world, const SimOpt
   // Floor texture. texuniform: texrepeat counts repetitions per metre.
   const Floor& f = world.floor;
   x << "  <asset>\n";
+  // A dim gradient instead of black above the horizon (walls of a room, seen from far away).
+  x << "    <texture name=\"sky\" type=\"skybox\" builtin=\"gradient\" width=\"64\" "
+       "height=\"64\" rgb1=\"0.55 0.58 0.62\" rgb2=\"0.3 0.3 0.32\"/>\n";
   switch (f.kind) {
     case FloorKind::plain:
       x << "    <texture name=\"floor\" type=\"2d\" builtin=\"flat\" width=\"8\" height=\"8\" "

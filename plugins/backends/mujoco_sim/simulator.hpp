@@ -114,8 +114,9 @@ class Simulator {
   /// The head camera's view now (RGB8, rows top to bottom, the description's resolution).
   Image render_head();
   /// A third-person view tracking the trunk. Width/height at most the option's third-person size.
-  Image render_third_person(int width_px, int height_px, double azimuth_deg = 135.0,
-                            double elevation_deg = -25.0, double distance_m = 0.7);
+  /// Azimuth 0 looks along world +x (from behind a robot with yaw 0).
+  Image render_third_person(int width_px, int height_px, double azimuth_deg = 35.0,
+                            double elevation_deg = -30.0, double distance_m = 0.8);
 
   // --- Supervisor --------------------------------------------------------------------------
   Pose body_pose() const;

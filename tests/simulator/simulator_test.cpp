@@ -13,6 +13,7 @@
 #include "pawprint/kinematics/robot_model.hpp"
 #include "pawprint/kinematics/stance.hpp"
 #include "pawprint/runtime/registry.hpp"
+#include "pawprint/vision/color.hpp"
 #include "simulator.hpp"
 
 namespace pawprint::sim {
@@ -253,6 +254,45 @@ TEST(Camera, FramesAt30HzCarryHeadAngles) {
     }
   }
   EXPECT_EQ(frames, 7);  // t = 0.002, 0.034, 0.068, 0.1, 0.134, 0.168, 0.2
+}
+
+// The YCbCr frame is the rendered RGB through BT.601 full range: Y against the textbook float
+// formula, and back to RGB within the 8-bit rounding of the round trip.
+TEST(Camera, YCbCrFrameConvertsBackToTheRgbFrame) {
+  World world;
+  Diagnostics d;
+  world = *load_world(
+      std::filesystem::path(PAWPRINT_SOURCE_DIR) / "configs/worlds/green_carpet_disc.yaml", d);
+  SimOptions o;
+  o.frame_format = PixelFormat::ycbcr_ers7;
+  Simulator sim(robot(), world, o);
+  JointCommand look_down;
+  look_down.target_rad[index_of(JointId::head_tilt)] = -0.9;
+  sim.command(look_down);
+  sim.advance_to(0.5);
+  sim.take_frame();
+  sim.advance_to(0.5 + 1.0 / 30.0);
+  const auto frame = sim.take_frame();
+  ASSERT_TRUE(frame.has_value());
+  const Image rgb = sim.render_head();  // same state: no step since the capture
+  const Image& ycc = frame->image;
+  ASSERT_EQ(ycc.format, PixelFormat::ycbcr_ers7);
+  ASSERT_EQ(ycc.width, rgb.width);
+  const Image back = vision::ycbcr_ers7_to_rgb(ycc);
+  int worst_y = 0, worst_rgb = 0, chroma_pixels = 0;
+  for (int v = 0; v < rgb.height; ++v)
+    for (int u = 0; u < rgb.width; ++u) {
+      const std::uint8_t* p = rgb.row(v) + 3 * u;
+      const double y = 0.299 * p[0] + 0.587 * p[1] + 0.114 * p[2];
+      // Row v of the ERS-7 layout: Y row, Cr row, Cb row.
+      worst_y = std::max(worst_y, static_cast<int>(std::lround(std::fabs(ycc.row(v)[u] - y))));
+      chroma_pixels += ycc.row(v)[rgb.width + u] != 128;
+      for (int c = 0; c < 3; ++c)
+        worst_rgb = std::max(worst_rgb, std::abs(int(back.row(v)[3 * u + c]) - int(p[c])));
+    }
+  EXPECT_LE(worst_y, 1);
+  EXPECT_LE(worst_rgb, 3);
+  EXPECT_GT(chroma_pixels, rgb.width * rgb.height / 2);  // a green carpet is not grey
 }
 
 TEST(Physics, StandsStillFor30Seconds) {

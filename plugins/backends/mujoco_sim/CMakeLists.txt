@@ -3,8 +3,6 @@
 find_package(mujoco REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-# PNG output for `pawprint sim snapshot` (until pawprint_vision's writer is merged).
-find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
 pawprint_add_plugin(NAME mujoco_sim STAGE backend
   SOURCES mujoco_sim.cpp simulator.cpp world.cpp snapshot.cpp
-  LIBRARIES mujoco::mujoco PkgConfig::OSMESA opencv_core opencv_imgcodecs)
+  LIBRARIES mujoco::mujoco PkgConfig::OSMESA pawprint_vision)  # vision: colour model, PNG

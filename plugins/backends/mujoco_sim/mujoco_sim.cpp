@@ -20,6 +20,8 @@ ParamSchema MujocoSim::schema() {
   s.number("max_torque_nm", 5.4542, "servo torque limit").range(0.01, 100.0);
   s.number("friction", 1.0, "paw-floor friction coefficient").range(0.0, 10.0);
   s.number("camera_rate_hz", 30.0, "head frames per second (0: no camera)").range(0.0, 120.0);
+  s.choice("pixel_format", {"rgb8", "ycbcr_ers7"}, "rgb8",
+           "head frame format (ycbcr_ers7: BT.601 full range, the ERS-7 band layout)");
   s.boolean("shadows", false, "render shadows (costly on the CPU)");
   s.integer("msaa_samples", 0, "offscreen anti-aliasing samples (costly on the CPU)").range(0, 16);
   s.number("joint_noise_rad", 0.0, "Gaussian noise on measured joint angles").range(0.0, 0.1);
@@ -60,6 +62,8 @@ void MujocoSim::on_configure(const ParamSet& p) {
   o.max_torque_nm = p.get_number("max_torque_nm");
   o.friction = p.get_number("friction");
   o.camera_rate_hz = p.get_number("camera_rate_hz");
+  o.frame_format =
+      p.get_string("pixel_format") == "ycbcr_ers7" ? PixelFormat::ycbcr_ers7 : PixelFormat::rgb8;
   o.shadows = p.get_bool("shadows");
   o.msaa_samples = static_cast<int>(p.get_int("msaa_samples"));
   o.joint_noise_rad = p.get_number("joint_noise_rad");

@@ -15,6 +15,7 @@
 #include "pawprint/core/errors.hpp"
 #include "pawprint/kinematics/robot_model.hpp"
 #include "pawprint/kinematics/stance.hpp"
+#include "pawprint/vision/color.hpp"
 
 namespace pawprint::sim {
 namespace {
@@ -509,7 +510,9 @@ void Simulator::step() {
   mj_step(m_, d_);
   if (options_.camera_rate_hz > 0.0 && d_->time + 1e-9 >= next_capture_s_) {
     CameraFrame frame;
-    frame.image = render_head();
+    frame.image = options_.frame_format == PixelFormat::ycbcr_ers7
+                      ? vision::rgb_to_ycbcr_ers7(render_head())
+                      : render_head();
     frame.timestamp_s = d_->time;
     frame.sequence = frame_sequence_++;
     frame.head.tilt_rad = d_->qpos[qpos_adr_[index_of(JointId::head_tilt)]];

@@ -45,9 +45,12 @@ struct SimOptions {
   double friction = 1.0;             ///< paw–floor sliding friction coefficient
   double inertia_radius_m = 0.01;    ///< each point mass is a solid sphere of this radius
   double camera_rate_hz = 30.0;      ///< head frames per second (0: no head camera)
-  bool shadows = false;              ///< shadow maps: the largest rendering cost on the CPU
-  int msaa_samples = 0;              ///< offscreen multisampling (0 = off)
-  int third_width_px = 640;          ///< largest third-person view (fixes the offscreen size)
+  /// Format of the head frames: rgb8, or the ERS-7 layout ycbcr_ers7, converted from the rendered
+  /// RGB with pawprint_vision's colour model (BT.601 full range).
+  PixelFormat frame_format = PixelFormat::rgb8;
+  bool shadows = false;      ///< shadow maps: the largest rendering cost on the CPU
+  int msaa_samples = 0;      ///< offscreen multisampling (0 = off)
+  int third_width_px = 640;  ///< largest third-person view (fixes the offscreen size)
   int third_height_px = 480;
   double joint_noise_rad = 0.0;  ///< Gaussian noise on the measured joint angles
   std::uint64_t seed = 1;        ///< seeds the noise; same seed, same run

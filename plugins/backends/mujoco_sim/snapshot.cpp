@@ -5,8 +5,7 @@
 #include <cstring>
 #include <stdexcept>
 
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
+#include "pawprint/vision/image_io.hpp"
 
 namespace pawprint::sim {
 
@@ -26,14 +25,7 @@ Image side_by_side(Simulator& sim, int third_width_px, int third_height_px) {
 }
 
 void write_png(const std::filesystem::path& file, const Image& rgb) {
-  if (rgb.format != PixelFormat::rgb8) throw std::runtime_error("write_png: needs an RGB8 image");
-  cv::Mat bgr(rgb.height, rgb.width, CV_8UC3);
-  for (int v = 0; v < rgb.height; ++v)
-    for (int u = 0; u < rgb.width; ++u) {
-      const std::uint8_t* p = rgb.row(v) + 3 * u;
-      bgr.at<cv::Vec3b>(v, u) = cv::Vec3b(p[2], p[1], p[0]);
-    }
-  if (!cv::imwrite(file.string(), bgr)) throw std::runtime_error("cannot write " + file.string());
+  vision::write_image(file, rgb);
 }
 
 }  // namespace pawprint::sim

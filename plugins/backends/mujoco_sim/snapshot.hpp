@@ -13,7 +13,7 @@ namespace pawprint::sim {
 /// third-person view, in one RGB8 image.
 Image side_by_side(Simulator& sim, int third_width_px, int third_height_px);
 
-/// Writes an RGB8 image as PNG (OpenCV). Throws std::runtime_error on failure.
+/// Writes an image as PNG (pawprint_vision). Throws vision::ImageIoError on failure.
 void write_png(const std::filesystem::path& file, const Image& rgb);
 
 }  // namespace pawprint::sim

@@ -22,6 +22,7 @@ ParamSchema MujocoSim::schema() {
   s.number("camera_rate_hz", 30.0, "head frames per second (0: no camera)").range(0.0, 120.0);
   s.choice("pixel_format", {"rgb8", "ycbcr_ers7"}, "rgb8",
            "head frame format (ycbcr_ers7: BT.601 full range, the ERS-7 band layout)");
+  s.boolean("sky", true, "gradient sky above the horizon (else black)");
   s.boolean("shadows", false, "render shadows (costly on the CPU)");
   s.integer("msaa_samples", 0, "offscreen anti-aliasing samples (costly on the CPU)").range(0, 16);
   s.number("joint_noise_rad", 0.0, "Gaussian noise on measured joint angles").range(0.0, 0.1);
@@ -65,6 +66,7 @@ void MujocoSim::on_configure(const ParamSet& p) {
   o.frame_format =
       p.get_string("pixel_format") == "ycbcr_ers7" ? PixelFormat::ycbcr_ers7 : PixelFormat::rgb8;
   o.shadows = p.get_bool("shadows");
+  o.sky = p.get_bool("sky");
   o.msaa_samples = static_cast<int>(p.get_int("msaa_samples"));
   o.joint_noise_rad = p.get_number("joint_noise_rad");
   o.seed = static_cast<std::uint64_t>(p.get_int("seed"));

@@ -332,7 +332,7 @@ struct Simulator::Renderer {
   mjrContext context;
   mjvOption option;
 
-  Renderer(const mjModel* m, bool shadows) {
+  Renderer(const mjModel* m, bool shadows, bool sky) {
     width = m->vis.global.offwidth;
     height = m->vis.global.offheight;
     gl = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
@@ -345,6 +345,7 @@ struct Simulator::Renderer {
     mjv_makeScene(m, &scene, 2000);
     mjr_makeContext(m, &context, mjFONTSCALE_100);
     scene.flags[mjRND_SHADOW] = shadows ? 1 : 0;
+    scene.flags[mjRND_SKYBOX] = sky ? 1 : 0;
   }
   ~Renderer() {
     make_current();
@@ -567,7 +568,7 @@ std::optional<CameraFrame> Simulator::take_frame() {
 
 Image Simulator::render(int camera_id, int width, int height, double azimuth, double elevation,
                         double distance) {
-  if (!renderer_) renderer_ = std::make_unique<Renderer>(m_, options_.shadows);
+  if (!renderer_) renderer_ = std::make_unique<Renderer>(m_, options_.shadows, options_.sky);
   if (width > renderer_->width || height > renderer_->height)
     throw BackendError("mujoco_sim: view larger than the offscreen buffer");
   renderer_->make_current();

@@ -48,10 +48,13 @@ struct SimOptions {
   /// Format of the head frames: rgb8, or the ERS-7 layout ycbcr_ers7, converted from the rendered
   /// RGB with pawprint_vision's colour model (BT.601 full range).
   PixelFormat frame_format = PixelFormat::rgb8;
-  bool shadows = false;      ///< shadow maps: the largest rendering cost on the CPU
-  int msaa_samples = 0;      ///< offscreen multisampling (0 = off)
-  int third_width_px = 640;  ///< largest third-person view (fixes the offscreen size)
-  int third_height_px = 480;
+  bool shadows = false;  ///< shadow maps: the largest rendering cost on the CPU
+  bool sky = true;       ///< a gradient above the horizon (else black)
+  int msaa_samples = 0;  ///< offscreen multisampling (0 = off)
+  /// Largest third-person view. It fixes the offscreen buffer (2.2.2 cannot resize it); 0 keeps
+  /// the buffer at the head camera's size, which is cheapest to clear every frame.
+  int third_width_px = 0;
+  int third_height_px = 0;
   double joint_noise_rad = 0.0;  ///< Gaussian noise on the measured joint angles
   std::uint64_t seed = 1;        ///< seeds the noise; same seed, same run
   double fall_tilt_rad = 1.0;    ///< trunk tilt beyond which the robot counts as fallen

@@ -1,0 +1,4 @@
+add_executable(bench_simulator simulator_bench.cpp)
+target_link_libraries(bench_simulator PRIVATE pawprint_framework benchmark::benchmark)
+pawprint_link_plugins(bench_simulator)
+target_compile_definitions(bench_simulator PRIVATE PAWPRINT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -9,9 +9,9 @@ namespace pawprint::sim {
 
 ParamSchema MujocoSim::schema() {
   ParamSchema s;
-  s.path("world", "", "world file (configs/worlds/*.yaml); empty: a plain grey floor, no marks");
+  s.path("world", "", "world file (configs/worlds/*.yaml); unset: a plain grey floor, no marks");
   s.path("robot_description", "",
-         "robot description used when the config has no robot: section; empty: "
+         "robot description used when the config has no robot: section; unset: "
          "configs/robots/ers7.yaml");
   s.number("timestep_ms", 2.0, "physics step").range(0.1, 10.0);
   s.number("kp_nm_per_rad", 10.0, "position-servo stiffness").range(0.01, 1000.0);

@@ -9,10 +9,13 @@
 #include <random>
 
 #include "mujoco_sim.hpp"
+#include "pawprint/core/clock.hpp"
 #include "pawprint/core/errors.hpp"
 #include "pawprint/kinematics/robot_model.hpp"
 #include "pawprint/kinematics/stance.hpp"
+#include "pawprint/runtime/pipeline.hpp"
 #include "pawprint/runtime/registry.hpp"
+#include "pawprint/runtime/scheduler.hpp"
 #include "pawprint/vision/color.hpp"
 #include "simulator.hpp"
 
@@ -183,15 +186,20 @@ TEST(Camera, MarkAppearsAtPinholePredictedPixel) {
   sim.place_mark("target", hit.head<2>(), yaw);
   EXPECT_NEAR((sim.mark("target").position_m - hit.head<2>()).norm(), 0.0, 1e-12);
 
-  std::vector<Eigen::Vector2d> poly;
-  for (const auto& c : {Eigen::Vector2d(1, 1), Eigen::Vector2d(-1, 1), Eigen::Vector2d(-1, -1),
-                        Eigen::Vector2d(1, -1)}) {
-    const Eigen::Vector2d off = Eigen::Rotation2Dd(yaw) * (0.5 * mark.size_m * c);
-    const Eigen::Vector3d p(hit.x() + off.x(), hit.y() + off.y(), top);
-    const auto px = project(k, axes_w.transpose() * (p - cam_w));
-    ASSERT_TRUE(px.has_value());
-    poly.push_back(*px - Eigen::Vector2d(0.5, 0.5));
-  }
+  // The mark is a thin box: its silhouette is the convex hull of its 8 projected corners (the
+  // near side face shows as a sliver below the top face).
+  std::vector<Eigen::Vector2d> corners;
+  for (double z : {0.0, top})
+    for (const auto& c : {Eigen::Vector2d(1, 1), Eigen::Vector2d(-1, 1), Eigen::Vector2d(-1, -1),
+                          Eigen::Vector2d(1, -1)}) {
+      const Eigen::Vector2d off = Eigen::Rotation2Dd(yaw) * (0.5 * mark.size_m * c);
+      const Eigen::Vector3d p(hit.x() + off.x(), hit.y() + off.y(), z);
+      const auto px = project(k, axes_w.transpose() * (p - cam_w));
+      ASSERT_TRUE(px.has_value());
+      corners.push_back(*px - Eigen::Vector2d(0.5, 0.5));
+    }
+  const std::vector<Eigen::Vector2d> poly = convex_hull(corners);
+  ASSERT_GE(poly.size(), 4u);
   auto inside = [&](double u, double v) {
     bool in = false;
     for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
@@ -223,7 +231,10 @@ TEST(Camera, MarkAppearsAtPinholePredictedPixel) {
   ASSERT_GT(n_exp, 50);
   ASSERT_GT(n_red, 50);
   const Eigen::Vector2d c_red = sum_red / n_red, c_exp = sum_exp / n_exp;
-  EXPECT_LT((c_red - c_exp).norm(), 1.0)
+  RecordProperty("centroid_error_px", std::to_string((c_red - c_exp).norm()));
+  // The issue asks for < 1 px; measured ≈ 0.04 px, so hold it to 0.25 px: a half-pixel
+  // convention slip (corner vs centre origin) would show as 0.5 px.
+  EXPECT_LT((c_red - c_exp).norm(), 0.25)
       << "rendered " << c_red.transpose() << " predicted " << c_exp.transpose();
   // Only edge pixels may disagree.
   EXPECT_LT(disagree, static_cast<long>(4 * std::sqrt(static_cast<double>(n_exp)) * 2));
@@ -410,6 +421,50 @@ TEST(Supervisor, MovingMarkFollowsPathAndResetIsDeterministic) {
   sim.advance_to(3.5);
   EXPECT_EQ(sim.mark("walker").position_m, Eigen::Vector2d(0.5, 0.5));  // placed: stays
   EXPECT_THROW(sim.mark("nobody"), std::out_of_range);
+}
+
+// End to end through the framework: a config with the simulator as backend, the colour-mask
+// detector and hold_posture looking down; the scheduler drives read → grab → write → advance.
+TEST(Pipeline, SchedulerDrivesTheSimulatorAndTheMarkIsDetected) {
+  const std::string config = std::string(R"(
+schema_version: 1
+scheduler: { period_ms: 32 }
+backend:
+  plugin: mujoco_sim
+  params: { world: )") + PAWPRINT_SOURCE_DIR +
+                             R"(/configs/worlds/grey_floor_red_mark.yaml }
+pipeline:
+  detection: { plugin: color_mask }
+behavior:
+  plugin: hold_posture
+  params: { head_rad: [-0.9, 0.0, 0.0], max_speed_rad_s: 2.0 }
+)";
+  SimClock clock;
+  auto p = load_pipeline_text(config, "sim_pipeline.yaml", clock);
+  p->activate();
+  Scheduler s(*p, clock);
+  std::size_t frames = 0, detected = 0;
+  Eigen::Vector2d last_px = Eigen::Vector2d::Zero();
+  s.run_until(
+      [&] {
+        const Perception& per = s.last_perception();
+        if (per.frame != nullptr) ++frames;
+        if (!per.detections.empty()) {
+          ++detected;
+          last_px = per.detections.front().centre_px;
+        }
+        return detected >= 3;
+      },
+      120);
+  auto& sim = dynamic_cast<MujocoSim&>(*p->backend()).simulator();
+  EXPECT_GE(frames, detected);
+  EXPECT_GE(detected, 3u) << "frames " << frames;
+  EXPECT_FALSE(sim.fallen());
+  EXPECT_NEAR(sim.time_s(), clock.now_s(), 0.002);
+  // The mark (0.25 m ahead, 2 cm left) is seen in the middle columns, left of centre or near it.
+  EXPECT_GT(last_px.x(), 40.0);
+  EXPECT_LT(last_px.x(), 168.0);
+  p->deactivate();
 }
 
 }  // namespace

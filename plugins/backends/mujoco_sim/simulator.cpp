@@ -368,7 +368,11 @@ Simulator::Simulator(std::shared_ptr<const RobotModel> robot, World world, SimOp
   if (!robot_) throw BackendError("mujoco_sim: no robot model");
   install_mujoco_error_handlers();
   JointVector start = robot_->default_posture();
-  if (!world_.robot.posture.empty()) start = robot_->posture(world_.robot.posture);
+  try {
+    if (!world_.robot.posture.empty()) start = robot_->posture(world_.robot.posture);
+  } catch (const std::out_of_range& e) {
+    throw BackendError("mujoco_sim: world '" + world_.name + "': " + e.what());
+  }
   const Pose pose = standing_pose(start);
   mjcf_ = build_mjcf(*robot_, world_, options_, pose.position_m, Eigen::Quaterniond(pose.rotation));
 

@@ -121,8 +121,8 @@ class Simulator {
   Image render_head();
   /// A third-person view tracking the trunk. Width/height at most the option's third-person size.
   /// Azimuth 0 looks along world +x (from behind a robot with yaw 0).
-  Image render_third_person(int width_px, int height_px, double azimuth_deg = 35.0,
-                            double elevation_deg = -30.0, double distance_m = 0.8);
+  Image render_third_person(int width_px, int height_px, double azimuth_deg = 65.0,
+                            double elevation_deg = -30.0, double distance_m = 0.9);
 
   // --- Supervisor --------------------------------------------------------------------------
   Pose body_pose() const;

@@ -111,7 +111,10 @@ TEST(Model, PawAndCameraPosesEqualKinematics) {
   EXPECT_LT(worst_pos, 1e-4);
   EXPECT_LT(worst_cam, 1e-4);
   EXPECT_LT(worst_axes * 180.0 / kPi, 0.05);
-  RecordProperty("worst_paw_error_m", std::to_string(worst_pos));
+  char text[96];
+  std::snprintf(text, sizeof text, "paw %.3g m, camera %.3g m, axes %.3g deg", worst_pos, worst_cam,
+                worst_axes * 180.0 / kPi);
+  RecordProperty("worst_errors", text);
 }
 
 TEST(Backend, WriteClampsAndReportsAndNeverExceedsLimits) {

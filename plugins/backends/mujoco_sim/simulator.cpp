@@ -351,6 +351,8 @@ struct Simulator::Renderer {
     make_current();
     mjr_freeContext(&context);
     mjv_freeScene(&scene);
+    // Unbind first: Mesa frees a context's framebuffer only when it is no longer current.
+    OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
     OSMesaDestroyContext(gl);
   }
   /// The context must be current in the calling thread, or every GL call silently does

@@ -111,7 +111,7 @@ std::string build_mjcf(const RobotModel& model, const World& world, const SimOpt
   std::ostringstream x;
   x << "<mujoco model=\"" << desc.name << "\">\n";
   x << "  <compiler angle=\"radian\" autolimits=\"true\"/>\n";
-  x << "  <option timestep=\"" << num(o.timestep_s) << "\" integrator=\"implicit\"/>\n";
+  x << "  <option timestep=\"" << num(o.timestep_s) << "\" integrator=\"Euler\"/>\n";
   x << "  <statistic extent=\"1\" center=\"0 0 0.1\"/>\n";
   x << "  <visual>\n";
   x << "    <global offwidth=\"" << std::max(o.third_width_px, cam.width_px) << "\" offheight=\""

@@ -69,8 +69,9 @@ struct HeadSpec {
   Eigen::Matrix3d camera_axes = Eigen::Matrix3d::Identity();
 };
 
-/// Pinhole intrinsics. Pixel coordinates: u right, v down, (0, 0) at the top-left corner of the
-/// top-left pixel (so pixel (i, j) has its centre at (i + 0.5, j + 0.5)).
+/// Pinhole intrinsics. Pixel coordinates as in core/image.hpp: u right, v down, pixel centres at
+/// integer coordinates (the top-left pixel's centre is (0, 0)), so a W×H image's centre is
+/// ((W−1)/2, (H−1)/2).
 /// A camera-frame direction (x right, y down, z optical) projects to
 ///   u = cx + fx·x/z,  v = cy + fy·y/z.
 struct PinholeIntrinsics {

@@ -183,9 +183,9 @@ TEST(Camera, MarkAppearsAtPinholePredictedPixel) {
   const Eigen::Vector3d cam_w = body.rotation * cam_b.position_m + body.position_m;
   const Eigen::Matrix3d axes_w = body.rotation * cam_b.axes;
   // Put the mark where the ray through a chosen pixel meets the floor, off-centre on purpose.
-  // PinholeIntrinsics has its origin at the top-left pixel's corner; image.hpp's pixel centres
-  // are integers: u_image = u_pinhole − 0.5.
-  const Eigen::Vector2d aim_px(130.0 + 0.5, 95.0 + 0.5);
+  // PinholeIntrinsics (kinematics, after the merge) uses image.hpp's convention: pixel centres at
+  // integers, so projections compare with pixel indices directly.
+  const Eigen::Vector2d aim_px(130.0, 95.0);
   const Eigen::Vector3d ray_w = axes_w * pixel_ray(k, aim_px);
   ASSERT_LT(ray_w.z(), 0.0);
   const double top = sim.mark("target").top_z_m;
@@ -204,7 +204,7 @@ TEST(Camera, MarkAppearsAtPinholePredictedPixel) {
       const Eigen::Vector3d p(hit.x() + off.x(), hit.y() + off.y(), z);
       const auto px = project(k, axes_w.transpose() * (p - cam_w));
       ASSERT_TRUE(px.has_value());
-      corners.push_back(*px - Eigen::Vector2d(0.5, 0.5));
+      corners.push_back(*px);
     }
   const std::vector<Eigen::Vector2d> poly = convex_hull(corners);
   ASSERT_GE(poly.size(), 4u);

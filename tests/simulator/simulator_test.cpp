@@ -183,7 +183,8 @@ TEST(Camera, MarkAppearsAtPinholePredictedPixel) {
   const Eigen::Vector3d cam_w = body.rotation * cam_b.position_m + body.position_m;
   const Eigen::Matrix3d axes_w = body.rotation * cam_b.axes;
   // Put the mark where the ray through a chosen pixel meets the floor, off-centre on purpose.
-  // PinholeIntrinsics and image.hpp share one convention: pixel centres at integers.
+  // PinholeIntrinsics (kinematics, after the merge) uses image.hpp's convention: pixel centres at
+  // integers, so projections compare with pixel indices directly.
   const Eigen::Vector2d aim_px(130.0, 95.0);
   const Eigen::Vector3d ray_w = axes_w * pixel_ray(k, aim_px);
   ASSERT_LT(ray_w.z(), 0.0);

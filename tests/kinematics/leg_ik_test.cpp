@@ -42,7 +42,9 @@ TEST(LegIk, RoundTripReproducesPointAndAngles) {
       ASSERT_TRUE(in_limits(*m, leg, r.angles_rad));
     }
     EXPECT_LT(worst_rad, 1e-6) << leg_name(leg);
-    RecordProperty(std::string(leg_name(leg)) + "_worst_m", std::to_string(worst_m));
+    char worst[32];
+    std::snprintf(worst, sizeof worst, "%.3g", worst_m);
+    RecordProperty(std::string(leg_name(leg)) + "_worst_m", worst);
   }
 }
 

@@ -235,8 +235,9 @@ void read_camera(const ConfigNode& n, CameraSpec& cam) {
     fov.fx_px = 0.5 * cam.width_px / std::tan(0.5 * cam.horizontal_fov_rad);
   if (cam.vertical_fov_rad > 0.0)
     fov.fy_px = 0.5 * cam.height_px / std::tan(0.5 * cam.vertical_fov_rad);
-  fov.cx_px = 0.5 * cam.width_px;
-  fov.cy_px = 0.5 * cam.height_px;
+  // Pixel centres are at integer coordinates (core/image.hpp), so the image centre is (W−1)/2.
+  fov.cx_px = 0.5 * (cam.width_px - 1);
+  fov.cy_px = 0.5 * (cam.height_px - 1);
 
   if (const ConfigNode c = n["calibrated"]; c.present() && c.expect_map()) {
     c.check_keys({"fx_px", "fy_px", "cx_px", "cy_px", "distortion"});

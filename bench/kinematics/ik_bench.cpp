@@ -125,6 +125,36 @@ void BM_ExactIk(benchmark::State& state) {
 }
 BENCHMARK(BM_ExactIk)->DenseRange(0, 3);
 
+// The exact IK alone in batches of 1024 solves over all four legs: the mean, and the best batch
+// (the least disturbed by other processes on this shared machine), in ns per solve.
+void BM_ExactIkBatches(benchmark::State& state) {
+  using clock = std::chrono::steady_clock;
+  const Setup& s = setup();
+  double total_ns = 0, best = std::numeric_limits<double>::infinity();
+  std::size_t n = 0, ok = 0;
+  for (auto _ : state) {
+    for (const LegSetup& ls : s.legs) {
+      const LegIk& ik = s.model->leg_ik(ls.leg);
+      for (std::size_t chunk = 0; chunk < ls.targets.size(); chunk += 1024) {
+        const auto t0 = clock::now();
+        for (std::size_t k = chunk; k < chunk + 1024; ++k) {
+          const IkResult r = ik.solve(ls.targets[k], FootPoint::ball_centre, ls.seed);
+          benchmark::DoNotOptimize(r);
+          ok += r.ok() && r.residual_m < 1e-9;
+        }
+        const double t = std::chrono::duration<double, std::nano>(clock::now() - t0).count();
+        total_ns += t;
+        best = std::min(best, t / 1024);
+        n += 1024;
+      }
+    }
+  }
+  state.counters["ns_per_solve"] = total_ns / static_cast<double>(n);
+  state.counters["ns_per_solve_best"] = best;
+  state.counters["success"] = static_cast<double>(ok) / static_cast<double>(n);
+}
+BENCHMARK(BM_ExactIkBatches)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+
 void BM_KdlLma(benchmark::State& state) {
   const Setup& s = setup();
   const LegSetup& ls = s.legs[static_cast<std::size_t>(state.range(0))];

@@ -41,10 +41,12 @@ TEST(LegIk, RoundTripReproducesPointAndAngles) {
       ASSERT_LE(r.residual_m, 1e-9);
       ASSERT_TRUE(in_limits(*m, leg, r.angles_rad));
     }
-    EXPECT_LT(worst_rad, 1e-6) << leg_name(leg);
+    EXPECT_LT(worst_rad, 1e-8) << leg_name(leg);  // 1.2e-10 seen, near straight knees
     char worst[32];
     std::snprintf(worst, sizeof worst, "%.3g", worst_m);
     RecordProperty(std::string(leg_name(leg)) + "_worst_m", worst);
+    std::snprintf(worst, sizeof worst, "%.3g", worst_rad);
+    RecordProperty(std::string(leg_name(leg)) + "_worst_rad", worst);
   }
 }
 

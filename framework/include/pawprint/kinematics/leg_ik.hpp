@@ -19,6 +19,12 @@
 #include "pawprint/core/leg_solver.hpp"
 #include "pawprint/kinematics/robot_model.hpp"
 
+#if defined(__GNUC__)
+#define PAWPRINT_KINEMATICS_HIDDEN __attribute__((visibility("hidden")))
+#else
+#define PAWPRINT_KINEMATICS_HIDDEN
+#endif
+
 namespace pawprint {
 
 class LegIk {
@@ -52,10 +58,12 @@ class LegIk {
     in_limits,    // only those inside every limit (j3 and j2 are tested before j1 is solved)
     approximate,  // also best-effort ones where none is exact (for out-of-reach residuals)
   };
-  int candidates(const Eigen::Vector3d& v, const LegAngles& current, Mode mode,
-                 Candidate* out) const;
-  Eigen::Vector3d forward_cs(const double* c, const double* s) const;
-  LegAngles exact_angles(const Candidate& c) const;
+  // Hidden: not exported from the shared library, so calls from solve() are direct and can be
+  // inlined (an exported function in -fPIC code may be interposed, which blocks both).
+  PAWPRINT_KINEMATICS_HIDDEN int candidates(const Eigen::Vector3d& v, const LegAngles& current,
+                                            Mode mode, Candidate* out) const;
+  PAWPRINT_KINEMATICS_HIDDEN Eigen::Vector3d forward_cs(const double* c, const double* s) const;
+  PAWPRINT_KINEMATICS_HIDDEN LegAngles exact_angles(const Candidate& c) const;
   // Inline (not exported from the shared library) so the hot loop can inline them.
   bool in_limits_cs(int joint, double c, double s) const {
     // For (c, s) = r·(cos q, sin q): q within half-width of mid ⇔ cos(q − mid) ≥ cos(half)

@@ -106,6 +106,7 @@ LegIk::LegIk(const LegSpec& leg, double ball_radius_m) : spec_(leg), ball_radius
   const double a = 2.0 * u_.dot(cw_);
   const double b = 2.0 * u_.dot(sw_);
   r_ = std::hypot(a, b);
+  inv_r_ = r_ > 0.0 ? 1.0 / r_ : 0.0;
   phi_ = std::atan2(b, a);
   cphi_ = std::cos(phi_);
   sphi_ = std::sin(phi_);
@@ -167,7 +168,7 @@ int LegIk::candidates(const Eigen::Vector3d& v, const LegAngles& current, Mode m
     s3s[0] = std::sin(current[2]);
     n3 = 1;
   } else {
-    double x = (d2 - k_) / r_;
+    double x = (d2 - k_) * inv_r_;
     if (std::abs(x) > 1.0 + kReachTolerance && !approximate) return 0;
     x = std::clamp(x, -1.0, 1.0);
     const double beta = std::acos(x);

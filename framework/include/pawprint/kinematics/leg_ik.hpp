@@ -92,7 +92,7 @@ class LegIk {
   // Knee: c(q3) = ball − S at q1 = q2 = 0 = u + cw·cos q3 + sw·sin q3, and
   // |c|² = k + r·cos(q3 − φ).
   Eigen::Vector3d u_, cw_, sw_;
-  double k_ = 0.0, r_ = 0.0, cphi_ = 1.0, sphi_ = 0.0, phi_ = 0.0;
+  double k_ = 0.0, r_ = 0.0, inv_r_ = 0.0, cphi_ = 1.0, sphi_ = 0.0, phi_ = 0.0;
   double reach_min_ = 0.0, reach_max_ = 0.0;
   // Limits as cos/sin of the middle and cos(half-width + tolerance): a test on (cos, sin) pairs.
   std::array<double, 3> lim_cmid_{}, lim_smid_{}, lim_cos_half_{};

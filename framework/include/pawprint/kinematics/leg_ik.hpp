@@ -19,6 +19,12 @@
 #include "pawprint/core/leg_solver.hpp"
 #include "pawprint/kinematics/robot_model.hpp"
 
+#if defined(__GNUC__)
+#define PAWPRINT_KINEMATICS_HIDDEN __attribute__((visibility("hidden")))
+#else
+#define PAWPRINT_KINEMATICS_HIDDEN
+#endif
+
 namespace pawprint {
 
 class LegIk {
@@ -52,10 +58,12 @@ class LegIk {
     in_limits,    // only those inside every limit (j3 and j2 are tested before j1 is solved)
     approximate,  // also best-effort ones where none is exact (for out-of-reach residuals)
   };
-  int candidates(const Eigen::Vector3d& v, const LegAngles& current, Mode mode,
-                 Candidate* out) const;
-  Eigen::Vector3d forward_cs(const double* c, const double* s) const;
-  LegAngles exact_angles(const Candidate& c) const;
+  // Hidden: not exported from the shared library, so calls from solve() are direct and can be
+  // inlined (an exported function in -fPIC code may be interposed, which blocks both).
+  PAWPRINT_KINEMATICS_HIDDEN int candidates(const Eigen::Vector3d& v, const LegAngles& current,
+                                            Mode mode, Candidate* out) const;
+  PAWPRINT_KINEMATICS_HIDDEN Eigen::Vector3d forward_cs(const double* c, const double* s) const;
+  PAWPRINT_KINEMATICS_HIDDEN LegAngles exact_angles(const Candidate& c) const;
   // Inline (not exported from the shared library) so the hot loop can inline them.
   bool in_limits_cs(int joint, double c, double s) const {
     // For (c, s) = r·(cos q, sin q): q within half-width of mid ⇔ cos(q − mid) ≥ cos(half)
@@ -84,7 +92,7 @@ class LegIk {
   // Knee: c(q3) = ball − S at q1 = q2 = 0 = u + cw·cos q3 + sw·sin q3, and
   // |c|² = k + r·cos(q3 − φ).
   Eigen::Vector3d u_, cw_, sw_;
-  double k_ = 0.0, r_ = 0.0, cphi_ = 1.0, sphi_ = 0.0, phi_ = 0.0;
+  double k_ = 0.0, r_ = 0.0, inv_r_ = 0.0, cphi_ = 1.0, sphi_ = 0.0, phi_ = 0.0;
   double reach_min_ = 0.0, reach_max_ = 0.0;
   // Limits as cos/sin of the middle and cos(half-width + tolerance): a test on (cos, sin) pairs.
   std::array<double, 3> lim_cmid_{}, lim_smid_{}, lim_cos_half_{};

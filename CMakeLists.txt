@@ -39,8 +39,7 @@ add_subdirectory(framework)
 
 # Plugins and behaviours are discovered: a new folder with a CMakeLists.txt is all it takes.
 file(GLOB pawprint_plugin_lists CONFIGURE_DEPENDS
-  ${CMAKE_SOURCE_DIR}/plugins/*/*/CMakeLists.txt
-  ${CMAKE_SOURCE_DIR}/behaviors/*/CMakeLists.txt)
+  ${CMAKE_SOURCE_DIR}/plugins/*/*/CMakeLists.txt)
 list(SORT pawprint_plugin_lists)
 foreach(list_file IN LISTS pawprint_plugin_lists)
   get_filename_component(dir ${list_file} DIRECTORY)

@@ -76,9 +76,9 @@ TEST(PluginLibrary, WrongApiVersionRegistersNothing) {
 TEST(PluginLibrary, DuplicateNameNamesBothSources) {
   const std::string e = load_error(PAWPRINT_TEST_LIB_DUPLICATE);
   EXPECT_NE(e.find(PAWPRINT_TEST_LIB_DUPLICATE), std::string::npos) << e;
-  EXPECT_NE(e.find("behaviors/hold_posture/hold_posture.cpp"), std::string::npos) << e;
+  EXPECT_NE(e.find("plugins/behavior/hold_posture/hold_posture.cpp"), std::string::npos) << e;
   EXPECT_EQ(Registry::instance().find("behavior", "hold_posture")->source,
-            "behaviors/hold_posture/hold_posture.cpp");
+            "plugins/behavior/hold_posture/hold_posture.cpp");
 }
 
 }  // namespace

@@ -14,7 +14,7 @@ bool is_test_double(const PluginInfo& info) { return info.source.rfind("tests/",
 TEST(Registry, BuiltInPluginsAreRegisteredFromTheirOwnSource) {
   const PluginInfo* hold = Registry::instance().find("behavior", "hold_posture");
   ASSERT_NE(hold, nullptr);
-  EXPECT_EQ(hold->source, "behaviors/hold_posture/hold_posture.cpp");
+  EXPECT_EQ(hold->source, "plugins/behavior/hold_posture/hold_posture.cpp");
   EXPECT_FALSE(hold->description.empty());
   EXPECT_TRUE(Registry::instance().problems().empty()) << join(Registry::instance().problems());
 }
@@ -26,11 +26,11 @@ TEST(Registry, DuplicateNameIsRecordedWithBothSources) {
                    [] { return ParamSchema(); }, [] { return std::unique_ptr<Plugin>(); }});
   ASSERT_EQ(r.problems().size(), before + 1);
   const std::string& problem = r.problems().back();
-  EXPECT_NE(problem.find("behaviors/hold_posture/hold_posture.cpp"), std::string::npos) << problem;
+  EXPECT_NE(problem.find("plugins/behavior/hold_posture/hold_posture.cpp"), std::string::npos) << problem;
   EXPECT_NE(problem.find("somewhere/else.cpp"), std::string::npos) << problem;
   EXPECT_THROW(r.check(), PluginLoadError);
   // The first registration stays the one in use.
-  EXPECT_EQ(r.find("behavior", "hold_posture")->source, "behaviors/hold_posture/hold_posture.cpp");
+  EXPECT_EQ(r.find("behavior", "hold_posture")->source, "plugins/behavior/hold_posture/hold_posture.cpp");
   const_cast<std::vector<std::string>&>(r.problems()).pop_back();  // leave the registry clean
   EXPECT_NO_THROW(r.check());
 }

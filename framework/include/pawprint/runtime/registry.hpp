@@ -24,6 +24,7 @@
 #include "pawprint/core/params.hpp"
 #include "pawprint/core/plugin.hpp"
 #include "pawprint/core/robot_backend.hpp"
+#include "pawprint/core/skill.hpp"
 
 namespace pawprint {
 
@@ -107,7 +108,7 @@ template <typename Interface, typename Impl>
 bool register_plugin(const char* name, const char* file) {
   static_assert(std::is_base_of_v<Interface, Impl>,
                 "PAWPRINT_REGISTER_PLUGIN: the class must derive from the stage interface named "
-                "first (Detector, FloorMapper, LegSolver, Behavior, RobotBackend)");
+                "first (Detector, FloorMapper, LegSolver, Behavior, RobotBackend, Skill)");
   static_assert(std::is_default_constructible_v<Impl>,
                 "PAWPRINT_REGISTER_PLUGIN: the class needs a default constructor; take settings "
                 "in on_configure(params)");

@@ -26,11 +26,13 @@ TEST(Registry, DuplicateNameIsRecordedWithBothSources) {
                    [] { return ParamSchema(); }, [] { return std::unique_ptr<Plugin>(); }});
   ASSERT_EQ(r.problems().size(), before + 1);
   const std::string& problem = r.problems().back();
-  EXPECT_NE(problem.find("plugins/behavior/hold_posture/hold_posture.cpp"), std::string::npos) << problem;
+  EXPECT_NE(problem.find("plugins/behavior/hold_posture/hold_posture.cpp"), std::string::npos)
+      << problem;
   EXPECT_NE(problem.find("somewhere/else.cpp"), std::string::npos) << problem;
   EXPECT_THROW(r.check(), PluginLoadError);
   // The first registration stays the one in use.
-  EXPECT_EQ(r.find("behavior", "hold_posture")->source, "plugins/behavior/hold_posture/hold_posture.cpp");
+  EXPECT_EQ(r.find("behavior", "hold_posture")->source,
+            "plugins/behavior/hold_posture/hold_posture.cpp");
   const_cast<std::vector<std::string>&>(r.problems()).pop_back();  // leave the registry clean
   EXPECT_NO_THROW(r.check());
 }

@@ -39,6 +39,8 @@ class StageAccess {
   virtual std::vector<std::string> leg_solver_names() const = 0;
 };
 
+class Blackboard;  // pawprint/core/skill.hpp
+
 struct TickContext {
   std::uint64_t tick = 0;  ///< 0 for the first tick
   double time_s = 0.0;     ///< scheduler clock at the start of the tick
@@ -55,6 +57,13 @@ class Behavior : public Plugin {
   /// Advances the behaviour by one tick. Returns running until it has finished. May throw; the
   /// scheduler turns that into a plugin fault and a failed behaviour.
   virtual BehaviorStatus tick(TickContext& context) = 0;
+  /// Once finished: the outcome word ("succeeded", or e.g. "unreachable", "not_found") and a
+  /// one-line reason, for reports. Empty while running or for behaviours without outcomes.
+  virtual std::string outcome() const { return {}; }
+  virtual std::string reason() const { return {}; }
+  /// The values the behaviour's skills share (chosen paw, located mark...), for reports and
+  /// tests; null for behaviours without one.
+  virtual const Blackboard* blackboard() const { return nullptr; }
 };
 
 }  // namespace pawprint

@@ -6,6 +6,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <spdlog/spdlog.h>
+
 #include "pawprint/core/errors.hpp"
 #include "pawprint/kinematics/robot_model.hpp"
 #include "pawprint/runtime/plugin_library.hpp"
@@ -52,15 +54,7 @@ std::optional<Declaration> read_instance(const ConfigNode& node, const std::stri
   const Registry& registry = Registry::instance();
   const PluginInfo* info = registry.find(stage, *name);
   if (info == nullptr) {
-    const std::vector<std::string> names = registry.names(stage);
-    std::string message = "no " + stage + " plugin named '" + *name + "'";
-    const std::string suggestion = closest_match(*name, names);
-    if (!suggestion.empty()) message += " (did you mean '" + suggestion + "'?)";
-    message += "; registered: " + (names.empty() ? std::string("none") : join(names));
-    for (const PluginInfo* other : registry.find_any_stage(*name)) {
-      message += "; '" + *name + "' is a " + other->stage + " plugin";
-    }
-    plugin_node.error(message);
+    plugin_node.error(registry.unknown_name_message(stage, *name));
     return std::nullopt;
   }
   Declaration d;
@@ -272,6 +266,11 @@ std::unique_ptr<Pipeline> Pipeline::build(const ConfigNode& root, const Clock& c
     pipeline->instances_.push_back({d.stage, d.instance, d.info->name, raw});
   }
   if (diagnostics.has_errors()) throw ConfigError(diagnostics);
+  for (const Diagnostic& item : diagnostics.items()) {
+    if (item.severity != Diagnostic::Severity::warning) continue;
+    spdlog::warn("{}", item.to_string());
+    pipeline->warnings_.push_back(item);
+  }
   return pipeline;
 }
 

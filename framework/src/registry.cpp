@@ -93,6 +93,18 @@ std::vector<const PluginInfo*> Registry::find_any_stage(std::string_view name) c
   return out;
 }
 
+std::string Registry::unknown_name_message(std::string_view stage, std::string_view name) const {
+  const std::vector<std::string> registered = names(stage);
+  std::string message = "no " + std::string(stage) + " plugin named '" + std::string(name) + "'";
+  const std::string suggestion = closest_match(name, registered);
+  if (!suggestion.empty()) message += " (did you mean '" + suggestion + "'?)";
+  message += "; registered: " + (registered.empty() ? std::string("none") : join(registered));
+  for (const PluginInfo* other : find_any_stage(name)) {
+    message += "; '" + std::string(name) + "' is a " + other->stage + " plugin";
+  }
+  return message;
+}
+
 void Registry::begin_staging() {
   staging_ = true;
   staged_.clear();

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 // Every file in tests/config_errors/ is a malformed config whose header lists the diagnostics it
 // must produce, one `# expect: LINE:COL: error: key.path: message` line each (the file name is
-// prepended; `...` matches any text). The loader must report exactly those, all at once; and
-// `pawprint check` must print them and exit 2.
+// prepended; `...` matches any text; `# expect: @OTHER.yaml:LINE:COL: ...` is a diagnostic in
+// another file, relative to tests/config_errors/). The loader must report exactly those, all at
+// once; and `pawprint check` must print them and exit 2.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -32,7 +33,12 @@ std::vector<Case> cases() {
     std::ifstream in(entry.path());
     for (std::string line; std::getline(in, line);) {
       const std::string tag = "# expect: ";
-      if (line.rfind(tag, 0) == 0) c.expected.push_back(c.file + ":" + line.substr(tag.size()));
+      if (line.rfind(tag, 0) != 0) continue;
+      const std::string rest = line.substr(tag.size());
+      // "@FILE:..." is a diagnostic in another file (e.g. a behaviour definition the config
+      // names), relative to this one's folder.
+      c.expected.push_back(rest.rfind('@', 0) == 0 ? "tests/config_errors/" + rest.substr(1)
+                                                   : c.file + ":" + rest);
     }
     out.push_back(c);
   }

@@ -54,6 +54,9 @@ class Pipeline final : public StageAccess {
   /// Every instance in activation order (backend, detection, mapping, reach..., behaviour).
   std::vector<StageInstance> instances() const;
   std::shared_ptr<const RobotModel> robot() const { return robot_; }
+  /// The warnings of the load (e.g. an unreachable state in a behaviour definition); they are
+  /// also logged when the pipeline is built.
+  const std::vector<Diagnostic>& warnings() const { return warnings_; }
 
   /// Activates every plugin in stage order (deactivates again and rethrows if one fails).
   void activate();
@@ -78,6 +81,7 @@ class Pipeline final : public StageAccess {
   std::map<std::string, std::unique_ptr<LegSolver>> reach_;
   std::unique_ptr<Behavior> behavior_;
   std::vector<StageInstance> instances_;
+  std::vector<Diagnostic> warnings_;
   bool active_ = false;
 };
 

@@ -62,6 +62,9 @@ class Registry {
   std::vector<std::string> names(std::string_view stage) const;
   /// Every stage that has `name` (names are unique per stage, not across stages).
   std::vector<const PluginInfo*> find_any_stage(std::string_view name) const;
+  /// The error for a name `stage` does not have: "no skill plugin named 'x' (did you mean 'y'?);
+  /// registered: a, b" plus the stages that do have it.
+  std::string unknown_name_message(std::string_view stage, std::string_view name) const;
 
   /// Creates a plugin of the given interface by name, or null if there is none.
   template <typename Interface>

@@ -1,0 +1,369 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "definition.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <map>
+#include <set>
+
+#include "pawprint/core/skill.hpp"
+#include "pawprint/runtime/registry.hpp"
+
+namespace pawprint::state_machine {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::vector<std::string> kTopKeys{"schema_version", "description", "initial", "states"};
+const std::vector<std::string> kStateKeys{"name", "skill", "params", "timeout_s", "transitions"};
+const std::vector<std::string> kTransitionKeys{"on", "event", "to", "finish"};
+
+bool snake_case(const std::string& s) {
+  if (s.empty() || s[0] < 'a' || s[0] > 'z') return false;
+  return std::all_of(s.begin(), s.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
+  });
+}
+
+// The definitions being loaded on this thread, outermost first: a nested machine that names one
+// of them would recurse forever.
+thread_local std::vector<std::string> loading;
+
+std::string canonical_name(const fs::path& file) {
+  std::error_code ec;
+  const fs::path p = fs::weakly_canonical(file, ec);
+  return ec ? file.lexically_normal().string() : p.string();
+}
+
+struct LoadingGuard {
+  explicit LoadingGuard(std::string file) { loading.push_back(std::move(file)); }
+  ~LoadingGuard() { loading.pop_back(); }
+  LoadingGuard(const LoadingGuard&) = delete;
+  LoadingGuard& operator=(const LoadingGuard&) = delete;
+};
+
+std::string no_state_message(const std::string& name, const std::vector<std::string>& names) {
+  std::string message = "no state named '" + name + "'";
+  const std::string suggestion = closest_match(name, names);
+  if (!suggestion.empty()) message += " (did you mean '" + suggestion + "'?)";
+  return message + "; states: " + (names.empty() ? std::string("none") : join(names));
+}
+
+// A transition's `to:` and where it was written, for the target check after all states are read.
+struct Target {
+  std::string name;
+  ConfigNode node;
+};
+
+std::optional<Transition> read_transition(const ConfigNode& node, const State& state,
+                                          const std::vector<std::string>& nested_finish_words,
+                                          bool nested_machine, std::vector<Target>& targets) {
+  if (!node.expect_map()) return std::nullopt;
+  node.entries();  // reports duplicate keys
+  node.check_keys(kTransitionKeys);
+  Transition t;
+  bool ok = true;
+  const ConfigNode on = node["on"], event = node["event"], to = node["to"], finish = node["finish"];
+  if (on.present() == event.present()) {
+    node.error(on.present() ? "a transition has either `on:` or `event:`, not both"
+                            : "a transition needs `on:` (succeeded, failed, timeout or an "
+                              "outcome word) or `event:` (" +
+                                  join(trigger_events()) + ")");
+    ok = false;
+  } else if (on.present()) {
+    if (auto word = on.as_string()) {
+      if (*word == "succeeded") {
+        t.trigger = Trigger::succeeded;
+      } else if (*word == "failed") {
+        t.trigger = Trigger::failed;
+      } else if (*word == "timeout") {
+        t.trigger = Trigger::timeout;
+        if (!state.timeout_s) {
+          on.error("`on: timeout` never fires: state '" + state.name + "' has no timeout_s");
+          ok = false;
+        }
+      } else if (!snake_case(*word)) {
+        on.error("'" + *word +
+                 "' is not an outcome word: expected succeeded, failed, timeout or a snake_case "
+                 "outcome word of skill '" +
+                 state.skill + "'");
+        ok = false;
+      } else if (nested_machine && std::find(nested_finish_words.begin(), nested_finish_words.end(),
+                                             *word) == nested_finish_words.end()) {
+        on.error(
+            "the nested state machine of state '" + state.name + "' never finishes with '" + *word +
+            "'; it finishes with " +
+            (nested_finish_words.empty() ? std::string("nothing") : join(nested_finish_words)));
+        ok = false;
+      } else {
+        t.trigger = Trigger::outcome;
+        t.word = *word;
+      }
+    } else {
+      ok = false;
+    }
+  } else if (auto name = event.as_string()) {
+    const auto& events = trigger_events();
+    if (std::find(events.begin(), events.end(), *name) == events.end()) {
+      std::string message = "unknown event '" + *name + "'";
+      const std::string suggestion = closest_match(*name, events);
+      if (!suggestion.empty()) message += " (did you mean '" + suggestion + "'?)";
+      event.error(message + "; known: " + join(events));
+      ok = false;
+    } else {
+      t.trigger = Trigger::event;
+      t.word = *name;
+    }
+  } else {
+    ok = false;
+  }
+
+  if (to.present() == finish.present()) {
+    node.error(to.present() ? "a transition has either `to:` or `finish:`, not both"
+                            : "a transition needs `to:` (a state) or `finish:` (the outcome "
+                              "word the behaviour ends with)");
+    ok = false;
+  } else if (to.present()) {
+    if (auto name = to.as_string()) {
+      t.to = *name;
+      targets.push_back({*name, to});
+    } else {
+      ok = false;
+    }
+  } else if (auto word = finish.as_string()) {
+    if (!snake_case(*word)) {
+      finish.error("'" + *word +
+                   "' is not an outcome word: expected snake_case, e.g. succeeded, not_found");
+      ok = false;
+    } else {
+      t.finish = *word;
+    }
+  } else {
+    ok = false;
+  }
+  if (!ok) return std::nullopt;
+  return t;
+}
+
+// The finish words of the machine a nested state runs, read quietly (its own problems are
+// reported by the validator of its `definition` parameter).
+std::vector<std::string> nested_finish_words(const ParamSet& params) {
+  if (!params.has("definition")) return {};
+  Diagnostics scratch;
+  const auto nested = load_definition(params.get_path("definition"), scratch);
+  return nested ? nested->finish_words() : std::vector<std::string>{};
+}
+
+}  // namespace
+
+const std::vector<std::string>& trigger_events() {
+  static const std::vector<std::string> kEvents{"mark_seen", "mark_lost"};
+  return kEvents;
+}
+
+int Definition::index_of(const std::string& name) const {
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    if (states[i].name == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+std::vector<std::string> Definition::finish_words() const {
+  std::vector<std::string> out;
+  for (const State& s : states) {
+    for (const Transition& t : s.transitions) {
+      if (!t.finish.empty() && std::find(out.begin(), out.end(), t.finish) == out.end()) {
+        out.push_back(t.finish);
+      }
+    }
+  }
+  return out;
+}
+
+std::optional<Definition> load_definition(const fs::path& file, Diagnostics& diagnostics) {
+  const std::size_t errors_before = diagnostics.error_count();
+  const auto root_node = load_yaml_file(file, diagnostics);
+  if (!root_node) return std::nullopt;
+  const ConfigNode& root = *root_node;
+  if (!root.present()) {
+    root.error("the file is empty; expected a behaviour definition with keys " + join(kTopKeys));
+    return std::nullopt;
+  }
+  if (!root.expect_map()) return std::nullopt;
+  const LoadingGuard guard(canonical_name(file));
+  root.entries();  // reports duplicate keys
+  root.check_keys(kTopKeys);
+
+  Definition def;
+  def.file = file.string();
+  if (root.require("schema_version")) {
+    if (auto n = root["schema_version"].as_int(); n && *n != 1) {
+      root["schema_version"].error("unsupported schema_version " + std::to_string(*n) +
+                                   "; this pawprint reads 1");
+    }
+  }
+  if (const ConfigNode d = root["description"]; d.present()) {
+    if (auto text = d.as_string()) def.description = *text;
+  }
+  std::optional<ConfigNode> initial_node;
+  if (root.require("initial")) {
+    initial_node = root["initial"];
+    if (auto name = initial_node->as_string()) def.initial = *name;
+  }
+
+  const Registry& registry = Registry::instance();
+  std::vector<Target> targets;
+  std::map<std::string, int> first_line;  // state name → line of its first definition
+  std::vector<ConfigNode> name_nodes;     // of the states kept in def.states
+  if (root.require("states")) {
+    const ConfigNode states = root["states"];
+    if (!states.is_sequence() || states.size() == 0) {
+      states.error("expected a non-empty list of states (each with name, skill, transitions)");
+    } else {
+      for (const ConfigNode& node : states.elements()) {
+        if (!node.expect_map()) continue;
+        node.entries();
+        node.check_keys(kStateKeys, "key of a state");
+        State state;
+        bool ok = true;
+        const ConfigNode name_node = node["name"];
+        if (!node.require("name")) {
+          ok = false;
+        } else if (auto name = name_node.as_string()) {
+          state.name = *name;
+          if (!snake_case(*name)) {
+            name_node.error("state names must be snake_case ([a-z][a-z0-9_]*), e.g. search");
+            ok = false;
+          } else if (auto it = first_line.find(*name); it != first_line.end()) {
+            name_node.error("duplicate state name '" + *name + "' (first defined on line " +
+                            std::to_string(it->second) + ")");
+            ok = false;
+          } else {
+            first_line[*name] = name_node.line();
+          }
+        } else {
+          ok = false;
+        }
+
+        if (const ConfigNode timeout = node["timeout_s"]; timeout.present()) {
+          if (auto v = timeout.as_number()) {
+            if (!(*v > 0.0) || !std::isfinite(*v)) {
+              timeout.error("expected a number > 0 (seconds), got " + timeout.yaml().Scalar());
+              ok = false;
+            } else {
+              state.timeout_s = *v;
+            }
+          } else {
+            ok = false;
+          }
+        }
+
+        const PluginInfo* info = nullptr;
+        if (!node.require("skill")) {
+          ok = false;
+        } else if (auto skill = node["skill"].as_string()) {
+          state.skill = *skill;
+          info = registry.find(Skill::kStage, *skill);
+          if (info == nullptr) {
+            node["skill"].error(registry.unknown_name_message(Skill::kStage, *skill));
+            ok = false;
+          }
+        } else {
+          ok = false;
+        }
+        std::vector<std::string> nested_words;
+        const bool nested = info != nullptr && info->name == "state_machine";
+        if (info != nullptr) {
+          const std::size_t before = diagnostics.error_count();
+          state.params =
+              validate_params(node["params"], info->schema(), "skill plugin '" + info->name + "'");
+          if (diagnostics.error_count() != before) ok = false;
+          if (nested && ok) nested_words = nested_finish_words(state.params);
+        } else if (const ConfigNode params = node["params"]; params.present()) {
+          params.expect_map();
+        }
+
+        if (const ConfigNode transitions = node["transitions"]; transitions.present()) {
+          if (!transitions.is_sequence()) {
+            transitions.error("expected a list of transitions, e.g. [{ on: succeeded, to: next }]");
+            ok = false;
+          } else {
+            for (const ConfigNode& t : transitions.elements()) {
+              // Without a valid skill the nested-outcome check cannot be made; skip it then.
+              auto transition = read_transition(t, state, nested_words, nested && ok, targets);
+              if (transition) {
+                state.transitions.push_back(*transition);
+              } else {
+                ok = false;
+              }
+            }
+          }
+        }
+        if (ok) {
+          def.states.push_back(std::move(state));
+          name_nodes.push_back(name_node);
+        }
+      }
+    }
+  }
+
+  // Names are checked against every state that has a valid name, even if the state itself had
+  // other errors, so that one mistake gives one message.
+  std::vector<std::string> names;
+  for (const auto& [name, line] : first_line) names.push_back(name);
+  std::sort(names.begin(), names.end(), [&](const std::string& a, const std::string& b) {
+    return first_line[a] < first_line[b];
+  });
+  auto known = [&](const std::string& name) { return first_line.count(name) != 0; };
+  if (initial_node && !def.initial.empty() && !known(def.initial)) {
+    initial_node->error(no_state_message(def.initial, names));
+  }
+  for (const Target& t : targets) {
+    if (!known(t.name)) t.node.error(no_state_message(t.name, names));
+  }
+  if (diagnostics.error_count() != errors_before) return std::nullopt;
+
+  // Reachability, from the initial state along every `to:`.
+  std::set<std::string> reached{def.initial};
+  std::deque<std::string> queue{def.initial};
+  while (!queue.empty()) {
+    const State& s = def.states[static_cast<std::size_t>(def.index_of(queue.front()))];
+    queue.pop_front();
+    for (const Transition& t : s.transitions) {
+      if (!t.to.empty() && reached.insert(t.to).second) queue.push_back(t.to);
+    }
+  }
+  for (std::size_t i = 0; i < def.states.size(); ++i) {
+    if (reached.count(def.states[i].name) == 0) {
+      name_nodes[i].warning("state '" + def.states[i].name +
+                            "' is unreachable from the initial state '" + def.initial + "'");
+    }
+  }
+  return def;
+}
+
+ParamSchema machine_schema() {
+  ParamSchema s;
+  s.required("definition", ParamType::path,
+             "the behaviour definition (states, skills, transitions; docs/behaviors.md), "
+             "relative to the file that names it")
+      .existing()
+      .validate([](const ConfigNode& node) {
+        const auto value = node.as_string();
+        if (!value) return;
+        const fs::path file = node.resolve_path(*value);
+        const std::string name = canonical_name(file);
+        if (std::find(loading.begin(), loading.end(), name) != loading.end()) {
+          std::vector<std::string> chain(std::find(loading.begin(), loading.end(), name),
+                                         loading.end());
+          chain.push_back(name);
+          node.error("the definition contains itself: " + join(chain, " -> "));
+          return;
+        }
+        load_definition(file, node.diagnostics());
+      });
+  return s;
+}
+
+}  // namespace pawprint::state_machine

@@ -1,0 +1,64 @@
+// SPDX-License-Identifier: Apache-2.0
+// A state machine's definition (behaviors/*.yaml), read and checked at load time. Format and
+// semantics: docs/behaviors.md.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "pawprint/core/params.hpp"
+
+namespace pawprint::state_machine {
+
+/// What makes a transition fire.
+enum class Trigger {
+  succeeded,  ///< on: succeeded  (the skill finished with status succeeded)
+  failed,     ///< on: failed     (any failed outcome)
+  timeout,    ///< on: timeout    (the state's timeout_s passed)
+  outcome,    ///< on: WORD       (the skill finished with exactly this outcome word)
+  event,      ///< event: NAME    (the EventBus signal arrived since the last tick)
+};
+
+struct Transition {
+  Trigger trigger = Trigger::succeeded;
+  std::string word;    ///< the outcome word (Trigger::outcome) or the event name (Trigger::event)
+  std::string to;      ///< the next state; empty when the transition finishes the machine
+  std::string finish;  ///< the outcome word the machine finishes with; empty with `to`
+};
+
+struct State {
+  std::string name;
+  std::string skill;  ///< a registered skill plugin
+  ParamSet params;    ///< validated against the skill's schema
+  std::optional<double> timeout_s;
+  std::vector<Transition> transitions;  ///< in declaration order: the first match fires
+};
+
+struct Definition {
+  std::string file;  ///< as given to load_definition (diagnostics name it)
+  std::string description;
+  std::string initial;
+  std::vector<State> states;
+
+  /// The index of the state named `name`, or -1.
+  int index_of(const std::string& name) const;
+  /// Every word a `finish:` of this machine can produce (for checking a parent's `on:`).
+  std::vector<std::string> finish_words() const;
+};
+
+/// The events a transition can name.
+const std::vector<std::string>& trigger_events();
+
+/// Reads and checks a definition file. Every problem goes into `diagnostics` with the file's
+/// name, line, column and key path (an unreachable state is a warning); nullopt if there was any
+/// error. A definition that (through nested machines) contains itself is an error.
+std::optional<Definition> load_definition(const std::filesystem::path& file,
+                                          Diagnostics& diagnostics);
+
+/// The parameters of the `state_machine` behaviour and skill: `definition`, whose validator
+/// loads and checks the whole file, so `pawprint check` reports the definition's errors too.
+ParamSchema machine_schema();
+
+}  // namespace pawprint::state_machine

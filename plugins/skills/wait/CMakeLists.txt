@@ -1,0 +1,1 @@
+pawprint_add_plugin(NAME wait STAGE skill SOURCES wait.cpp)

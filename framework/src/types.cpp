@@ -160,14 +160,24 @@ void Plugin::configure(const ParamSet& params, PluginContext context) {
 
 void Plugin::activate() {
   if (active_) return;
-  on_activate();
+  try {
+    on_activate();
+  } catch (...) {
+    connections_.clear();  // a failed activation keeps no connection
+    throw;
+  }
   active_ = true;
 }
 
 void Plugin::deactivate() {
   if (!active_) return;
   active_ = false;
-  on_deactivate();
+  try {
+    on_deactivate();
+  } catch (...) {
+    connections_.clear();  // dropped even if on_deactivate throws
+    throw;
+  }
   connections_.clear();  // scoped_connection disconnects on destruction
 }
 

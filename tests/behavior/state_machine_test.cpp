@@ -418,11 +418,88 @@ states:
     step();
     ADD_FAILURE() << "no exception";
   } catch (const PluginError& e) {
-    EXPECT_STREQ(e.what(), "state 'boom' (skill 'test_throws'): skill exploded on purpose");
+    EXPECT_STREQ(e.what(), "state 'boom' (skill 'test_throws'): tick exploded on purpose");
   }
   EXPECT_EQ(test::trace(),
             (Events{"activate boom", "entered boom", "deactivate boom", "exited boom failed"}));
   EXPECT_EQ(behavior().outcome(), "fault");
+}
+
+TEST_F(StateMachine, SkillThrowingInActivateIsAFaultAndKeepsNoConnection) {
+  load(R"(schema_version: 1
+initial: a
+states:
+  - name: a
+    skill: test_throws
+    params: { in: activate }
+)");
+  try {
+    step();
+    ADD_FAILURE() << "no exception";
+  } catch (const PluginError& e) {
+    EXPECT_STREQ(e.what(),
+                 "state 'a' (skill 'test_throws'): activate failed: activate exploded on purpose");
+  }
+  pipeline_->events().mark_seen(Detection{});
+  EXPECT_EQ(test::listener_calls, 0);
+  EXPECT_EQ(state_events(), Events{});  // never entered
+  EXPECT_EQ(behavior().outcome(), "fault");
+  EXPECT_EQ(step(), BehaviorStatus::failed);  // stays finished, no second attempt
+}
+
+TEST_F(StateMachine, SkillThrowingInDeactivateStillLosesItsConnections) {
+  load(R"(schema_version: 1
+initial: a
+states:
+  - name: a
+    skill: test_throws
+    params: { in: deactivate }
+    transitions: [{ event: mark_lost, to: b }]
+  - name: b
+    skill: wait
+)");
+  step();
+  pipeline_->events().mark_seen(Detection{});
+  EXPECT_EQ(test::listener_calls, 1);
+  pipeline_->events().mark_lost();
+  try {
+    step();
+    ADD_FAILURE() << "no exception";
+  } catch (const PluginError& e) {
+    EXPECT_STREQ(e.what(),
+                 "state 'a' (skill 'test_throws'): deactivate failed: deactivate "
+                 "exploded on purpose");
+  }
+  pipeline_->events().mark_seen(Detection{});
+  EXPECT_EQ(test::listener_calls, 1);
+  EXPECT_EQ(behavior().outcome(), "fault");
+}
+
+TEST_F(StateMachine, DeactivatingInsideANestedMachineLeavesInnerThenOuter) {
+  write("inner.yaml", R"(schema_version: 1
+initial: x
+states:
+  - name: x
+    skill: test_outcome
+    params: { after_ticks: 0 }
+)");
+  load(R"(schema_version: 1
+initial: inner
+states:
+  - name: inner
+    skill: state_machine
+    params: { definition: inner.yaml }
+)");
+  step();
+  step();
+  pipeline_->deactivate();
+  EXPECT_EQ(state_events(), (Events{"entered inner", "entered inner/x", "exited inner/x running",
+                                    "exited inner running"}));
+  // Activated again, both machines start over.
+  test::trace().clear();
+  pipeline_->activate();
+  step();
+  EXPECT_EQ(state_events(), (Events{"entered inner", "entered inner/x"}));
 }
 
 TEST_F(StateMachine, WaitSucceedsAfterItsDuration) {
@@ -512,7 +589,7 @@ behavior: { plugin: state_machine, params: { definition: main.yaml } }
   Scheduler scheduler(*pipeline, clock);
   EXPECT_EQ(scheduler.run_for(100), BehaviorStatus::failed);
   EXPECT_EQ(faults,
-            (Events{"behavior behavior: state 'boom' (skill 'test_throws'): skill exploded on "
+            (Events{"behavior behavior: state 'boom' (skill 'test_throws'): tick exploded on "
                     "purpose"}));
 }
 

@@ -81,14 +81,36 @@ class TestListener final : public TracedSkill {
   }
 };
 
+// Throws in tick, activate or deactivate (`in`); while active it holds a connection counting
+// mark_seen into listener_calls, to show that a throwing skill still loses it.
 class TestThrows final : public TracedSkill {
  public:
-  static ParamSchema schema() { return {}; }
-  static const char* description() { return "test double: tick() throws"; }
-  SkillResult tick(SkillTick&) override { throw std::runtime_error("skill exploded on purpose"); }
+  static ParamSchema schema() {
+    ParamSchema s;
+    s.choice("in", {"tick", "activate", "deactivate"}, "tick", "where to throw");
+    return s;
+  }
+  static const char* description() { return "test double: throws on purpose"; }
+  SkillResult tick(SkillTick&) override {
+    if (in_ == "tick") throw std::runtime_error("tick exploded on purpose");
+    return SkillResult::running();
+  }
 
  protected:
-  void on_configure(const ParamSet&) override {}
+  void on_configure(const ParamSet& p) override { in_ = p.get_string("in"); }
+  void on_activate() override {
+    TracedSkill::on_activate();
+    int* calls = &listener_calls;
+    hold(context().events->mark_seen.connect([calls](const Detection&) { ++*calls; }));
+    if (in_ == "activate") throw std::runtime_error("activate exploded on purpose");
+  }
+  void on_deactivate() override {
+    TracedSkill::on_deactivate();
+    if (in_ == "deactivate") throw std::runtime_error("deactivate exploded on purpose");
+  }
+
+ private:
+  std::string in_;
 };
 
 }  // namespace

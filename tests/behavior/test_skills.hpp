@@ -4,7 +4,8 @@
 //                  with visits_key, adds 1 to that blackboard int on the first tick of a visit
 //   test_listener  never finishes; hold()s a mark_seen connection that counts into
 //                  listener_calls
-//   test_throws    tick() throws
+//   test_throws    throws in tick (default), activate or deactivate (`in`); holds a
+//                  mark_seen connection counting into listener_calls while active
 // Every activate, tick and deactivate is appended to trace() as "activate INSTANCE", ...
 #pragma once
 

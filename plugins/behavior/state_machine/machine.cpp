@@ -84,10 +84,12 @@ std::vector<boost::signals2::connection> Machine::start() {
   pending_events_.clear();
   std::vector<boost::signals2::connection> connections;
   if (owner_.events != nullptr) {
-    connections.push_back(owner_.events->mark_seen.connect(
-        [this](const Detection&) { pending_events_.emplace_back("mark_seen"); }));
-    connections.push_back(
-        owner_.events->mark_lost.connect([this] { pending_events_.emplace_back("mark_lost"); }));
+    connections.push_back(owner_.events->mark_seen.connect([this](const Detection&) {
+      if (!finished()) pending_events_.emplace_back("mark_seen");
+    }));
+    connections.push_back(owner_.events->mark_lost.connect([this] {
+      if (!finished()) pending_events_.emplace_back("mark_lost");
+    }));
   }
   return connections;
 }
@@ -102,8 +104,10 @@ void Machine::enter(int index, double time_s) {
   try {
     skills_[static_cast<std::size_t>(index)]->activate();
   } catch (const std::exception& e) {
-    throw PluginError("state '" + name + "' (skill '" + state.skill +
-                      "'): activate failed: " + e.what());
+    const std::string what =
+        "state '" + name + "' (skill '" + state.skill + "'): activate failed: " + e.what();
+    finish(SkillResult::failed("fault", what), time_s);
+    throw PluginError(what);
   }
   current_ = index;
   entered_at_s_ = time_s;
@@ -116,8 +120,15 @@ void Machine::leave(BehaviorStatus status, double time_s) {
   const State& state = definition_.states[index];
   const std::string name = prefix_ + state.name;
   current_ = -1;
-  // Deactivating also drops every connection the skill hold()s.
-  skills_[index]->deactivate();
+  // Deactivating also drops every connection the skill hold()s (even if it throws).
+  try {
+    skills_[index]->deactivate();
+  } catch (const std::exception& e) {
+    const std::string what =
+        "state '" + name + "' (skill '" + state.skill + "'): deactivate failed: " + e.what();
+    finish(SkillResult::failed("fault", what), time_s);
+    throw PluginError(what);
+  }
   logger().info("{}: state '{}' left at {:.3f} s after {:.3f} s ({})", owner_.instance, name,
                 time_s, time_s - entered_at_s_, behavior_status_name(status));
   if (owner_.events != nullptr) owner_.events->state_exited(name, status);

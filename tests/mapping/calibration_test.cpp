@@ -7,6 +7,7 @@
 #include <cmath>
 #include <random>
 
+#include "mapping_test_support.hpp"
 #include "pawprint/core/errors.hpp"
 #include "pawprint/kinematics/robot_model.hpp"
 #include "pawprint/kinematics/stance.hpp"
@@ -15,39 +16,11 @@
 namespace pawprint {
 namespace {
 
-std::shared_ptr<const RobotModel> robot() {
-  static std::shared_ptr<const RobotModel> model = [] {
-    Diagnostics d;
-    auto m = load_robot_model(std::string(PAWPRINT_SOURCE_DIR) + "/configs/robots/ers7.yaml", d);
-    EXPECT_TRUE(m) << d.to_string();
-    return m;
-  }();
-  return model;
-}
+using test::project;
+using test::robot;
 
 std::unique_ptr<FloorMapper> make_mapper(const std::string& params_yaml = "{}") {
-  auto mapper = Registry::instance().create<FloorMapper>("calibration");
-  const PluginInfo* info = Registry::instance().find("mapping", "calibration");
-  Diagnostics d;
-  auto root = load_yaml_text("params: " + params_yaml + "\n", "test.yaml", d);
-  ParamSet p = validate_params((*root)["params"], info->schema(), "calibration");
-  EXPECT_FALSE(d.has_errors()) << d.to_string();
-  PluginContext context;
-  context.robot = robot();
-  mapper->configure(p, context);
-  return mapper;
-}
-
-// The pinhole projection, written independently of the mapper.
-std::optional<Eigen::Vector2d> project(const ViewGeometry& view, const PinholeIntrinsics& k,
-                                       const Eigen::Vector3d& point) {
-  const Eigen::Vector3d p = view.camera.axes.transpose() * (point - view.camera.position_m);
-  if (p.z() <= 1e-6) return std::nullopt;
-  const Eigen::Vector2d px(k.cx_px + k.fx_px * p.x() / p.z(), k.cy_px + k.fy_px * p.y() / p.z());
-  if (px.x() < -0.5 || px.y() < -0.5 || px.x() > k.width_px - 0.5 || px.y() > k.height_px - 0.5) {
-    return std::nullopt;
-  }
-  return px;
+  return test::make_mapper("calibration", params_yaml);
 }
 
 TEST(CalibrationMapper, ZeroHeadPoseMatchesTrigonometryFromTheFacts) {

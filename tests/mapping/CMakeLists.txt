@@ -1,1 +1,1 @@
-pawprint_add_test(test_mapping SOURCES calibration_test.cpp lookup_table_test.cpp)
+pawprint_add_test(test_mapping SOURCES calibration_test.cpp lookup_table_test.cpp survey_test.cpp)

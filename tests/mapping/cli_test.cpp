@@ -1,0 +1,115 @@
+// SPDX-License-Identifier: Apache-2.0
+// The mapping subcommands of the `pawprint` tool, run as a user would: `map` agrees with the
+// mapper it configures, `locate` finds a rendered mark where the supervisor put it, `build-lut`
+// writes a table the lookup_table mapper reads.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "floor_survey.hpp"
+#include "lookup_table.hpp"
+#include "mapping_test_support.hpp"
+#include "pawprint/kinematics/stance.hpp"
+#include "pawprint/vision/image_io.hpp"
+
+namespace pawprint {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ToolRun {
+  int code = -1;
+  std::string out;
+};
+
+ToolRun run_tool(const std::string& args) {
+  ToolRun r;
+  const std::string cmd = std::string(PAWPRINT_TOOL) + " " + args + " 2>/dev/null";
+  FILE* p = popen(cmd.c_str(), "r");
+  if (p == nullptr) return r;
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), buf.size(), p) != nullptr) r.out += buf.data();
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+const std::string kSource = PAWPRINT_SOURCE_DIR;
+
+TEST(MappingCli, MapGivesTheCalibrationMappersPointOrTheReason) {
+  const ToolRun r = run_tool("map --config " + kSource +
+                             "/configs/map_calibration.yaml 120 130 --head=-0.7,0.2,0 --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  const HeadAngles head{-0.7, 0.2, 0.0};
+  JointVector joints = test::robot()->default_posture();
+  set_head_angles(joints, head);
+  const FloorPoint f = test::make_mapper("calibration")
+                           ->to_floor({120.0, 130.0}, view_geometry(*test::robot(), joints, head));
+  ASSERT_TRUE(f.ok());
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(j["point_m"][i].get<double>(), f.point_m[i], 1e-9);
+  // Looking straight ahead, the top of the image is sky: exit 1 with the status.
+  const ToolRun sky = run_tool("map --config " + kSource +
+                               "/configs/map_calibration.yaml 100 5 --head=0,0,0 --json");
+  EXPECT_EQ(sky.code, 1);
+  EXPECT_EQ(nlohmann::json::parse(sky.out)["status"], "above_horizon");
+  // The committed table is for head (-1, 0, 0) only.
+  const ToolRun other = run_tool("map --config " + kSource +
+                                 "/configs/map_lookup_table.yaml 100 100 --head=-0.7,0,0 --json");
+  EXPECT_EQ(other.code, 1);
+  EXPECT_EQ(nlohmann::json::parse(other.out)["status"], "pose_not_calibrated");
+}
+
+TEST(MappingCli, LocateMapsTheRenderedMarkToWhereTheSupervisorPutIt) {
+  Diagnostics d;
+  auto world = sim::load_world(kSource + "/configs/worlds/grey_floor_red_mark.yaml", d);
+  ASSERT_TRUE(world) << d.to_string();
+  JointVector joints = test::robot()->default_posture();
+  set_head_angles(joints, HeadAngles{-1.0, 0.0, 0.0});
+  sim::FloorSurvey survey(test::robot(), *world, joints);
+  const fs::path png =
+      fs::temp_directory_path() / ("pawprint_locate_" + std::to_string(::getpid()) + ".png");
+  vision::write_image(png, survey.render_target({0.24, 0.03}, 0.3));
+  const Eigen::Vector3d truth = survey.target_centre_m();
+  for (const char* config : {"map_calibration.yaml", "map_lookup_table.yaml"}) {
+    const ToolRun r = run_tool("locate --config " + kSource + "/configs/" + config + " " +
+                               png.string() + " --head=-1.0,0,0 --json");
+    ASSERT_EQ(r.code, 0) << config << r.out;
+    const auto marks = nlohmann::json::parse(r.out)["marks"];
+    ASSERT_EQ(marks.size(), 1u) << r.out;
+    const Eigen::Vector3d p(marks[0]["point_m"][0].get<double>(),
+                            marks[0]["point_m"][1].get<double>(),
+                            marks[0]["point_m"][2].get<double>());
+    EXPECT_LT((p - truth).norm(), 0.004)
+        << config << " " << p.transpose() << " vs " << truth.transpose();
+  }
+  fs::remove(png);
+}
+
+TEST(MappingCli, BuildLutWritesATableOfThePose) {
+  const fs::path out =
+      fs::temp_directory_path() / ("pawprint_cli_" + std::to_string(::getpid()) + ".lut");
+  const ToolRun r =
+      run_tool("build-lut --world " + kSource +
+               "/configs/worlds/grey_floor_red_mark.yaml --head=-0.9,0.1,0 --step-px 12 "
+               "--out " +
+               out.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  const lut::LookupTable t = lut::LookupTable::read(out);
+  EXPECT_DOUBLE_EQ(t.header().head.tilt_rad, -0.9);
+  EXPECT_DOUBLE_EQ(t.header().head.pan_rad, 0.1);
+  EXPECT_EQ(t.header().world, "grey_floor_red_mark");
+  EXPECT_GT(t.header().samples, 150);
+  EXPECT_GT(t.valid_cells(), 208 * 100);
+  EXPECT_EQ(run_tool("build-lut --world " + kSource +
+                     "/configs/worlds/grey_floor_red_mark.yaml --head=-3,0,0 --out " + out.string())
+                .code,
+            2);  // tilt outside its limits
+  fs::remove(out);
+}
+
+}  // namespace
+}  // namespace pawprint

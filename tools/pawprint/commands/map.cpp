@@ -1,0 +1,169 @@
+// SPDX-License-Identifier: Apache-2.0
+// `pawprint map --config CONFIG U V --head TILT,PAN,NOD [--json]`: the floor point (metres, body
+// frame) the config's mapping plugin gives for pixel (U, V) with the head at the given angles
+// (radians) and the robot standing in its default posture (--posture for another), or the reason
+// there is none.
+// `pawprint locate --config CONFIG IMAGE --head TILT,PAN,NOD [--json]`: the config's detection
+// stage on an image, then mapping of every detection's centre.
+// Exit 2 for bad input or config, 1 when there is no floor point (map) or no mark mapped
+// (locate), 0 otherwise.
+#include <iostream>
+
+#include <fmt/format.h>
+
+#include "command.hpp"
+#include "pawprint/core/clock.hpp"
+#include "pawprint/core/errors.hpp"
+#include "pawprint/kinematics/stance.hpp"
+#include "pawprint/runtime/pipeline.hpp"
+#include "pawprint/vision/image_io.hpp"
+
+namespace {
+
+using namespace pawprint;
+
+struct Options {
+  std::string config;
+  std::vector<double> pixel;
+  std::string image;
+  std::vector<double> head;
+  std::string posture;
+  bool json = false;
+};
+
+struct Loaded {
+  std::unique_ptr<Pipeline> pipeline;
+  ViewGeometry view;
+};
+
+Loaded load(const Options& o, SimClock& clock) {
+  Loaded l;
+  try {
+    l.pipeline = load_pipeline(o.config, clock);
+  } catch (const ConfigError& e) {
+    throw cli::CommandExit{2, e.diagnostics().to_string()};
+  }
+  if (l.pipeline->mapper() == nullptr) {
+    throw cli::CommandExit{2, o.config + ": the config has no pipeline.mapping"};
+  }
+  const auto robot = l.pipeline->robot();
+  if (!robot) {
+    throw cli::CommandExit{2, o.config + ": the config needs robot: { description: ... }"};
+  }
+  JointVector joints;
+  try {
+    joints = o.posture.empty() ? robot->default_posture() : robot->posture(o.posture);
+  } catch (const std::out_of_range& e) {
+    throw cli::CommandExit{2, e.what()};
+  }
+  const HeadAngles head{o.head[0], o.head[1], o.head[2]};
+  set_head_angles(joints, head);
+  l.view = view_geometry(*robot, joints, head);
+  l.pipeline->activate();
+  return l;
+}
+
+nlohmann::json to_json(const FloorPoint& f) {
+  nlohmann::json j = {{"status", std::string(mapping_status_name(f.status))}};
+  if (f.ok()) {
+    j["point_m"] = {f.point_m.x(), f.point_m.y(), f.point_m.z()};
+  } else {
+    j["reason"] = f.reason;
+  }
+  return j;
+}
+
+std::string to_text(const FloorPoint& f) {
+  if (f.ok()) {
+    return fmt::format("floor point ({:.4f}, {:.4f}, {:.4f}) m", f.point_m.x(), f.point_m.y(),
+                       f.point_m.z());
+  }
+  return fmt::format("no floor point: {} ({})", mapping_status_name(f.status), f.reason);
+}
+
+void map(const Options& o) {
+  SimClock clock;
+  Loaded l = load(o, clock);
+  const FloorPoint f = l.pipeline->mapper()->to_floor({o.pixel[0], o.pixel[1]}, l.view);
+  if (o.json) {
+    nlohmann::json j = to_json(f);
+    j["pixel"] = {o.pixel[0], o.pixel[1]};
+    cli::print_json(j);
+  } else {
+    std::cout << fmt::format("pixel ({}, {}): {}\n", o.pixel[0], o.pixel[1], to_text(f));
+  }
+  l.pipeline->deactivate();
+  if (!f.ok()) throw cli::CommandExit{1, ""};
+}
+
+void locate(const Options& o) {
+  SimClock clock;
+  Loaded l = load(o, clock);
+  Detector* detector = l.pipeline->detector();
+  if (detector == nullptr) {
+    throw cli::CommandExit{2, o.config + ": the config has no pipeline.detection"};
+  }
+  CameraFrame frame;
+  try {
+    frame = vision::read_frame(o.image);
+  } catch (const vision::ImageIoError& e) {
+    throw cli::CommandExit{1, e.what()};
+  }
+  frame.head = l.view.head;
+  const auto found = detector->detect(frame, nullptr);
+  nlohmann::json list = nlohmann::json::array();
+  bool any = false;
+  if (!o.json) std::cout << o.image << ": " << found.size() << " mark(s)\n";
+  for (std::size_t i = 0; i < found.size(); ++i) {
+    const FloorPoint f = l.pipeline->mapper()->to_floor(found[i].centre_px, l.view);
+    any = any || f.ok();
+    if (o.json) {
+      nlohmann::json j = to_json(f);
+      j["centre_px"] = {found[i].centre_px.x(), found[i].centre_px.y()};
+      j["confidence"] = found[i].confidence;
+      list.push_back(j);
+    } else {
+      std::cout << fmt::format("  #{} centre ({:.2f}, {:.2f}) px: {}\n", i + 1,
+                               found[i].centre_px.x(), found[i].centre_px.y(), to_text(f));
+    }
+  }
+  if (o.json) cli::print_json({{"image", o.image}, {"marks", list}});
+  l.pipeline->deactivate();
+  if (!any) throw cli::CommandExit{1, ""};
+}
+
+void add_common(CLI::App* cmd, Options& o) {
+  cmd->add_option("--config", o.config, "Config with pipeline.mapping (and robot.description)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--head", o.head, "Head TILT,PAN,NOD in radians")
+      ->required()
+      ->expected(3)
+      ->delimiter(',');
+  cmd->add_option("--posture", o.posture, "Posture of the description (default: its default)");
+  cmd->add_flag("--json", o.json, "machine-readable output");
+}
+
+void setup_map(CLI::App& app) {
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("map", "Map a pixel to the floor with the config's mapper");
+  add_common(cmd, *o);
+  cmd->add_option("pixel", o->pixel, "U V (pixels, u right, v down)")->required()->expected(2);
+  cmd->callback([o] { map(*o); });
+}
+
+void setup_locate(CLI::App& app) {
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd =
+      app.add_subcommand("locate", "Detect marks in an image and map them to the floor");
+  add_common(cmd, *o);
+  cmd->add_option("image", o->image, "PNG/JPEG or .pawframe image")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->callback([o] { locate(*o); });
+}
+
+}  // namespace
+
+PAWPRINT_CLI_COMMAND(map, setup_map);
+PAWPRINT_CLI_COMMAND(locate, setup_locate);

@@ -71,7 +71,8 @@ class LookupTableMapper final : public FloorMapper {
     const FloorPlane& f = table->header().floor;
     const double z = (f.offset_m - f.normal.x() * l.x_m - f.normal.y() * l.y_m) / f.normal.z();
     out.point_m = Eigen::Vector3d(l.x_m, l.y_m, z);
-    if (std::hypot(out.point_m.x(), out.point_m.y()) > max_range_m_) {
+    if (out.point_m.x() * out.point_m.x() + out.point_m.y() * out.point_m.y() >
+        max_range_m_ * max_range_m_) {
       out.status = MappingStatus::out_of_range;
       out.reason = "the floor point is farther than max_range_m";
     }

@@ -1,0 +1,145 @@
+// SPDX-License-Identifier: Apache-2.0
+// Mapping speed: one pixel → floor point, amortised over a batch of 4096 pixels spread over the
+// part of the image that sees the floor, through the FloorMapper interface as the pipeline calls
+// it. calibration and lookup_table (the committed table, at its pose) in the same run, against a
+// baseline that only reads the batch, and their ratio. Issue 6's targets: ≤ 20 ns and ≤ 5 ns per
+// pixel.
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <map>
+#include <random>
+
+#include "lookup_table.hpp"
+#include "pawprint/kinematics/robot_model.hpp"
+#include "pawprint/kinematics/stance.hpp"
+#include "pawprint/runtime/pipeline.hpp"
+
+namespace {
+
+using namespace pawprint;
+
+constexpr int kBatch = 4096;
+const HeadAngles kHead{-1.0, 0.0, 0.0};  // the pose of configs/tables/ers7_head_-1.0_0_0.lut
+
+struct Setup {
+  SimClock clock;
+  std::unique_ptr<Pipeline> calibration, table;
+  ViewGeometry view;
+  std::vector<Eigen::Vector2d> pixels;
+  Setup() {
+    const std::string dir = std::string(PAWPRINT_SOURCE_DIR) + "/configs/";
+    calibration = load_pipeline(dir + "map_calibration.yaml", clock);
+    table = load_pipeline(dir + "map_lookup_table.yaml", clock);
+    JointVector joints = calibration->robot()->default_posture();
+    set_head_angles(joints, kHead);
+    view = view_geometry(*calibration->robot(), joints, kHead);
+    std::mt19937 rng(1);
+    std::uniform_real_distribution<double> u(0.0, 207.0), v(0.0, 159.0);
+    while (pixels.size() < kBatch) {
+      const Eigen::Vector2d p(u(rng), v(rng));
+      // Only pixels both mappers map: the figure is the cost of a floor point.
+      if (calibration->mapper()->to_floor(p, view).ok() && table->mapper()->to_floor(p, view).ok())
+        pixels.push_back(p);
+    }
+  }
+};
+
+Setup& setup() {
+  static Setup s;
+  return s;
+}
+
+void run(benchmark::State& state, const FloorMapper* mapper) {
+  const Setup& s = setup();
+  for (auto _ : state) {
+    double sum = 0.0;
+    for (const Eigen::Vector2d& p : s.pixels) sum += mapper->to_floor(p, s.view).point_m.x();
+    benchmark::DoNotOptimize(sum);
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * kBatch);
+}
+
+void BM_Calibration(benchmark::State& state) { run(state, setup().calibration->mapper()); }
+BENCHMARK(BM_Calibration);
+
+void BM_LookupTable(benchmark::State& state) { run(state, setup().table->mapper()); }
+BENCHMARK(BM_LookupTable);
+
+// The table lookup alone (no interface call, no pose match, no FloorPoint).
+void BM_LookupTable_CellsOnly(benchmark::State& state) {
+  const Setup& s = setup();
+  static const lut::LookupTable table = lut::LookupTable::read(
+      std::string(PAWPRINT_SOURCE_DIR) + "/configs/tables/ers7_head_-1.0_0_0.lut");
+  for (auto _ : state) {
+    double sum = 0.0;
+    for (const Eigen::Vector2d& p : s.pixels) sum += table.lookup(p.x(), p.y()).x_m;
+    benchmark::DoNotOptimize(sum);
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * kBatch);
+}
+BENCHMARK(BM_LookupTable_CellsOnly);
+
+// Baseline: read the batch and add the pixel coordinates (the loop without the mapping).
+void BM_Baseline_ReadPixels(benchmark::State& state) {
+  const Setup& s = setup();
+  for (auto _ : state) {
+    double sum = 0.0;
+    for (const Eigen::Vector2d& p : s.pixels) {
+      benchmark::DoNotOptimize(p);
+      sum += p.x();
+    }
+    benchmark::DoNotOptimize(sum);
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * kBatch);
+}
+BENCHMARK(BM_Baseline_ReadPixels);
+
+class Reporter : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const Run& r : runs) {
+      if (r.error_occurred) continue;
+      const std::string name = r.run_name.function_name;
+      if (r.run_type == Run::RT_Aggregate && r.aggregate_name != "median") continue;
+      if (r.run_type == Run::RT_Aggregate || !ns_.count(name)) {
+        // CPU time per iteration in ns (the default unit), per pixel.
+        ns_[name] = r.GetAdjustedCPUTime() / kBatch;
+      }
+    }
+    ConsoleReporter::ReportRuns(runs);
+  }
+  void print() const {
+    auto ns = [&](const char* n) { return ns_.count(n) ? ns_.at(n) : 0.0; };
+    std::printf("\nPer pixel (CPU time, batch of %d):\n", kBatch);
+    std::printf("  calibration   %6.2f ns   target <= 20 ns   %s\n", ns("BM_Calibration"),
+                ns("BM_Calibration") <= 20.0 ? "met" : "NOT MET");
+    std::printf("  lookup_table  %6.2f ns   target <= 5 ns    %s\n", ns("BM_LookupTable"),
+                ns("BM_LookupTable") <= 5.0 ? "met" : "NOT MET");
+    std::printf("  table cells only %6.2f ns   (LookupTable::lookup, no interface)\n",
+                ns("BM_LookupTable_CellsOnly"));
+    std::printf("  baseline      %6.2f ns   (read the batch)\n", ns("BM_Baseline_ReadPixels"));
+    if (ns("BM_LookupTable") > 0 && ns("BM_Baseline_ReadPixels") > 0) {
+      std::printf("Ratios (same run):\n  calibration / lookup_table  %6.2f\n",
+                  ns("BM_Calibration") / ns("BM_LookupTable"));
+      std::printf("  calibration / baseline      %6.2f\n  lookup_table / baseline     %6.2f\n",
+                  ns("BM_Calibration") / ns("BM_Baseline_ReadPixels"),
+                  ns("BM_LookupTable") / ns("BM_Baseline_ReadPixels"));
+    }
+  }
+
+ private:
+  std::map<std::string, double> ns_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  Reporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  reporter.print();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,1 +1,1 @@
-pawprint_add_plugin(NAME calibration STAGE mapping SOURCES calibration_mapper.cpp)
+pawprint_add_plugin(NAME calibration STAGE mapping SOURCES calibration_mapper.cpp intrinsics_fit.cpp)

@@ -208,7 +208,7 @@ TEST(LookupTable, BadFilesAreClearErrors) {
     EXPECT_NE(std::string(e.what()).find("tables: " + file.string()), std::string::npos)
         << e.what();
   }
-  EXPECT_THROW(test::make_mapper("lookup_table", "{}"), PluginError);
+  EXPECT_THROW(test::make_mapper("lookup_table", "{ tables: [] }"), PluginError);
   fs::remove(file);
 }
 

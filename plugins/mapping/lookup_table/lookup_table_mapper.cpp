@@ -16,8 +16,8 @@ class LookupTableMapper final : public FloorMapper {
  public:
   static ParamSchema schema() {
     ParamSchema s;
-    s.strings("tables", {},
-              "table files (pawprint build-lut), relative to the config file; one per head pose");
+    s.required("tables", ParamType::string_list,
+               "table files (pawprint build-lut), relative to the config file; one per head pose");
     s.number("head_tolerance_rad", 0.01,
              "a table is used when every head angle is within this of the angle it was built at")
         .range(0.0, 1.0);

@@ -1,10 +1,9 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds, and runs the main job.
-# Until the reach behaviour lands (issue "State-machine plugin and the reach-mark behaviour"),
-# the main job lists the registered plugins.
+# Installs what is missing, builds `pawprint`, and runs the main job: the reach_mark behaviour on
+# the simulator (result on stdout, out/contact_sheet.png).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 bash scripts/setup.sh
 cmake -S . -B build -G Ninja
 cmake --build build -j"$(nproc)" --target pawprint
-./build/pawprint plugins
+./build/pawprint run configs/reach_mark.yaml --out out

@@ -4,5 +4,5 @@ find_package(mujoco REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pawprint_add_plugin(NAME mujoco_sim STAGE backend
-  SOURCES mujoco_sim.cpp simulator.cpp world.cpp snapshot.cpp
+  SOURCES mujoco_sim.cpp simulator.cpp world.cpp snapshot.cpp episode.cpp
   LIBRARIES mujoco::mujoco PkgConfig::OSMESA pawprint_vision)  # vision: colour model, PNG

@@ -28,6 +28,11 @@ ParamSchema MujocoSim::schema() {
   s.number("joint_noise_rad", 0.0, "Gaussian noise on measured joint angles").range(0.0, 0.1);
   s.integer("seed", 1, "seed of the noise generator").range(0, 1e15);
   s.number("fall_tilt_deg", 57.3, "trunk tilt beyond which the robot has fallen").range(1.0, 180.0);
+  s.numbers("third_person_px", {0, 0},
+            "largest third-person picture, width and height (0, 0: none beyond the head camera's "
+            "size; pawprint run's contact sheet needs 320x240)")
+      .size(2)
+      .range(0, 4096);
   return s;
 }
 
@@ -71,6 +76,8 @@ void MujocoSim::on_configure(const ParamSet& p) {
   o.joint_noise_rad = p.get_number("joint_noise_rad");
   o.seed = static_cast<std::uint64_t>(p.get_int("seed"));
   o.fall_tilt_rad = p.get_number("fall_tilt_deg") * 3.14159265358979323846 / 180.0;
+  o.third_width_px = static_cast<int>(p.get_numbers("third_person_px")[0]);
+  o.third_height_px = static_cast<int>(p.get_numbers("third_person_px")[1]);
   sim_ = std::make_unique<Simulator>(std::move(robot), std::move(world), o);
 }
 

@@ -1,0 +1,46 @@
+# reach_mark: find the red mark on the floor and put the nearest front paw on it (issue 7).
+# Run by the state_machine behaviour plugin; the skills are plugins/skills/*; see docs/reach_mark.md.
+schema_version: 1
+description: stand, search with the head, locate the mark, shift the weight, put the nearest front paw on it
+initial: initialise
+states:
+  - name: initialise
+    skill: go_to_posture            # the description's default stand, head at the first search tilt
+    params: { head_rad: [-0.35, 0.0, 0.0], max_speed_rad_s: 1.0 }
+    timeout_s: 10
+    transitions:
+      - { on: succeeded, to: search }
+      - { on: timeout, finish: timed_out }
+  - name: search
+    skill: head_sweep
+    params: { tilt_levels_rad: [-0.35, -0.75, -1.2], pan_max_rad: 0.9, confirm_frames: 3 }
+    timeout_s: 40
+    transitions:
+      - { on: succeeded, to: locate }
+      - { on: not_found, finish: not_found }
+      - { on: timeout, finish: not_found }
+  - name: locate
+    skill: locate_mark
+    params: { frames: 5, margin_m: 0.015 }
+    timeout_s: 5
+    transitions:
+      - { on: succeeded, to: shift_weight }
+      - { on: unreachable, finish: unreachable }
+      - { on: lost, to: search }
+      - { on: timeout, to: search }
+  - name: shift_weight
+    skill: shift_weight
+    params: { margin_m: 0.015, max_speed_rad_s: 0.6 }
+    timeout_s: 10
+    transitions:
+      - { on: succeeded, to: reach }
+      - { on: unbalanced, finish: unreachable }
+      - { on: timeout, finish: timed_out }
+  - name: reach
+    skill: reach_paw
+    params: { lift_m: 0.03, max_speed_rad_s: 0.8, hold_s: 0.5 }
+    timeout_s: 15
+    transitions:
+      - { on: succeeded, finish: succeeded }
+      - { on: unreachable, finish: unreachable }
+      - { on: timeout, finish: timed_out }

@@ -1,0 +1,23 @@
+# The reach_mark behaviour with the hough_shape detector (otherwise as configs/reach_mark.yaml).
+# `pawprint run configs/reach_mark_hough.yaml`. Stages: hough_shape detection, calibration mapping,
+# exact leg IK for both front legs. Only the `detection:` line differs from reach_mark.yaml.
+schema_version: 1
+robot:
+  description: robots/ers7.yaml
+scheduler:
+  period_ms: 32
+backend:
+  plugin: mujoco_sim
+  params:
+    world: worlds/reach_mark.yaml
+    third_person_px: [320, 240]   # the contact sheet's third-person view
+pipeline:
+  detection: { plugin: hough_shape }
+  mapping: { plugin: calibration }
+  reach:
+    left_front: { plugin: ers7_leg_ik, params: { leg: LF } }
+    right_front: { plugin: ers7_leg_ik, params: { leg: RF } }
+behavior:
+  plugin: state_machine
+  params:
+    definition: ../behaviors/reach_mark.yaml

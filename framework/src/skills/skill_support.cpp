@@ -1,0 +1,43 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "pawprint/skills/skill_support.hpp"
+
+#include "pawprint/core/errors.hpp"
+
+namespace pawprint::skills {
+
+JointVector commanded_joints(const SkillTick& t) {
+  if (const auto* q = t.blackboard.find<JointVector>(key::kCommanded)) return *q;
+  return t.tick.sensors.joint_rad;
+}
+
+JointVector send_joints(SkillTick& t, const RobotModel& model, const JointVector& q,
+                        const JointMask& mask, double speed_cap_rad_s,
+                        const std::string& producer) {
+  const JointVector sent =
+      limit_rate(model, commanded_joints(t), q, mask, t.tick.period_s, speed_cap_rad_s);
+  for (std::size_t i = 0; i < kJointCount; ++i) {
+    if (mask[i]) t.tick.command.set(static_cast<JointId>(i), sent[i], producer);
+  }
+  t.blackboard.set(key::kCommanded, sent);
+  return sent;
+}
+
+std::array<Eigen::Vector3d, 4> paw_contacts(const RobotModel& model, const JointVector& joints) {
+  std::array<Eigen::Vector3d, 4> out;
+  for (Leg leg : kAllLegs) {
+    out[static_cast<std::size_t>(leg)] =
+        model.foot_point(leg, leg_angles(joints, leg), FootPoint::contact);
+  }
+  return out;
+}
+
+const RobotModel& robot_of(const Plugin& skill) {
+  if (!skill.context().robot) {
+    throw PluginError(skill.context().plugin + " (" + skill.context().instance +
+                      "): the config has no robot description; add\n  robot:\n    description: "
+                      "<path to configs/robots/ers7.yaml>");
+  }
+  return *skill.context().robot;
+}
+
+}  // namespace pawprint::skills

@@ -1,0 +1,145 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "episode.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "mujoco_sim.hpp"
+#include "pawprint/core/events.hpp"
+#include "pawprint/core/skill.hpp"
+#include "pawprint/kinematics/robot_model.hpp"
+#include "pawprint/runtime/scheduler.hpp"
+#include "pawprint/skills/skill_support.hpp"
+#include "pawprint/vision/overlay.hpp"
+
+namespace pawprint::sim {
+
+Simulator* simulator_of(const Pipeline& pipeline) {
+  auto* backend = dynamic_cast<MujocoSim*>(pipeline.backend());
+  return backend == nullptr ? nullptr : &backend->simulator();
+}
+
+namespace {
+
+Snapshot take_snapshot(Simulator& sim, Detector* detector, const std::string& label,
+                       const EpisodeOptions& o) {
+  Snapshot s;
+  s.label = label;
+  s.time_s = sim.time_s();
+  const Image head = sim.render_head();
+  std::vector<Detection> found;
+  if (detector != nullptr) {
+    CameraFrame frame;
+    frame.image = head;
+    frame.timestamp_s = s.time_s;
+    found = detector->detect(frame, nullptr);
+  }
+  s.head = vision::draw_detections(head, found, 2);
+  // The offscreen buffer bounds the third-person size (backend param third_person_px).
+  const int max_w = std::max(sim.options().third_width_px, sim.robot().camera().width_px);
+  const int max_h = std::max(sim.options().third_height_px, sim.robot().camera().height_px);
+  s.third = sim.render_third_person(std::min(o.third_width_px, max_w),
+                                    std::min(o.third_height_px, max_h));
+  return s;
+}
+
+}  // namespace
+
+EpisodeResult run_episode(const std::filesystem::path& config_file, const EpisodeOptions& o) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  SimClock clock;
+  auto pipeline = load_pipeline(config_file, clock);
+  Simulator* sim = simulator_of(*pipeline);
+  if (sim == nullptr) {
+    throw std::invalid_argument(config_file.string() +
+                                ": the episode needs the simulator: backend: { plugin: mujoco_sim }");
+  }
+  const auto marks = sim->mark_names();
+  if (marks.empty()) {
+    throw std::invalid_argument(config_file.string() + ": the simulator world has no mark");
+  }
+  if (o.seed) sim->reset(*o.seed);
+  if (o.mark_position_m) sim->place_mark(marks.front(), *o.mark_position_m, o.mark_yaw_rad);
+
+  EpisodeResult r;
+  std::string current;
+  EventBus& events = pipeline->events();
+  // Connections are scoped: they go before the pipeline does.
+  boost::signals2::scoped_connection entered = events.state_entered.connect(
+      [&](const std::string& name) {
+        current = name;
+        r.states.push_back({name, clock.now_s(), -1.0, ""});
+      });
+  boost::signals2::scoped_connection exited =
+      events.state_exited.connect([&](const std::string& name, BehaviorStatus status) {
+        for (auto it = r.states.rbegin(); it != r.states.rend(); ++it) {
+          if (it->name == name && it->left_s < 0.0) {
+            it->left_s = clock.now_s();
+            it->outcome = std::string(behavior_status_name(status));
+            break;
+          }
+        }
+        if (o.snapshots) r.snapshots.push_back(take_snapshot(*sim, pipeline->detector(), name, o));
+      });
+  boost::signals2::scoped_connection faults =
+      events.plugin_fault.connect([&](const Fault& f) {
+        r.faults.push_back(f.instance + " (" + f.plugin + "): " + f.what);
+      });
+
+  pipeline->activate();
+  Scheduler scheduler(*pipeline, clock);
+  const double period = pipeline->scheduler().period_s;
+  const auto max_ticks = static_cast<std::uint64_t>(std::ceil(o.max_time_s / period));
+  for (std::uint64_t i = 0; i < max_ticks && scheduler.status() == BehaviorStatus::running; ++i) {
+    scheduler.tick();
+    r.fell = r.fell || sim->fallen();
+    if (o.on_tick) {
+      const Perception& p = scheduler.last_perception();
+      EpisodeProgress progress{current, clock.now_s(),
+                               p.frame ? static_cast<int>(p.detections.size()) : -1,
+                               std::nullopt};
+      if (p.target && p.target->ok()) progress.target_m = p.target->point_m;
+      o.on_tick(progress);
+    }
+  }
+
+  r.status = scheduler.status();
+  r.finished = r.status != BehaviorStatus::running;
+  const Behavior& behavior = *pipeline->behavior();
+  r.outcome = behavior.outcome();
+  r.reason = behavior.reason();
+  if (!r.faults.empty()) {
+    r.outcome = "fault";
+    r.reason = r.faults.front();
+  } else if (!r.finished) {
+    r.outcome = "time_limit";
+    r.reason = "still running after " + std::to_string(o.max_time_s) + " s";
+  } else if (r.outcome.empty()) {
+    r.outcome = std::string(behavior_status_name(r.status));
+  }
+  if (const Blackboard* bb = behavior.blackboard()) {
+    if (const Leg* leg = bb->find<Leg>(skills::key::kLeg)) r.leg = *leg;
+  }
+  r.mark_m = sim->mark(marks.front()).position_m;
+  if (r.leg) {
+    const PawTruth paw = sim->paw_truth()[static_cast<std::size_t>(*r.leg)];
+    r.paw_in_contact = paw.in_contact;
+    // Without contact, the point of the ball straight below its centre.
+    const Eigen::Vector3d point =
+        paw.in_contact ? paw.contact_m
+                       : Eigen::Vector3d(paw.ball_centre_m - sim->robot().ball_radius_m() *
+                                                                 Eigen::Vector3d::UnitZ());
+    r.paw_to_mark_m = (point.head<2>() - r.mark_m).norm();
+  }
+  r.fell = r.fell || sim->fallen();
+  r.sim_time_s = clock.now_s();
+  if (o.snapshots) r.snapshots.push_back(take_snapshot(*sim, pipeline->detector(), "end", o));
+  pipeline->deactivate();
+  r.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return r;
+}
+
+}  // namespace pawprint::sim

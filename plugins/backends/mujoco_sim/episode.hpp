@@ -1,0 +1,86 @@
+// SPDX-License-Identifier: Apache-2.0
+// One episode of a behaviour on the simulator, judged by the simulator's ground truth: load the
+// config, optionally move the mark, tick until the behaviour finishes (or a time limit), and
+// report the outcome, the chosen paw, the paw-to-mark distance, falls and timing. `pawprint run`
+// runs one; `pawprint eval` (later) runs many with different seeds and mark positions.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "pawprint/core/behavior.hpp"
+#include "pawprint/core/image.hpp"
+#include "pawprint/runtime/pipeline.hpp"
+#include "simulator.hpp"
+
+namespace pawprint::sim {
+
+/// The Simulator behind a pipeline whose backend is mujoco_sim, or null for any other backend.
+/// (The one place that knows the backend's concrete type; the supervisor API is simulator.hpp.)
+Simulator* simulator_of(const Pipeline& pipeline);
+
+struct EpisodeProgress {
+  std::string state;  ///< current state of a state machine ("" for other behaviours)
+  double time_s = 0.0;
+  int detections = 0;  ///< in this tick's frame (−1: no frame this tick)
+  std::optional<Eigen::Vector3d> target_m;  ///< this tick's mapped target, body frame
+};
+
+struct EpisodeOptions {
+  double max_time_s = 60.0;  ///< simulated seconds before the episode is cut (outcome time_limit)
+  /// Place the world's first mark here (world frame) before the first tick.
+  std::optional<Eigen::Vector2d> mark_position_m;
+  double mark_yaw_rad = 0.0;
+  std::optional<std::uint64_t> seed;  ///< reset the simulator with this seed first
+  /// Render pictures (head view with the detections drawn, third-person view) when each state is
+  /// left and at the end. Costs ~50 ms each.
+  bool snapshots = false;
+  int third_width_px = 320;
+  int third_height_px = 240;
+  /// Called after every tick (progress lines).
+  std::function<void(const EpisodeProgress&)> on_tick;
+};
+
+struct StateVisit {
+  std::string name;
+  double entered_s = 0.0;
+  double left_s = 0.0;  ///< < 0 while current
+  std::string outcome;  ///< behaviour status name at exit
+};
+
+struct Snapshot {
+  std::string label;  ///< state name (or "end")
+  double time_s = 0.0;
+  Image head;   ///< head view with the detections drawn (rgb8)
+  Image third;  ///< third-person view (rgb8)
+};
+
+struct EpisodeResult {
+  bool finished = false;  ///< the behaviour finished (else the time limit cut it)
+  BehaviorStatus status = BehaviorStatus::running;
+  std::string outcome;  ///< the behaviour's outcome word, or "time_limit", "fault"
+  std::string reason;
+  std::optional<Leg> leg;  ///< chosen paw (blackboard reach.leg), if any
+  Eigen::Vector2d mark_m = Eigen::Vector2d::Zero();  ///< ground truth, world
+  /// Horizontal distance from the chosen paw's contact point (ground truth) to the mark centre.
+  std::optional<double> paw_to_mark_m;
+  bool paw_in_contact = false;  ///< the chosen paw touches the floor at the end
+  bool fell = false;            ///< fallen() was true at any tick
+  double sim_time_s = 0.0;
+  double wall_time_s = 0.0;
+  std::vector<StateVisit> states;
+  std::vector<Snapshot> snapshots;
+  std::vector<std::string> faults;
+};
+
+/// Runs one episode of `config_file` (its backend must be mujoco_sim). Throws ConfigError for a
+/// bad config and std::invalid_argument if the backend is not the simulator or it has no mark.
+EpisodeResult run_episode(const std::filesystem::path& config_file,
+                          const EpisodeOptions& options = {});
+
+}  // namespace pawprint::sim

@@ -1,0 +1,1 @@
+pawprint_add_plugin(NAME head_sweep STAGE skill SOURCES head_sweep.cpp)

@@ -1,0 +1,1 @@
+pawprint_add_plugin(NAME locate_mark STAGE skill SOURCES locate_mark.cpp locate_core.cpp)

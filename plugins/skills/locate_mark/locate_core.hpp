@@ -1,0 +1,29 @@
+// SPDX-License-Identifier: Apache-2.0
+// The decision of locate_mark, apart from the plugin so tests can call it directly: given the
+// averaged floor target, which front paw reaches it (kinematics' choose_reaching_paw: balance
+// shift exists, exact IK ok after it), confirmed by the configured reach instance of that leg.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "pawprint/core/behavior.hpp"
+#include "pawprint/kinematics/robot_model.hpp"
+
+namespace pawprint::skills {
+
+struct PawDecision {
+  std::optional<Leg> leg;  ///< null: unreachable
+  std::string solver;      ///< the reach instance of that leg (config name)
+  std::string reason;
+};
+
+/// `stages` supplies the reach instances (one per front leg, e.g. left_front, right_front); a
+/// leg without one cannot be chosen.
+PawDecision decide_paw(const RobotModel& model, const StageAccess& stages,
+                       const JointVector& joints, const Eigen::Vector3d& target_m,
+                       double margin_m);
+
+}  // namespace pawprint::skills

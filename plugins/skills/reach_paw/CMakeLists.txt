@@ -1,0 +1,1 @@
+pawprint_add_plugin(NAME reach_paw STAGE skill SOURCES reach_paw.cpp)

@@ -1,0 +1,151 @@
+// SPDX-License-Identifier: Apache-2.0
+// reach_paw: lifts the paw in `reach.leg` straight up (along the floor normal), moves it above
+// the mark, and lowers it until the ball's contact point is on the mark; each leg of the path a
+// straight line of the ball centre, eased in and out, solved with the configured reach instance
+// every tick and rate-limited. The mark was located before the balance shift, so it is first
+// re-anchored to the three standing feet (which do not move on the floor): target now = target at
+// locate + (their centroid now − their centroid then), from the measured joints.
+// Outcomes: succeeded, unreachable (the solver fails along the path).
+#include <algorithm>
+#include <cstdio>
+#include <vector>
+
+#include "pawprint/kinematics/stance.hpp"
+#include "pawprint/runtime/registry.hpp"
+#include "pawprint/skills/skill_support.hpp"
+
+namespace pawprint {
+namespace {
+
+class ReachPaw final : public Skill {
+ public:
+  static ParamSchema schema() {
+    ParamSchema s;
+    s.number("lift_m", 0.03, "height of the ball above the floor while it moves over the mark")
+        .range(0.005, 0.1);
+    s.number("press_m", 0.002, "how far below the floor the last target is (firm contact)")
+        .range(0.0, 0.02);
+    s.number("max_speed_rad_s", 0.8, "fastest any leg joint moves").range(0.01, 10.0);
+    s.number("hold_s", 0.5, "hold the paw on the mark this long before succeeding")
+        .range(0.0, 60.0);
+    return s;
+  }
+  static const char* description() {
+    return "lift the chosen paw, move it above the mark and lower its contact point onto it; "
+           "outcomes: succeeded, unreachable. Blackboard: reads reach.leg, reach.solver, "
+           "mark.target_m, mark.feet_m; writes joints.commanded";
+  }
+
+  SkillResult tick(SkillTick& t) override {
+    const RobotModel& model = skills::robot_of(*this);
+    if (!planned_) {
+      if (auto failure = plan(t, model)) return *failure;
+      planned_ = true;
+    }
+    JointVector sent = skills::commanded_joints(t);
+    const LegAngles current = leg_angles(sent, leg_);
+    if (segment_ < waypoints_.size()) {
+      const double local = t.time_in_state_s - segment_start_s_;
+      const double s = smoothstep(local / durations_[segment_]);
+      const Eigen::Vector3d from = segment_ == 0 ? start_ball_ : waypoints_[segment_ - 1];
+      const Eigen::Vector3d p = from + s * (waypoints_[segment_] - from);
+      const IkResult r = solver_->solve(p, FootPoint::ball_centre, current);
+      if (!r.ok()) {
+        return SkillResult::failed("unreachable", "the path leaves the leg's reach (" +
+                                                      std::string(ik_status_name(r.status)) + ")");
+      }
+      JointVector q = sent;
+      set_leg_angles(q, leg_, r.angles_rad);
+      sent = skills::send_joints(t, model, q, leg_joints(), max_speed_, context().instance);
+      if (s >= 1.0 && (leg_angles(sent, leg_) - r.angles_rad).cwiseAbs().maxCoeff() < 1e-6) {
+        ++segment_;
+        segment_start_s_ = t.time_in_state_s;
+      }
+      return SkillResult::running();
+    }
+    skills::send_joints(t, model, sent, leg_joints(), max_speed_, context().instance);
+    if (t.time_in_state_s - segment_start_s_ >= hold_s_) return SkillResult::succeeded(summary_);
+    return SkillResult::running();
+  }
+
+ protected:
+  void on_configure(const ParamSet& p) override {
+    (void)skills::robot_of(*this);
+    lift_m_ = p.get_number("lift_m");
+    press_m_ = p.get_number("press_m");
+    max_speed_ = p.get_number("max_speed_rad_s");
+    hold_s_ = p.get_number("hold_s");
+  }
+  void on_activate() override {
+    planned_ = false;
+    segment_ = 0;
+    segment_start_s_ = 0.0;
+  }
+
+ private:
+  std::optional<SkillResult> plan(SkillTick& t, const RobotModel& model) {
+    leg_ = t.blackboard.get<Leg>(skills::key::kLeg);
+    const auto& solver_name = t.blackboard.get<std::string>(skills::key::kSolver);
+    solver_ = t.tick.stages.leg_solver(solver_name);
+    if (solver_ == nullptr) {
+      return SkillResult::failed("failed", "no reach instance '" + solver_name + "'");
+    }
+    const auto& target_then = t.blackboard.get<Eigen::Vector3d>(skills::key::kTarget);
+    const auto& feet_then =
+        t.blackboard.get<std::array<Eigen::Vector3d, 4>>(skills::key::kFeetAtLocate);
+    const auto feet_now = skills::paw_contacts(model, t.tick.sensors.joint_rad);
+    Eigen::Vector3d moved = Eigen::Vector3d::Zero();
+    for (Leg l : kAllLegs) {
+      if (l == leg_) continue;
+      const auto i = static_cast<std::size_t>(l);
+      moved += (feet_now[i] - feet_then[i]) / 3.0;
+    }
+    const JointVector start = skills::commanded_joints(t);
+    const Eigen::Vector3d n = compute_stance(model, start).floor.normal;
+    const Eigen::Vector3d target = target_then + moved;
+    const Eigen::Vector3d ball = target + model.ball_radius_m() * n;
+    start_ball_ = model.foot_point(leg_, leg_angles(start, leg_), FootPoint::ball_centre);
+    waypoints_ = {start_ball_ + lift_m_ * n, ball + lift_m_ * n, ball - press_m_ * n};
+    durations_.clear();
+    LegAngles branch = leg_angles(start, leg_);
+    for (const Eigen::Vector3d& w : waypoints_) {
+      const IkResult r = solver_->solve(w, FootPoint::ball_centre, branch);
+      if (!r.ok()) {
+        return SkillResult::failed("unreachable", "waypoint out of the leg's reach (" +
+                                                      std::string(ik_status_name(r.status)) + ")");
+      }
+      JointVector a = start, b = start;
+      set_leg_angles(a, leg_, branch);
+      set_leg_angles(b, leg_, r.angles_rad);
+      // Straight lines in space are not straight in joint space: 1.3× margin for the bend.
+      durations_.push_back(1.3 * motion_duration_s(model, a, b, leg_joints(), max_speed_, 0.3));
+      branch = r.angles_rad;
+    }
+    char buf[160];
+    std::snprintf(buf, sizeof buf,
+                  "%s on (%.3f, %.3f) m (re-anchored by %.1f mm to the standing feet)",
+                  std::string(leg_name(leg_)).c_str(), target.x(), target.y(),
+                  moved.norm() * 1e3);
+    summary_ = buf;
+    return std::nullopt;
+  }
+
+  double lift_m_ = 0.03;
+  double press_m_ = 0.002;
+  double max_speed_ = 0.8;
+  double hold_s_ = 0.5;
+  bool planned_ = false;
+  Leg leg_ = Leg::LF;
+  const LegSolver* solver_ = nullptr;
+  Eigen::Vector3d start_ball_ = Eigen::Vector3d::Zero();
+  std::vector<Eigen::Vector3d> waypoints_;
+  std::vector<double> durations_;
+  std::size_t segment_ = 0;
+  double segment_start_s_ = 0.0;
+  std::string summary_;
+};
+
+}  // namespace
+}  // namespace pawprint
+
+PAWPRINT_REGISTER_PLUGIN(pawprint::Skill, pawprint::ReachPaw, "reach_paw");

@@ -1,0 +1,1 @@
+pawprint_add_plugin(NAME shift_weight STAGE skill SOURCES shift_weight.cpp)

@@ -1,0 +1,109 @@
+// SPDX-License-Identifier: Apache-2.0
+// The reach end to end in the simulator, judged by the simulator's ground truth (paw contact
+// point and mark centre, world frame), never by what the robot believes.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "episode.hpp"
+#include "pawprint/kinematics/robot_model.hpp"
+
+namespace pawprint::sim {
+namespace {
+
+std::filesystem::path write_config(const std::string& name, const std::string& behavior) {
+  const std::string src = PAWPRINT_SOURCE_DIR;
+  const std::filesystem::path file = std::filesystem::path(PAWPRINT_BINARY_DIR) / name;
+  std::ofstream(file) << "schema_version: 1\n"
+                         "robot: { description: " << src << "/configs/robots/ers7.yaml }\n"
+                         "scheduler: { period_ms: 32 }\n"
+                         "backend:\n  plugin: mujoco_sim\n  params: { world: " << src
+                      << "/configs/worlds/grey_floor_red_mark.yaml }\n"
+                         "pipeline:\n"
+                         "  detection: { plugin: color_mask }\n"
+                         "  mapping: { plugin: calibration }\n"
+                         "  reach:\n"
+                         "    left_front: { plugin: ers7_leg_ik, params: { leg: LF } }\n"
+                         "    right_front: { plugin: ers7_leg_ik, params: { leg: RF } }\n"
+                      << behavior;
+  return file;
+}
+
+// The stance and search of behaviors/reach_mark.yaml.
+const char* kSequence = R"(behavior:
+  plugin: test_skill_sequence
+  params:
+    skills: [go_to_posture, head_sweep, locate_mark, shift_weight, reach_paw]
+    params:
+      go_to_posture:
+        front_leg_rad: [-0.19, 0.0, 1.39]
+        hind_leg_rad: [-0.89, 0.0, 1.88]
+        head_rad: [-0.9, 0.0, 0.0]
+)";
+
+struct Case {
+  double x, y;
+  Leg leg;
+};
+
+class ReachEpisode : public ::testing::TestWithParam<Case> {};
+
+TEST_P(ReachEpisode, PawLandsOnTheMarkWithoutFalling) {
+  const Case c = GetParam();
+  EpisodeOptions o;
+  o.mark_position_m = Eigen::Vector2d(c.x, c.y);
+  o.max_time_s = 40.0;
+  const EpisodeResult r = run_episode(write_config("skills_sequence.yaml", kSequence), o);
+  std::string states;
+  for (const auto& s : r.states) states += s.name + "(" + s.outcome + ") ";
+  ASSERT_EQ(r.outcome, "succeeded") << r.reason << "; states " << states;
+  ASSERT_TRUE(r.leg);
+  EXPECT_EQ(*r.leg, c.leg);
+  ASSERT_TRUE(r.paw_to_mark_m);
+  EXPECT_TRUE(r.paw_in_contact);
+  EXPECT_LE(*r.paw_to_mark_m, 0.010) << "mark at " << c.x << ", " << c.y;
+  EXPECT_FALSE(r.fell);
+  std::printf("[ episode  ] mark (%.3f, %.3f): %s, %.1f mm, %.1f s simulated, %.1f s wall\n", c.x,
+              c.y, std::string(leg_name(*r.leg)).c_str(), *r.paw_to_mark_m * 1e3, r.sim_time_s,
+              r.wall_time_s);
+}
+
+INSTANTIATE_TEST_SUITE_P(Marks, ReachEpisode,
+                         ::testing::Values(Case{0.095, 0.065, Leg::LF}, Case{0.095, -0.065, Leg::RF}));
+
+TEST(ReachEpisodeUnreachable, FarMarkEndsUnreachableStanding) {
+  EpisodeOptions o;
+  o.mark_position_m = Eigen::Vector2d(0.40, 0.0);
+  o.max_time_s = 40.0;
+  const EpisodeResult r = run_episode(write_config("skills_sequence_far.yaml", kSequence), o);
+  EXPECT_EQ(r.outcome, "unreachable") << r.reason;
+  EXPECT_FALSE(r.fell);
+  EXPECT_FALSE(r.leg);
+}
+
+}  // namespace
+}  // namespace pawprint::sim
+
+namespace pawprint::sim {
+namespace {
+
+// The shipped main job (configs/reach_mark.yaml: state_machine running behaviors/reach_mark.yaml),
+// one deterministic episode: the CI sample of issue 7.
+TEST(ReachMarkConfig, DefaultEpisodePutsThePawOnTheMark) {
+  EpisodeOptions o;
+  o.max_time_s = 40.0;
+  const EpisodeResult r =
+      run_episode(std::filesystem::path(PAWPRINT_SOURCE_DIR) / "configs/reach_mark.yaml", o);
+  ASSERT_EQ(r.outcome, "succeeded") << r.reason;
+  ASSERT_TRUE(r.paw_to_mark_m);
+  EXPECT_TRUE(r.paw_in_contact);
+  EXPECT_LE(*r.paw_to_mark_m, 0.010);
+  EXPECT_FALSE(r.fell);
+  std::vector<std::string> names;
+  for (const auto& s : r.states) names.push_back(s.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"initialise", "search", "locate", "shift_weight",
+                                             "reach"}));
+}
+
+}  // namespace
+}  // namespace pawprint::sim

@@ -1,0 +1,316 @@
+// SPDX-License-Identifier: Apache-2.0
+// The reach_mark skills one at a time, on a perfect robot (measured joints = commanded joints),
+// against independent expectations: the description's speed limits, the posture, forward
+// kinematics and the balance computation of the kinematics library.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <map>
+#include <memory>
+
+#include "locate_core.hpp"  // plugins/skills/locate_mark
+#include "pawprint/kinematics/robot_model.hpp"
+#include "pawprint/kinematics/stance.hpp"
+#include "pawprint/runtime/registry.hpp"
+#include "pawprint/skills/skill_support.hpp"
+
+namespace pawprint {
+namespace {
+
+std::shared_ptr<const RobotModel> model() {
+  static const auto m = load_robot_model_or_throw(default_robot_description_path(PAWPRINT_SOURCE_DIR));
+  return m;
+}
+
+/// Reach instances of the real ers7_leg_ik plugin, named like the shipped configs.
+class Stages final : public StageAccess {
+ public:
+  explicit Stages(std::vector<std::pair<std::string, std::string>> legs) {
+    for (const auto& [name, leg] : legs) {
+      auto s = Registry::instance().create<LegSolver>("ers7_leg_ik");
+      ParamSet p;
+      p.set("leg", leg, true);
+      PluginContext c;
+      c.instance = name;
+      c.plugin = "ers7_leg_ik";
+      c.robot = model();
+      s->configure(p, c);
+      solvers_[name] = std::move(s);
+    }
+  }
+  Detector* detector() const override { return nullptr; }
+  const FloorMapper* mapper() const override { return nullptr; }
+  const LegSolver* leg_solver(const std::string& instance) const override {
+    auto it = solvers_.find(instance);
+    return it == solvers_.end() ? nullptr : it->second.get();
+  }
+  std::vector<std::string> leg_solver_names() const override {
+    std::vector<std::string> out;
+    for (const auto& [name, s] : solvers_) out.push_back(name);
+    return out;
+  }
+
+ private:
+  std::map<std::string, std::unique_ptr<LegSolver>> solvers_;
+};
+
+std::unique_ptr<Skill> make_skill(const std::string& name,
+                                  const std::map<std::string, ParamValue>& given = {}) {
+  auto skill = Registry::instance().create<Skill>(name);
+  ParamSet p = default_params(Registry::instance().find("skill", name)->schema());
+  for (const auto& [k, v] : given) p.set(k, v, true);
+  PluginContext c;
+  c.instance = name;
+  c.plugin = name;
+  c.robot = model();
+  skill->configure(p, c);
+  skill->activate();
+  return skill;
+}
+
+/// A perfect robot: what was commanded is measured next tick. Perception is scripted per tick.
+struct Harness {
+  explicit Harness(JointVector start) { sensors.joint_rad = start; }
+  Stages stages{{{"left_front", "LF"}, {"right_front", "RF"}}};
+  Blackboard blackboard;
+  SensorSnapshot sensors;
+  Perception perception;
+  double period = 0.032;
+  std::uint64_t tick_count = 0;
+  std::vector<JointVector> sent;  ///< commanded joints after every tick
+
+  SkillResult tick(Skill& skill, double time_in_state) {
+    JointCommandBuilder command;
+    TickContext ctx{tick_count, tick_count * period, period, sensors, perception, command, stages};
+    SkillTick t{ctx, blackboard, time_in_state};
+    SkillResult r = skill.tick(t);
+    for (std::size_t i = 0; i < kJointCount; ++i) {
+      if (command.command().target_rad[i]) sensors.joint_rad[i] = *command.command().target_rad[i];
+    }
+    sent.push_back(sensors.joint_rad);
+    ++tick_count;
+    return r;
+  }
+  /// Ticks until the skill finishes or `max_ticks`.
+  SkillResult run(Skill& skill, int max_ticks, const std::function<void(int)>& before = {}) {
+    SkillResult r;
+    for (int i = 0; i < max_ticks; ++i) {
+      if (before) before(i);
+      r = tick(skill, i * period);
+      if (r.status != BehaviorStatus::running) return r;
+    }
+    return r;
+  }
+  /// The largest joint speed seen, as a fraction of min(cap, the joint's limit).
+  double worst_speed_ratio(const JointVector& start, double cap) const {
+    double worst = 0.0;
+    JointVector prev = start;
+    for (const JointVector& q : sent) {
+      for (std::size_t i = 0; i < kJointCount; ++i) {
+        const double limit = std::min(cap, model()->max_speed_rad_s(static_cast<JointId>(i)));
+        if (limit > 0.0) worst = std::max(worst, std::fabs(q[i] - prev[i]) / period / limit);
+      }
+      prev = q;
+    }
+    return worst;
+  }
+};
+
+JointVector crouched() {
+  JointVector q = model()->default_posture();
+  for (Leg l : kAllLegs) q[index_of(leg_joint(l, 2))] = 1.0;
+  q[index_of(JointId::head_pan)] = 0.6;
+  return q;
+}
+
+TEST(GoToPosture, ReachesThePostureWithoutExceedingTheSpeedLimit) {
+  const JointVector start = crouched();
+  Harness h(start);
+  auto skill = make_skill("go_to_posture", {{"max_speed_rad_s", 0.7},
+                                            {"head_rad", std::vector<double>{-0.8, 0.2, 0.1}}});
+  const SkillResult r = h.run(*skill, 500);
+  ASSERT_EQ(r.status, BehaviorStatus::succeeded);
+  JointVector expected = model()->default_posture();
+  expected[index_of(JointId::head_tilt)] = -0.8;
+  expected[index_of(JointId::head_pan)] = 0.2;
+  expected[index_of(JointId::head_nod)] = 0.1;
+  for (JointId j : {JointId::lf_j3, JointId::rh_j3, JointId::head_tilt, JointId::head_pan,
+                    JointId::head_nod, JointId::lf_j1}) {
+    EXPECT_NEAR(h.sensors.joint_rad[index_of(j)], expected[index_of(j)], 1e-9) << joint_name(j);
+  }
+  EXPECT_LE(h.worst_speed_ratio(start, 0.7), 1.0 + 1e-9);
+  // Smooth: it actually used most of the allowed speed, not a crawl (1.0 rad at 0.7 rad/s).
+  EXPECT_GT(h.worst_speed_ratio(start, 0.7), 0.8);
+  // The knees had to move 1.0 − 0.5236 rad: at ≤ 0.7 rad/s that takes ≥ 0.68 s.
+  EXPECT_GE(h.tick_count * h.period, 0.476 / 0.7);
+}
+
+TEST(HeadSweep, NotFoundAfterAFullSweepWithinThePanRange) {
+  Harness h(model()->default_posture());
+  auto skill = make_skill("head_sweep", {{"pan_max_rad", 0.8}});
+  CameraFrame frame;
+  double min_pan = 0, max_pan = 0, min_tilt = 0;
+  const SkillResult r = h.run(*skill, 2000, [&](int) {
+    h.perception.frame = &frame;  // a frame every tick, never a mark
+    min_pan = std::min(min_pan, h.sensors.joint_rad[index_of(JointId::head_pan)]);
+    max_pan = std::max(max_pan, h.sensors.joint_rad[index_of(JointId::head_pan)]);
+    min_tilt = std::min(min_tilt, h.sensors.joint_rad[index_of(JointId::head_tilt)]);
+  });
+  EXPECT_EQ(r.outcome, "not_found");
+  EXPECT_NEAR(max_pan, 0.8, 1e-6);
+  EXPECT_NEAR(min_pan, -0.8, 1e-6);
+  EXPECT_NEAR(min_tilt, -1.3, 1e-6);  // the last default tilt level
+  EXPECT_LE(h.worst_speed_ratio(model()->default_posture(), 0.8), 1.0 + 1e-9);
+}
+
+TEST(HeadSweep, SucceedsOnTheNthConsecutiveFrameWithAMark) {
+  Harness h(model()->default_posture());
+  auto skill = make_skill("head_sweep", {{"confirm_frames", std::int64_t{3}}});
+  CameraFrame frame;
+  Detection d;
+  d.centre_px = {50, 60};
+  // Frames on every other tick; marks in frames 2, 4, 5, 6 → done on frame 6 (tick 11).
+  int frames = 0, done_tick = -1;
+  for (int i = 0; i < 40 && done_tick < 0; ++i) {
+    h.perception = Perception{};
+    if (i % 2 == 1) {
+      ++frames;
+      h.perception.frame = &frame;
+      if (frames == 2 || frames >= 4) h.perception.detections = {d};
+    }
+    if (h.tick(*skill, i * h.period).status == BehaviorStatus::succeeded) done_tick = i;
+  }
+  EXPECT_EQ(done_tick, 11);
+  EXPECT_EQ(h.blackboard.get<Eigen::Vector2d>(skills::key::kPixel), Eigen::Vector2d(50, 60));
+}
+
+// A floor point `dx` ahead of and `dy` beside a front paw's contact point in the stand.
+Eigen::Vector3d near_paw(Leg leg, double dx, double dy) {
+  const JointVector q = model()->default_posture();
+  const Stance s = compute_stance(*model(), q);
+  Eigen::Vector3d p = s.contact_m[static_cast<std::size_t>(leg)];
+  return p + dx * Eigen::Vector3d::UnitX() + dy * Eigen::Vector3d::UnitY();
+}
+
+TEST(LocateMark, ChoosesTheNearerPawWithTheRealIk) {
+  Stages stages({{"left_front", "LF"}, {"right_front", "RF"}});
+  const JointVector q = model()->default_posture();
+  const auto left = skills::decide_paw(*model(), stages, q, near_paw(Leg::LF, 0.03, 0.0), 0.015);
+  ASSERT_TRUE(left.leg) << left.reason;
+  EXPECT_EQ(*left.leg, Leg::LF);
+  EXPECT_EQ(left.solver, "left_front");
+  const auto right = skills::decide_paw(*model(), stages, q, near_paw(Leg::RF, 0.03, 0.0), 0.015);
+  ASSERT_TRUE(right.leg) << right.reason;
+  EXPECT_EQ(*right.leg, Leg::RF);
+  EXPECT_EQ(right.solver, "right_front");
+}
+
+TEST(LocateMark, UnreachableForAFarMarkAndWithoutAReachInstance) {
+  Stages stages({{"left_front", "LF"}, {"right_front", "RF"}});
+  const JointVector q = model()->default_posture();
+  const auto far = skills::decide_paw(*model(), stages, q, near_paw(Leg::LF, 0.30, 0.0), 0.015);
+  EXPECT_FALSE(far.leg);
+  EXPECT_NE(far.reason.find("cannot reach"), std::string::npos) << far.reason;
+  Stages only_right(std::vector<std::pair<std::string, std::string>>{{"right_front", "RF"}});
+  const auto no_lf =
+      skills::decide_paw(*model(), only_right, q, near_paw(Leg::LF, 0.03, 0.0), 0.015);
+  EXPECT_FALSE(no_lf.leg);
+  EXPECT_NE(no_lf.reason.find("no reach instance for LF"), std::string::npos) << no_lf.reason;
+}
+
+TEST(LocateMark, AveragesTheMappedFramesAndWritesTheBlackboard) {
+  Harness h(model()->default_posture());
+  auto skill = make_skill("locate_mark", {{"frames", std::int64_t{4}}});
+  CameraFrame frame;
+  const Eigen::Vector3d truth = near_paw(Leg::RF, 0.03, -0.01);
+  const double noise[4] = {0.004, -0.002, -0.004, 0.002};  // mean 0
+  const SkillResult r = h.run(*skill, 10, [&](int i) {
+    h.perception = Perception{};
+    h.perception.frame = &frame;
+    FloorPoint p;
+    p.point_m = truth + Eigen::Vector3d(noise[i % 4], -noise[i % 4], 0.0);
+    h.perception.target = p;
+  });
+  ASSERT_EQ(r.status, BehaviorStatus::succeeded) << r.reason;
+  EXPECT_EQ(h.tick_count, 4u);
+  EXPECT_LT((h.blackboard.get<Eigen::Vector3d>(skills::key::kTarget) - truth).norm(), 1e-12);
+  EXPECT_EQ(h.blackboard.get<Leg>(skills::key::kLeg), Leg::RF);
+  EXPECT_EQ(h.blackboard.get<std::string>(skills::key::kSolver), "right_front");
+}
+
+TEST(LocateMark, ReportsUnreachableWithTheReason) {
+  Harness h(model()->default_posture());
+  auto skill = make_skill("locate_mark", {{"frames", std::int64_t{1}}});
+  CameraFrame frame;
+  h.perception.frame = &frame;
+  FloorPoint p;
+  p.point_m = near_paw(Leg::LF, 0.35, 0.05);
+  h.perception.target = p;
+  const SkillResult r = h.tick(*skill, 0.0);
+  EXPECT_EQ(r.outcome, "unreachable");
+  EXPECT_NE(r.reason.find("neither front paw"), std::string::npos) << r.reason;
+  EXPECT_FALSE(h.blackboard.has(skills::key::kLeg));
+}
+
+TEST(ShiftWeight, PutsTheComInsideTheTriangleWithTheMarginWithoutMovingAFoot) {
+  const JointVector start = model()->default_posture();
+  Harness h(start);
+  h.blackboard.set(skills::key::kLeg, Leg::LF);
+  auto skill = make_skill("shift_weight", {{"margin_m", 0.015}, {"max_speed_rad_s", 0.6}});
+  const SkillResult r = h.run(*skill, 1000);
+  ASSERT_EQ(r.status, BehaviorStatus::succeeded) << r.reason;
+  const JointVector& end = h.sensors.joint_rad;
+  // Balance on the three other feet, recomputed from the final joints.
+  const Balance b = compute_balance(*model(), end, Leg::LF);
+  EXPECT_GE(b.margin_m, 0.015 - 0.002);
+  EXPECT_LT(compute_balance(*model(), start, Leg::LF).margin_m, 0.005);  // it was needed
+  // A body translation: every foot moved by the same vector in the body frame (−shift).
+  const auto before = skills::paw_contacts(*model(), start);
+  const auto after = skills::paw_contacts(*model(), end);
+  const Eigen::Vector3d shift = h.blackboard.get<Eigen::Vector3d>(skills::key::kShift);
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_LT((after[i] - before[i] + shift).norm(), 1e-6) << "leg " << i;
+  }
+  EXPECT_GT(shift.norm(), 0.02);
+  EXPECT_LE(h.worst_speed_ratio(start, 0.6), 1.0 + 1e-9);
+}
+
+TEST(ReachPaw, PutsTheContactPointOnTheMarkAfterTheShift) {
+  const JointVector start = model()->default_posture();
+  Harness h(start);
+  const Eigen::Vector3d target = near_paw(Leg::LF, 0.04, 0.01);
+  h.blackboard.set(skills::key::kTarget, target);
+  h.blackboard.set(skills::key::kFeetAtLocate, skills::paw_contacts(*model(), start));
+  h.blackboard.set(skills::key::kLeg, Leg::LF);
+  h.blackboard.set(skills::key::kSolver, std::string("left_front"));
+  auto shift = make_skill("shift_weight");
+  ASSERT_EQ(h.run(*shift, 1000).status, BehaviorStatus::succeeded);
+  const JointVector shifted = h.sensors.joint_rad;
+  const Eigen::Vector3d shift_m = h.blackboard.get<Eigen::Vector3d>(skills::key::kShift);
+  h.sent.clear();
+  auto reach = make_skill("reach_paw", {{"press_m", 0.0}, {"lift_m", 0.03}});
+  double highest = -1.0;
+  const Stance stance = compute_stance(*model(), shifted);
+  const SkillResult r = h.run(*reach, 2000, [&](int) {
+    const Eigen::Vector3d c = model()->foot_point(
+        Leg::LF, leg_angles(h.sensors.joint_rad, Leg::LF), FootPoint::contact);
+    highest = std::max(highest, stance.floor.normal.dot(c) - stance.floor.offset_m);
+  });
+  ASSERT_EQ(r.status, BehaviorStatus::succeeded) << r.reason;
+  // The floor point moved by −shift in the body frame; the contact point must be on it.
+  const Eigen::Vector3d expected = target - shift_m;
+  const Eigen::Vector3d contact = model()->foot_point(
+      Leg::LF, leg_angles(h.sensors.joint_rad, Leg::LF), FootPoint::contact);
+  EXPECT_LT((contact - expected).norm(), 1e-4) << contact.transpose() << " vs "
+                                               << expected.transpose();
+  EXPECT_NEAR(highest, 0.03, 0.002);  // it lifted to the hover height
+  EXPECT_LE(h.worst_speed_ratio(shifted, 0.8), 1.0 + 1e-9);
+  // Only the reaching leg moved.
+  for (Leg l : {Leg::RF, Leg::LH, Leg::RH}) {
+    EXPECT_LT((leg_angles(h.sensors.joint_rad, l) - leg_angles(shifted, l)).norm(), 1e-12);
+  }
+}
+
+}  // namespace
+}  // namespace pawprint

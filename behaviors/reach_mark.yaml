@@ -5,15 +5,19 @@ description: stand, search with the head, locate the mark, shift the weight, put
 initial: initialise
 states:
   - name: initialise
-    skill: go_to_posture            # the description's default stand, head at the first search tilt
-    params: { head_rad: [-0.35, 0.0, 0.0], max_speed_rad_s: 1.0 }
+    skill: go_to_posture            # a crouched stance (longer reach), head at the first search tilt
+    params:
+      front_leg_rad: [-0.19, 0.0, 1.39]   # front paws 12 cm ahead, 11 cm below the body origin
+      hind_leg_rad: [-0.89, 0.0, 1.88]    # hind paws 6.5 cm behind it
+      head_rad: [-0.35, 0.0, -0.2]
+      max_speed_rad_s: 1.0
     timeout_s: 10
     transitions:
       - { on: succeeded, to: search }
       - { on: timeout, finish: timed_out }
   - name: search
     skill: head_sweep
-    params: { tilt_levels_rad: [-0.35, -0.75, -1.2], pan_max_rad: 0.9, confirm_frames: 3 }
+    params: { tilt_levels_rad: [-0.35, -0.75, -1.3], pan_max_rad: 0.9, nod_rad: -0.2, confirm_frames: 3 }
     timeout_s: 40
     transitions:
       - { on: succeeded, to: locate }
@@ -21,7 +25,7 @@ states:
       - { on: timeout, finish: not_found }
   - name: locate
     skill: locate_mark
-    params: { frames: 5, margin_m: 0.015 }
+    params: { frames: 5, margin_m: 0.015, centre_tolerance_px: 20 }
     timeout_s: 5
     transitions:
       - { on: succeeded, to: shift_weight }

@@ -15,9 +15,12 @@ std::filesystem::path write_config(const std::string& name, const std::string& b
   const std::string src = PAWPRINT_SOURCE_DIR;
   const std::filesystem::path file = std::filesystem::path(PAWPRINT_BINARY_DIR) / name;
   std::ofstream(file) << "schema_version: 1\n"
-                         "robot: { description: " << src << "/configs/robots/ers7.yaml }\n"
+                         "robot: { description: "
+                      << src
+                      << "/configs/robots/ers7.yaml }\n"
                          "scheduler: { period_ms: 32 }\n"
-                         "backend:\n  plugin: mujoco_sim\n  params: { world: " << src
+                         "backend:\n  plugin: mujoco_sim\n  params: { world: "
+                      << src
                       << "/configs/worlds/grey_floor_red_mark.yaml }\n"
                          "pipeline:\n"
                          "  detection: { plugin: color_mask }\n"
@@ -38,7 +41,7 @@ const char* kSequence = R"(behavior:
       go_to_posture:
         front_leg_rad: [-0.19, 0.0, 1.39]
         hind_leg_rad: [-0.89, 0.0, 1.88]
-        head_rad: [-0.9, 0.0, 0.0]
+        head_rad: [-0.35, 0.0, -0.2]
 )";
 
 struct Case {
@@ -61,15 +64,19 @@ TEST_P(ReachEpisode, PawLandsOnTheMarkWithoutFalling) {
   EXPECT_EQ(*r.leg, c.leg);
   ASSERT_TRUE(r.paw_to_mark_m);
   EXPECT_TRUE(r.paw_in_contact);
-  EXPECT_LE(*r.paw_to_mark_m, 0.010) << "mark at " << c.x << ", " << c.y;
+  EXPECT_LE(*r.paw_to_mark_m, 0.010)
+      << "mark at " << c.x << ", " << c.y << "; located within " << r.locate_error_m.value_or(-1.0);
   EXPECT_FALSE(r.fell);
-  std::printf("[ episode  ] mark (%.3f, %.3f): %s, %.1f mm, %.1f s simulated, %.1f s wall\n", c.x,
-              c.y, std::string(leg_name(*r.leg)).c_str(), *r.paw_to_mark_m * 1e3, r.sim_time_s,
-              r.wall_time_s);
+  std::printf(
+      "[ episode  ] mark (%.3f, %.3f): %s, %.1f mm (located within %.1f mm), %.1f s simulated, "
+      "%.1f s wall\n",
+      c.x, c.y, std::string(leg_name(*r.leg)).c_str(), *r.paw_to_mark_m * 1e3,
+      r.locate_error_m.value_or(-1) * 1e3, r.sim_time_s, r.wall_time_s);
 }
 
 INSTANTIATE_TEST_SUITE_P(Marks, ReachEpisode,
-                         ::testing::Values(Case{0.095, 0.065, Leg::LF}, Case{0.095, -0.065, Leg::RF}));
+                         ::testing::Values(Case{0.11, 0.045, Leg::LF},
+                                           Case{0.11, -0.045, Leg::RF}));
 
 TEST(ReachEpisodeUnreachable, FarMarkEndsUnreachableStanding) {
   EpisodeOptions o;
@@ -101,8 +108,8 @@ TEST(ReachMarkConfig, DefaultEpisodePutsThePawOnTheMark) {
   EXPECT_FALSE(r.fell);
   std::vector<std::string> names;
   for (const auto& s : r.states) names.push_back(s.name);
-  EXPECT_EQ(names, (std::vector<std::string>{"initialise", "search", "locate", "shift_weight",
-                                             "reach"}));
+  EXPECT_EQ(names,
+            (std::vector<std::string>{"initialise", "search", "locate", "shift_weight", "reach"}));
 }
 
 }  // namespace

@@ -18,8 +18,9 @@ class TestSkillSequence final : public Behavior {
   static ParamSchema schema() {
     ParamSchema s;
     s.strings("skills", {}, "skill plugins to run in order");
-    s.node("params", "per skill name: a map of number or number-list parameters overriding "
-                     "the defaults (not validated: test only)");
+    s.node("params",
+           "per skill name: a map of number or number-list parameters overriding "
+           "the defaults (not validated: test only)");
     return s;
   }
   static const char* description() { return "test only: run skills in sequence"; }

@@ -19,7 +19,8 @@ namespace pawprint {
 namespace {
 
 std::shared_ptr<const RobotModel> model() {
-  static const auto m = load_robot_model_or_throw(default_robot_description_path(PAWPRINT_SOURCE_DIR));
+  static const auto m =
+      load_robot_model_or_throw(default_robot_description_path(PAWPRINT_SOURCE_DIR));
   return m;
 }
 
@@ -117,6 +118,15 @@ struct Harness {
   }
 };
 
+/// The stance of behaviors/reach_mark.yaml (initialise): knees bent for a longer reach.
+JointVector reach_stance() {
+  JointVector q = model()->default_posture();
+  for (Leg l : kAllLegs) {
+    set_leg_angles(q, l, is_front(l) ? LegAngles(-0.19, 0.0, 1.39) : LegAngles(-0.89, 0.0, 1.88));
+  }
+  return q;
+}
+
 JointVector crouched() {
   JointVector q = model()->default_posture();
   for (Leg l : kAllLegs) q[index_of(leg_joint(l, 2))] = 1.0;
@@ -185,9 +195,9 @@ TEST(HeadSweep, SucceedsOnTheNthConsecutiveFrameWithAMark) {
   EXPECT_EQ(h.blackboard.get<Eigen::Vector2d>(skills::key::kPixel), Eigen::Vector2d(50, 60));
 }
 
-// A floor point `dx` ahead of and `dy` beside a front paw's contact point in the stand.
+// A floor point `dx` ahead of and `dy` beside a front paw's contact point in the reach stance.
 Eigen::Vector3d near_paw(Leg leg, double dx, double dy) {
-  const JointVector q = model()->default_posture();
+  const JointVector q = reach_stance();
   const Stance s = compute_stance(*model(), q);
   Eigen::Vector3d p = s.contact_m[static_cast<std::size_t>(leg)];
   return p + dx * Eigen::Vector3d::UnitX() + dy * Eigen::Vector3d::UnitY();
@@ -195,12 +205,12 @@ Eigen::Vector3d near_paw(Leg leg, double dx, double dy) {
 
 TEST(LocateMark, ChoosesTheNearerPawWithTheRealIk) {
   Stages stages({{"left_front", "LF"}, {"right_front", "RF"}});
-  const JointVector q = model()->default_posture();
-  const auto left = skills::decide_paw(*model(), stages, q, near_paw(Leg::LF, 0.03, 0.0), 0.015);
+  const JointVector q = reach_stance();
+  const auto left = skills::decide_paw(*model(), stages, q, near_paw(Leg::LF, 0.01, 0.0), 0.015);
   ASSERT_TRUE(left.leg) << left.reason;
   EXPECT_EQ(*left.leg, Leg::LF);
   EXPECT_EQ(left.solver, "left_front");
-  const auto right = skills::decide_paw(*model(), stages, q, near_paw(Leg::RF, 0.03, 0.0), 0.015);
+  const auto right = skills::decide_paw(*model(), stages, q, near_paw(Leg::RF, 0.01, 0.0), 0.015);
   ASSERT_TRUE(right.leg) << right.reason;
   EXPECT_EQ(*right.leg, Leg::RF);
   EXPECT_EQ(right.solver, "right_front");
@@ -208,22 +218,38 @@ TEST(LocateMark, ChoosesTheNearerPawWithTheRealIk) {
 
 TEST(LocateMark, UnreachableForAFarMarkAndWithoutAReachInstance) {
   Stages stages({{"left_front", "LF"}, {"right_front", "RF"}});
-  const JointVector q = model()->default_posture();
+  const JointVector q = reach_stance();
   const auto far = skills::decide_paw(*model(), stages, q, near_paw(Leg::LF, 0.30, 0.0), 0.015);
   EXPECT_FALSE(far.leg);
   EXPECT_NE(far.reason.find("cannot reach"), std::string::npos) << far.reason;
   Stages only_right(std::vector<std::pair<std::string, std::string>>{{"right_front", "RF"}});
   const auto no_lf =
-      skills::decide_paw(*model(), only_right, q, near_paw(Leg::LF, 0.03, 0.0), 0.015);
+      skills::decide_paw(*model(), only_right, q, near_paw(Leg::LF, 0.01, 0.0), 0.015);
   EXPECT_FALSE(no_lf.leg);
   EXPECT_NE(no_lf.reason.find("no reach instance for LF"), std::string::npos) << no_lf.reason;
 }
 
+TEST(LocateMark, LookAtPutsTheTargetOnTheOpticalAxis) {
+  const PinholeIntrinsics& k = model()->camera().intrinsics();
+  for (const Eigen::Vector3d& target :
+       {Eigen::Vector3d(0.2, 0.05, -0.12), Eigen::Vector3d(0.22, -0.08, -0.11),
+        Eigen::Vector3d(0.3, 0.15, -0.12)}) {
+    const HeadAngles h = skills::look_at(*model(), target, HeadAngles{-0.5, 0.0, -0.2}, -0.2);
+    const CameraPose c = model()->camera_pose(h);
+    const auto px = project(k, c.axes.transpose() * (target - c.position_m));
+    ASSERT_TRUE(px) << target.transpose();
+    EXPECT_NEAR(px->x(), k.cx_px, 0.5) << target.transpose();
+    EXPECT_NEAR(px->y(), k.cy_px, 0.5) << target.transpose();
+    EXPECT_DOUBLE_EQ(h.nod_rad, -0.2);
+  }
+}
+
 TEST(LocateMark, AveragesTheMappedFramesAndWritesTheBlackboard) {
-  Harness h(model()->default_posture());
-  auto skill = make_skill("locate_mark", {{"frames", std::int64_t{4}}});
+  Harness h(reach_stance());
+  auto skill =
+      make_skill("locate_mark", {{"frames", std::int64_t{4}}, {"centre_tolerance_px", 0.0}});
   CameraFrame frame;
-  const Eigen::Vector3d truth = near_paw(Leg::RF, 0.03, -0.01);
+  const Eigen::Vector3d truth = near_paw(Leg::RF, 0.01, -0.005);
   const double noise[4] = {0.004, -0.002, -0.004, 0.002};  // mean 0
   const SkillResult r = h.run(*skill, 10, [&](int i) {
     h.perception = Perception{};
@@ -240,8 +266,9 @@ TEST(LocateMark, AveragesTheMappedFramesAndWritesTheBlackboard) {
 }
 
 TEST(LocateMark, ReportsUnreachableWithTheReason) {
-  Harness h(model()->default_posture());
-  auto skill = make_skill("locate_mark", {{"frames", std::int64_t{1}}});
+  Harness h(reach_stance());
+  auto skill =
+      make_skill("locate_mark", {{"frames", std::int64_t{1}}, {"centre_tolerance_px", 0.0}});
   CameraFrame frame;
   h.perception.frame = &frame;
   FloorPoint p;
@@ -254,7 +281,7 @@ TEST(LocateMark, ReportsUnreachableWithTheReason) {
 }
 
 TEST(ShiftWeight, PutsTheComInsideTheTriangleWithTheMarginWithoutMovingAFoot) {
-  const JointVector start = model()->default_posture();
+  const JointVector start = reach_stance();
   Harness h(start);
   h.blackboard.set(skills::key::kLeg, Leg::LF);
   auto skill = make_skill("shift_weight", {{"margin_m", 0.015}, {"max_speed_rad_s", 0.6}});
@@ -272,14 +299,14 @@ TEST(ShiftWeight, PutsTheComInsideTheTriangleWithTheMarginWithoutMovingAFoot) {
   for (std::size_t i = 0; i < 4; ++i) {
     EXPECT_LT((after[i] - before[i] + shift).norm(), 1e-6) << "leg " << i;
   }
-  EXPECT_GT(shift.norm(), 0.02);
+  EXPECT_GT(shift.norm(), 0.01);
   EXPECT_LE(h.worst_speed_ratio(start, 0.6), 1.0 + 1e-9);
 }
 
 TEST(ReachPaw, PutsTheContactPointOnTheMarkAfterTheShift) {
-  const JointVector start = model()->default_posture();
+  const JointVector start = reach_stance();
   Harness h(start);
-  const Eigen::Vector3d target = near_paw(Leg::LF, 0.04, 0.01);
+  const Eigen::Vector3d target = near_paw(Leg::LF, 0.015, 0.01);
   h.blackboard.set(skills::key::kTarget, target);
   h.blackboard.set(skills::key::kFeetAtLocate, skills::paw_contacts(*model(), start));
   h.blackboard.set(skills::key::kLeg, Leg::LF);
@@ -293,17 +320,17 @@ TEST(ReachPaw, PutsTheContactPointOnTheMarkAfterTheShift) {
   double highest = -1.0;
   const Stance stance = compute_stance(*model(), shifted);
   const SkillResult r = h.run(*reach, 2000, [&](int) {
-    const Eigen::Vector3d c = model()->foot_point(
-        Leg::LF, leg_angles(h.sensors.joint_rad, Leg::LF), FootPoint::contact);
+    const Eigen::Vector3d c =
+        model()->foot_point(Leg::LF, leg_angles(h.sensors.joint_rad, Leg::LF), FootPoint::contact);
     highest = std::max(highest, stance.floor.normal.dot(c) - stance.floor.offset_m);
   });
   ASSERT_EQ(r.status, BehaviorStatus::succeeded) << r.reason;
   // The floor point moved by −shift in the body frame; the contact point must be on it.
   const Eigen::Vector3d expected = target - shift_m;
-  const Eigen::Vector3d contact = model()->foot_point(
-      Leg::LF, leg_angles(h.sensors.joint_rad, Leg::LF), FootPoint::contact);
-  EXPECT_LT((contact - expected).norm(), 1e-4) << contact.transpose() << " vs "
-                                               << expected.transpose();
+  const Eigen::Vector3d contact =
+      model()->foot_point(Leg::LF, leg_angles(h.sensors.joint_rad, Leg::LF), FootPoint::contact);
+  EXPECT_LT((contact - expected).norm(), 1e-4)
+      << contact.transpose() << " vs " << expected.transpose();
   EXPECT_NEAR(highest, 0.03, 0.002);  // it lifted to the hover height
   EXPECT_LE(h.worst_speed_ratio(shifted, 0.8), 1.0 + 1e-9);
   // Only the reaching leg moved.

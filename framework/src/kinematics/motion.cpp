@@ -10,7 +10,9 @@ namespace {
 bool is_head(JointId j) {
   return j == JointId::head_tilt || j == JointId::head_pan || j == JointId::head_nod;
 }
-bool is_leg(JointId j) { return index_of(j) >= index_of(JointId::lf_j1) && index_of(j) <= index_of(JointId::rh_j3); }
+bool is_leg(JointId j) {
+  return index_of(j) >= index_of(JointId::lf_j1) && index_of(j) <= index_of(JointId::rh_j3);
+}
 }  // namespace
 
 JointMask head_and_leg_joints() {

@@ -53,8 +53,9 @@ EpisodeResult run_episode(const std::filesystem::path& config_file, const Episod
   auto pipeline = load_pipeline(config_file, clock);
   Simulator* sim = simulator_of(*pipeline);
   if (sim == nullptr) {
-    throw std::invalid_argument(config_file.string() +
-                                ": the episode needs the simulator: backend: { plugin: mujoco_sim }");
+    throw std::invalid_argument(
+        config_file.string() +
+        ": the episode needs the simulator: backend: { plugin: mujoco_sim }");
   }
   const auto marks = sim->mark_names();
   if (marks.empty()) {
@@ -67,8 +68,8 @@ EpisodeResult run_episode(const std::filesystem::path& config_file, const Episod
   std::string current;
   EventBus& events = pipeline->events();
   // Connections are scoped: they go before the pipeline does.
-  boost::signals2::scoped_connection entered = events.state_entered.connect(
-      [&](const std::string& name) {
+  boost::signals2::scoped_connection entered =
+      events.state_entered.connect([&](const std::string& name) {
         current = name;
         r.states.push_back({name, clock.now_s(), -1.0, ""});
       });
@@ -81,12 +82,22 @@ EpisodeResult run_episode(const std::filesystem::path& config_file, const Episod
             break;
           }
         }
+        const Blackboard* bb = pipeline->behavior()->blackboard();
+        if (!r.locate_error_m && bb != nullptr) {
+          if (const auto* target = bb->find<Eigen::Vector3d>(skills::key::kTarget)) {
+            const Pose body = sim->body_pose();
+            const MarkTruth mark = sim->mark(marks.front());
+            const Eigen::Vector3d truth =
+                body.rotation.transpose() *
+                (Eigen::Vector3d(mark.position_m.x(), mark.position_m.y(), mark.top_z_m) -
+                 body.position_m);
+            r.locate_error_m = (truth - *target).head<2>().norm();
+          }
+        }
         if (o.snapshots) r.snapshots.push_back(take_snapshot(*sim, pipeline->detector(), name, o));
       });
-  boost::signals2::scoped_connection faults =
-      events.plugin_fault.connect([&](const Fault& f) {
-        r.faults.push_back(f.instance + " (" + f.plugin + "): " + f.what);
-      });
+  boost::signals2::scoped_connection faults = events.plugin_fault.connect(
+      [&](const Fault& f) { r.faults.push_back(f.instance + " (" + f.plugin + "): " + f.what); });
 
   pipeline->activate();
   Scheduler scheduler(*pipeline, clock);
@@ -98,8 +109,7 @@ EpisodeResult run_episode(const std::filesystem::path& config_file, const Episod
     if (o.on_tick) {
       const Perception& p = scheduler.last_perception();
       EpisodeProgress progress{current, clock.now_s(),
-                               p.frame ? static_cast<int>(p.detections.size()) : -1,
-                               std::nullopt};
+                               p.frame ? static_cast<int>(p.detections.size()) : -1, std::nullopt};
       if (p.target && p.target->ok()) progress.target_m = p.target->point_m;
       o.on_tick(progress);
     }
@@ -129,8 +139,8 @@ EpisodeResult run_episode(const std::filesystem::path& config_file, const Episod
     // Without contact, the point of the ball straight below its centre.
     const Eigen::Vector3d point =
         paw.in_contact ? paw.contact_m
-                       : Eigen::Vector3d(paw.ball_centre_m - sim->robot().ball_radius_m() *
-                                                                 Eigen::Vector3d::UnitZ());
+                       : Eigen::Vector3d(paw.ball_centre_m -
+                                         sim->robot().ball_radius_m() * Eigen::Vector3d::UnitZ());
     r.paw_to_mark_m = (point.head<2>() - r.mark_m).norm();
   }
   r.fell = r.fell || sim->fallen();

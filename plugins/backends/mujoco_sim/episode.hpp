@@ -27,7 +27,7 @@ Simulator* simulator_of(const Pipeline& pipeline);
 struct EpisodeProgress {
   std::string state;  ///< current state of a state machine ("" for other behaviours)
   double time_s = 0.0;
-  int detections = 0;  ///< in this tick's frame (−1: no frame this tick)
+  int detections = 0;                       ///< in this tick's frame (−1: no frame this tick)
   std::optional<Eigen::Vector3d> target_m;  ///< this tick's mapped target, body frame
 };
 
@@ -65,10 +65,13 @@ struct EpisodeResult {
   BehaviorStatus status = BehaviorStatus::running;
   std::string outcome;  ///< the behaviour's outcome word, or "time_limit", "fault"
   std::string reason;
-  std::optional<Leg> leg;  ///< chosen paw (blackboard reach.leg), if any
+  std::optional<Leg> leg;                            ///< chosen paw (blackboard reach.leg), if any
   Eigen::Vector2d mark_m = Eigen::Vector2d::Zero();  ///< ground truth, world
   /// Horizontal distance from the chosen paw's contact point (ground truth) to the mark centre.
   std::optional<double> paw_to_mark_m;
+  /// Located target (blackboard mark.target_m) to the true mark centre, both in the body frame
+  /// when the located state was left: the perception error alone.
+  std::optional<double> locate_error_m;
   bool paw_in_contact = false;  ///< the chosen paw touches the floor at the end
   bool fell = false;            ///< fallen() was true at any tick
   double sim_time_s = 0.0;

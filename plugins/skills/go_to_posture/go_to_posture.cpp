@@ -2,7 +2,8 @@
 // go_to_posture: a smooth joint trajectory (cubic ease-in/out, kinematics/motion.hpp) from the
 // commanded joints to a named posture of the robot description, optionally with other head
 // angles and leg angles (left and right take the same values: on the ERS-7 a positive angle
-// means "away from the body" on both sides); no joint faster than min(its limit, max_speed_rad_s). Succeeds after holding settle_s.
+// means "away from the body" on both sides); no joint faster than min(its limit, max_speed_rad_s).
+// Succeeds after holding settle_s.
 #include <cmath>
 #include <optional>
 
@@ -36,24 +37,25 @@ class GoToPosture final : public Skill {
   SkillResult tick(SkillTick& t) override {
     const RobotModel& model = skills::robot_of(*this);
     if (!planned_) {
-      JointVector goal = model.posture(posture_.empty() ? model.description().default_posture
-                                                        : posture_);
+      JointVector goal =
+          model.posture(posture_.empty() ? model.description().default_posture : posture_);
       if (head_) set_head_angles(goal, *head_);
       for (Leg leg : kAllLegs) {
         const auto& legs = is_front(leg) ? front_ : hind_;
         if (legs) set_leg_angles(goal, leg, *legs);
       }
-      trajectory_ = JointTrajectory(model, skills::commanded_joints(t), goal,
-                                    head_and_leg_joints(), max_speed_);
+      trajectory_ = JointTrajectory(model, skills::commanded_joints(t), goal, head_and_leg_joints(),
+                                    max_speed_);
       planned_ = true;
     }
-    const JointVector sent = skills::send_joints(t, model, trajectory_.at(t.time_in_state_s),
-                                                 head_and_leg_joints(), max_speed_,
-                                                 context().instance);
+    const JointVector sent =
+        skills::send_joints(t, model, trajectory_.at(t.time_in_state_s), head_and_leg_joints(),
+                            max_speed_, context().instance);
     const double end = trajectory_.duration_s() + settle_s_;
     bool there = true;
     for (std::size_t i = 0; i < kJointCount; ++i) {
-      if (head_and_leg_joints()[i]) there = there && std::fabs(sent[i] - trajectory_.goal()[i]) < 1e-9;
+      if (head_and_leg_joints()[i])
+        there = there && std::fabs(sent[i] - trajectory_.goal()[i]) < 1e-9;
     }
     return there && t.time_in_state_s >= end ? SkillResult::succeeded() : SkillResult::running();
   }

@@ -60,8 +60,8 @@ class HeadSweep final : public Skill {
       segment_ = JointTrajectory(model, now, goal, head_joints(), max_speed_);
       segment_start_s_ = t.time_in_state_s;
     }
-    skills::send_joints(t, model, segment_->at(t.time_in_state_s - segment_start_s_),
-                        head_joints(), max_speed_, context().instance);
+    skills::send_joints(t, model, segment_->at(t.time_in_state_s - segment_start_s_), head_joints(),
+                        max_speed_, context().instance);
     return SkillResult::running();
   }
 

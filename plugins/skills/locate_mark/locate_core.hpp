@@ -23,7 +23,12 @@ struct PawDecision {
 /// `stages` supplies the reach instances (one per front leg, e.g. left_front, right_front); a
 /// leg without one cannot be chosen.
 PawDecision decide_paw(const RobotModel& model, const StageAccess& stages,
-                       const JointVector& joints, const Eigen::Vector3d& target_m,
-                       double margin_m);
+                       const JointVector& joints, const Eigen::Vector3d& target_m, double margin_m);
+
+/// Head tilt and pan (nod fixed at `nod_rad`) that put `target_m` (body frame) on the camera's
+/// optical axis, within the head's joint limits (the closest the limits allow). Gauss–Newton on
+/// the head-chain kinematics, starting from `start`.
+HeadAngles look_at(const RobotModel& model, const Eigen::Vector3d& target_m,
+                   const HeadAngles& start, double nod_rad);
 
 }  // namespace pawprint::skills

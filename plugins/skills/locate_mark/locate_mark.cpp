@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// locate_mark: holds the head still, averages the mapped floor target (the scheduler maps the
+// locate_mark: turns the head until the mark is near the image centre (look_at on the mapped
+// target), then holds the head still, averages the mapped floor target (the scheduler maps the
 // best detection with the configured mapping plugin) over `frames` frames, and decides the paw:
 // the nearest front paw that can be lifted with a balance shift of `margin_m` and reaches the
 // target after it (exact IK, confirmed by the configured reach instance). Outcomes: succeeded,
@@ -20,6 +21,12 @@ class LocateMark final : public Skill {
     s.integer("frames", 5, "mapped frames averaged into the target").range(1, 100);
     s.integer("max_missed_frames", 30, "frames without a mapped mark before outcome lost")
         .range(1, 10000);
+    s.number("centre_tolerance_px", 20.0,
+             "first turn the head until the mark is this close to the image centre (a mark at the "
+             "edge is partly cut off, which biases its centre); 0: no centring")
+        .range(0.0, 1000.0);
+    s.integer("max_centring_moves", 4, "head moves tried to centre the mark").range(0, 100);
+    s.number("settle_s", 0.3, "wait after a head move before using frames").range(0.0, 10.0);
     s.number("margin_m", 0.015, "centre-of-mass margin the balance shift must give")
         .range(0.0, 0.1);
     return s;
@@ -32,18 +39,39 @@ class LocateMark final : public Skill {
 
   SkillResult tick(SkillTick& t) override {
     const RobotModel& model = skills::robot_of(*this);
-    const JointVector hold = skills::commanded_joints(t);
-    skills::send_joints(t, model, hold, head_joints(), 0.0, context().instance);
+    const double head_age = t.time_in_state_s - head_move_s_;
+    const JointVector q = head_move_ ? head_move_->at(head_age) : skills::commanded_joints(t);
+    skills::send_joints(t, model, q, head_joints(), 0.0, context().instance);
     if (t.tick.perception.frame == nullptr) return SkillResult::running();
-    if (t.tick.perception.target && t.tick.perception.target->ok()) {
+    const bool settled = !head_move_ || head_age >= head_move_->duration_s() + settle_s_;
+    if (!settled) return SkillResult::running();
+    const bool mapped = t.tick.perception.target && t.tick.perception.target->ok();
+    if (centring_ && mapped && !t.tick.perception.detections.empty()) {
+      const Eigen::Vector2d px = t.tick.perception.detections.front().centre_px;
+      const PinholeIntrinsics& k = model.camera().intrinsics();
+      const double off = (px - Eigen::Vector2d(k.cx_px, k.cy_px)).norm();
+      if (off > centre_tolerance_px_ && moves_ < max_moves_) {
+        const JointVector now = skills::commanded_joints(t);
+        JointVector goal = now;
+        set_head_angles(goal, skills::look_at(model, t.tick.perception.target->point_m,
+                                              head_angles(now), head_angles(now).nod_rad));
+        head_move_ = JointTrajectory(model, now, goal, head_joints(), 1.0);
+        head_move_s_ = t.time_in_state_s;
+        ++moves_;
+        return SkillResult::running();
+      }
+      centring_ = false;  // centred (or as centred as the head allows): average from here
+      return SkillResult::running();
+    }
+    if (mapped) {
       sum_ += t.tick.perception.target->point_m;
       ++count_;
       missed_ = 0;
       if (!t.tick.perception.detections.empty())
         t.blackboard.set(skills::key::kPixel, t.tick.perception.detections.front().centre_px);
     } else if (++missed_ >= max_missed_) {
-      return SkillResult::failed("lost", "the mark was not mapped in " + std::to_string(missed_) +
-                                             " frames");
+      return SkillResult::failed(
+          "lost", "the mark was not mapped in " + std::to_string(missed_) + " frames");
     }
     if (count_ < frames_) return SkillResult::running();
 
@@ -68,14 +96,28 @@ class LocateMark final : public Skill {
     frames_ = static_cast<int>(p.get_int("frames"));
     max_missed_ = static_cast<int>(p.get_int("max_missed_frames"));
     margin_m_ = p.get_number("margin_m");
+    centre_tolerance_px_ = p.get_number("centre_tolerance_px");
+    max_moves_ = static_cast<int>(p.get_int("max_centring_moves"));
+    settle_s_ = p.get_number("settle_s");
   }
   void on_activate() override {
     sum_.setZero();
     count_ = 0;
     missed_ = 0;
+    centring_ = centre_tolerance_px_ > 0.0;
+    moves_ = 0;
+    head_move_.reset();
+    head_move_s_ = 0.0;
   }
 
  private:
+  double centre_tolerance_px_ = 20.0;
+  int max_moves_ = 4;
+  double settle_s_ = 0.3;
+  bool centring_ = true;
+  int moves_ = 0;
+  std::optional<JointTrajectory> head_move_;
+  double head_move_s_ = 0.0;
   int frames_ = 5;
   int max_missed_ = 30;
   double margin_m_ = 0.015;

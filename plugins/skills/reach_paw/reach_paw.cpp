@@ -124,8 +124,7 @@ class ReachPaw final : public Skill {
     char buf[160];
     std::snprintf(buf, sizeof buf,
                   "%s on (%.3f, %.3f) m (re-anchored by %.1f mm to the standing feet)",
-                  std::string(leg_name(leg_)).c_str(), target.x(), target.y(),
-                  moved.norm() * 1e3);
+                  std::string(leg_name(leg_)).c_str(), target.x(), target.y(), moved.norm() * 1e3);
     summary_ = buf;
     return std::nullopt;
   }

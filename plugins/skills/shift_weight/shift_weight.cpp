@@ -41,8 +41,8 @@ class ShiftWeight final : public Skill {
       start_ = skills::commanded_joints(t);
       const LiftShift plan = shift_for_lift(model, start_, leg, margin_m_, max_lower_m_);
       if (!plan.ok()) {
-        return SkillResult::failed("unbalanced", std::string(leg_name(leg)) +
-                                                     " cannot be lifted: " + plan.reason);
+        return SkillResult::failed(
+            "unbalanced", std::string(leg_name(leg)) + " cannot be lifted: " + plan.reason);
       }
       shift_ = plan.shift_m;
       for (Leg l : kAllLegs) {

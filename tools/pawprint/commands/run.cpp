@@ -73,8 +73,10 @@ nlohmann::json to_json(const EpisodeResult& r) {
   j["wall_time_s"] = r.wall_time_s;
   j["faults"] = r.faults;
   for (const auto& s : r.states) {
-    j["states"].push_back(
-        {{"name", s.name}, {"entered_s", s.entered_s}, {"left_s", s.left_s}, {"outcome", s.outcome}});
+    j["states"].push_back({{"name", s.name},
+                           {"entered_s", s.entered_s},
+                           {"left_s", s.left_s},
+                           {"outcome", s.outcome}});
   }
   return j;
 }
@@ -103,8 +105,8 @@ void run(const Options& o) {
           std::snprintf(sees, sizeof sees, "%d mark(s)", p.detections);
         }
       }
-      std::fprintf(stderr, "%s%-14s t = %6.2f s  sees: %-40s%s", tty ? "\r" : "",
-                   p.state.c_str(), p.time_s, sees, tty ? "" : "\n");
+      std::fprintf(stderr, "%s%-14s t = %6.2f s  sees: %-40s%s", tty ? "\r" : "", p.state.c_str(),
+                   p.time_s, sees, tty ? "" : "\n");
     };
   }
   EpisodeResult r;
@@ -143,8 +145,8 @@ void run(const Options& o) {
                     *r.paw_to_mark_m * 1e3, r.paw_in_contact ? "" : "; paw NOT on the floor");
       std::cout << line;
     }
-    std::snprintf(line, sizeof line, "time:         %.2f s simulated, %.2f s wall\n",
-                  r.sim_time_s, r.wall_time_s);
+    std::snprintf(line, sizeof line, "time:         %.2f s simulated, %.2f s wall\n", r.sim_time_s,
+                  r.wall_time_s);
     std::cout << line << "fell:         " << (r.fell ? "yes" : "no") << "\n";
     for (const auto& s : r.states) {
       std::snprintf(line, sizeof line, "  %-14s %6.2f .. %6.2f s  %s\n", s.name.c_str(),

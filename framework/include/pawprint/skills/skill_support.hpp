@@ -46,8 +46,7 @@ JointVector commanded_joints(const SkillTick& t);
 /// commanded joints (limit_rate), and records the result as the commanded posture. Returns what
 /// was sent.
 JointVector send_joints(SkillTick& t, const RobotModel& model, const JointVector& q,
-                        const JointMask& mask, double speed_cap_rad_s,
-                        const std::string& producer);
+                        const JointMask& mask, double speed_cap_rad_s, const std::string& producer);
 
 /// The four paw contact points (body frame) of a joint vector.
 std::array<Eigen::Vector3d, 4> paw_contacts(const RobotModel& model, const JointVector& joints);

@@ -41,7 +41,7 @@ Snapshot take_snapshot(Simulator& sim, Detector* detector, const std::string& la
   const int max_w = std::max(sim.options().third_width_px, sim.robot().camera().width_px);
   const int max_h = std::max(sim.options().third_height_px, sim.robot().camera().height_px);
   s.third = sim.render_third_person(std::min(o.third_width_px, max_w),
-                                    std::min(o.third_height_px, max_h));
+                                    std::min(o.third_height_px, max_h), 65.0, -35.0, 0.5);
   return s;
 }
 

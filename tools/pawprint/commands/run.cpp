@@ -38,9 +38,9 @@ cv::Mat contact_sheet(const EpisodeResult& r) {
     cv::Mat head = pawprint::vision::to_bgr(s.head);
     cv::Mat third = pawprint::vision::to_bgr(s.third);
     const int h = std::max(head.rows, third.rows);
-    cv::Mat row(h + 28, head.cols + third.cols, CV_8UC3, cv::Scalar(40, 40, 40));
+    cv::Mat row(h + 28, head.cols + 4 + third.cols, CV_8UC3, cv::Scalar(40, 40, 40));
     head.copyTo(row(cv::Rect(0, 28, head.cols, head.rows)));
-    third.copyTo(row(cv::Rect(head.cols, 28, third.cols, third.rows)));
+    third.copyTo(row(cv::Rect(head.cols + 4, 28, third.cols, third.rows)));
     char label[128];
     std::snprintf(label, sizeof label, "%s  (t = %.2f s)", s.label.c_str(), s.time_s);
     cv::putText(row, label, {6, 20}, cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(255, 255, 255), 1,
@@ -64,7 +64,7 @@ nlohmann::json to_json(const EpisodeResult& r) {
   j["outcome"] = r.outcome;
   j["reason"] = r.reason;
   j["finished"] = r.finished;
-  j["paw"] = r.leg ? std::string(pawprint::leg_name(*r.leg)) : nullptr;
+  j["paw"] = r.leg ? nlohmann::json(std::string(pawprint::leg_name(*r.leg))) : nlohmann::json();
   j["paw_to_mark_m"] = r.paw_to_mark_m ? nlohmann::json(*r.paw_to_mark_m) : nullptr;
   j["paw_in_contact"] = r.paw_in_contact;
   j["mark_m"] = {r.mark_m.x(), r.mark_m.y()};

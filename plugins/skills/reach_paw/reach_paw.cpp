@@ -21,7 +21,9 @@ class ReachPaw final : public Skill {
  public:
   static ParamSchema schema() {
     ParamSchema s;
-    s.number("lift_m", 0.03, "height of the ball above the floor while it moves over the mark")
+    s.number("lift_m", 0.03,
+             "height of the ball above the floor while it moves over the mark (lowered in 5 mm "
+             "steps, to 10 mm, where the leg's limits need it)")
         .range(0.005, 0.1);
     s.number("press_m", 0.002, "how far below the floor the last target is (firm contact)")
         .range(0.0, 0.02);
@@ -105,7 +107,31 @@ class ReachPaw final : public Skill {
     const Eigen::Vector3d target = target_then + moved;
     const Eigen::Vector3d ball = target + model.ball_radius_m() * n;
     start_ball_ = model.foot_point(leg_, leg_angles(start, leg_), FootPoint::ball_centre);
-    waypoints_ = {start_ball_ + lift_m_ * n, ball + lift_m_ * n, ball - press_m_ * n};
+    // The hover height: lift_m, or lower if the leg's limits do not allow it there (a mark
+    // inside the paw's line needs the elevator near its inner limit, more so the higher the paw).
+    std::optional<SkillResult> failure;
+    for (double h = lift_m_; h >= 0.0099; h -= 0.005) {
+      failure = plan_path(model, start, start_ball_ + h * n, ball + h * n, ball - press_m_ * n);
+      if (!failure) {
+        lift_used_m_ = h;
+        break;
+      }
+    }
+    if (failure) return failure;
+    char buf[160];
+    std::snprintf(buf, sizeof buf,
+                  "%s on (%.3f, %.3f) m (re-anchored by %.1f mm to the standing feet)",
+                  std::string(leg_name(leg_)).c_str(), target.x(), target.y(), moved.norm() * 1e3);
+    summary_ = buf;
+    return std::nullopt;
+  }
+
+  /// Waypoints and segment durations of start → lift → hover → down; the failure if a waypoint
+  /// is out of the solver's reach.
+  std::optional<SkillResult> plan_path(const RobotModel& model, const JointVector& start,
+                                       const Eigen::Vector3d& lift, const Eigen::Vector3d& hover,
+                                       const Eigen::Vector3d& down) {
+    waypoints_ = {lift, hover, down};
     durations_.clear();
     LegAngles branch = leg_angles(start, leg_);
     for (const Eigen::Vector3d& w : waypoints_) {
@@ -121,14 +147,10 @@ class ReachPaw final : public Skill {
       durations_.push_back(1.3 * motion_duration_s(model, a, b, leg_joints(), max_speed_, 0.3));
       branch = r.angles_rad;
     }
-    char buf[160];
-    std::snprintf(buf, sizeof buf,
-                  "%s on (%.3f, %.3f) m (re-anchored by %.1f mm to the standing feet)",
-                  std::string(leg_name(leg_)).c_str(), target.x(), target.y(), moved.norm() * 1e3);
-    summary_ = buf;
     return std::nullopt;
   }
 
+  double lift_used_m_ = 0.03;
   double lift_m_ = 0.03;
   double press_m_ = 0.002;
   double max_speed_ = 0.8;

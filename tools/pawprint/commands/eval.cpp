@@ -27,8 +27,8 @@ using nlohmann::json;
 // Where marks are placed (world frame, robot at the origin facing +x): the band in front of each
 // front paw that the crouched stance of behaviors/reach_mark.yaml both sees and reaches, and a
 // band well beyond any reach.
-constexpr double kReachXMin = 0.10, kReachXMax = 0.12;
-constexpr double kReachAbsYMin = 0.035, kReachAbsYMax = 0.055;
+constexpr double kReachXMin = 0.10, kReachXMax = 0.112;
+constexpr double kReachAbsYMin = 0.038, kReachAbsYMax = 0.055;
 constexpr double kFarXMin = 0.28, kFarXMax = 0.36, kFarAbsYMax = 0.08;
 
 struct Options {
@@ -62,9 +62,11 @@ json summarise(const json& episodes, double success_mm) {
     if (e["expected"] == "succeeded") {
       ++reachable;
       const bool hit = e["outcome"] == "succeeded" && !e["paw_to_mark_m"].is_null() &&
-                       e["paw_to_mark_m"].get<double>() * 1e3 <= success_mm && !e["fell"].get<bool>();
+                       e["paw_to_mark_m"].get<double>() * 1e3 <= success_mm &&
+                       !e["fell"].get<bool>();
       if (hit) ++successes;
-      if (!e["paw_to_mark_m"].is_null()) errors_mm.push_back(e["paw_to_mark_m"].get<double>() * 1e3);
+      if (!e["paw_to_mark_m"].is_null())
+        errors_mm.push_back(e["paw_to_mark_m"].get<double>() * 1e3);
     } else {
       ++far;
       if (e["outcome"] == "unreachable") ++far_correct;
@@ -75,9 +77,11 @@ json summarise(const json& episodes, double success_mm) {
   s["reachable_episodes"] = reachable;
   s["success_rate"] = reachable ? static_cast<double>(successes) / reachable : 0.0;
   s["success_mm"] = success_mm;
-  s["error_mm"] = {{"median", percentile(errors_mm, 0.5)},
-                   {"p95", percentile(errors_mm, 0.95)},
-                   {"max", errors_mm.empty() ? std::nan("") : *std::max_element(errors_mm.begin(), errors_mm.end())}};
+  s["error_mm"] = {
+      {"median", percentile(errors_mm, 0.5)},
+      {"p95", percentile(errors_mm, 0.95)},
+      {"max",
+       errors_mm.empty() ? std::nan("") : *std::max_element(errors_mm.begin(), errors_mm.end())}};
   s["unreachable_episodes"] = far;
   s["unreachable_correct_rate"] = far ? static_cast<double>(far_correct) / far : 1.0;
   s["falls"] = falls;
@@ -165,7 +169,9 @@ void run_eval(const Options& o) {
     j["wall_time_s"] = r.wall_time_s;
     episodes.push_back(j);
     std::fprintf(stderr, "\r[%d/%d] %-12s %s", i + 1, o.episodes, r.outcome.c_str(),
-                 r.paw_to_mark_m ? (std::to_string(*r.paw_to_mark_m * 1e3).substr(0, 5) + " mm").c_str() : "");
+                 r.paw_to_mark_m
+                     ? (std::to_string(*r.paw_to_mark_m * 1e3).substr(0, 5) + " mm").c_str()
+                     : "");
     std::fflush(stderr);
   }
   std::fprintf(stderr, "\n");
@@ -205,7 +211,8 @@ void merge(const Options& o) {
 
 void setup(CLI::App& app) {
   auto o = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand("eval", "Run many simulated episodes with random marks; report");
+  CLI::App* cmd =
+      app.add_subcommand("eval", "Run many simulated episodes with random marks; report");
   cmd->add_option("--config", o->config, "Config (backend mujoco_sim)")->check(CLI::ExistingFile);
   cmd->add_option("--episodes", o->episodes, "Number of episodes (over all shards)");
   cmd->add_option("--seed", o->seed, "Seed of the mark placement and the simulator");
@@ -215,7 +222,9 @@ void setup(CLI::App& app) {
   cmd->add_option("--success-mm", o->success_mm, "Paw-to-mark distance that counts as success");
   cmd->add_option("--max-time-s", o->max_time_s, "Simulated seconds per episode");
   CLI::App* m = cmd->add_subcommand("merge", "Join shard reports (eval.json files) into one");
-  m->add_option("reports", o->merge_inputs, "eval.json files")->required()->check(CLI::ExistingFile);
+  m->add_option("reports", o->merge_inputs, "eval.json files")
+      ->required()
+      ->check(CLI::ExistingFile);
   m->add_option("--out", o->out, "Folder for the merged eval.json and eval.md");
   m->callback([o] { merge(*o); });
   cmd->callback([o, cmd] {

@@ -15,5 +15,9 @@ cmake -S . -B "$build" -G Ninja "${flags[@]}"
 cmake --build "$build" -j"$(nproc)"
 # Sanitizer reports must fail the run; leak checking stays on.
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}"
+# Mesa's OSMesa keeps a few hundred bytes per context after OSMesaDestroyContext (inside
+# libOSMesa, not ours to free); every binary that renders (tests, and `pawprint` run by the CLI
+# tests) would fail at exit without this. Nothing of ours is suppressed.
+export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$PWD/scripts/lsan-suppressions.txt}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 ctest --test-dir "$build" --output-on-failure -j"$(nproc)"

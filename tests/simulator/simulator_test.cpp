@@ -19,11 +19,6 @@
 #include "pawprint/vision/color.hpp"
 #include "simulator.hpp"
 
-// Mesa's OSMesa keeps a few hundred bytes of framebuffer records per context after
-// OSMesaDestroyContext (inside libOSMesa, not ours to free); without this the sanitizer build's
-// LeakSanitizer fails the whole binary at exit. Only this test binary renders.
-extern "C" const char* __lsan_default_suppressions() { return "leak:libOSMesa.so\n"; }
-
 namespace pawprint::sim {
 namespace {
 

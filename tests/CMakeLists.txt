@@ -1,11 +1,13 @@
 # One gtest executable per test folder; each folder has its own CMakeLists.txt using
-# pawprint_add_test(). Folders are discovered.
+# pawprint_add_test(). Folders are discovered. tests/support/ holds headers shared by them.
+set(PAWPRINT_TEST_SUPPORT_DIR ${CMAKE_CURRENT_SOURCE_DIR}/support)
 function(pawprint_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBRARIES" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE pawprint_framework GTest::gtest GTest::gtest_main GTest::gmock
                         ${T_LIBRARIES})
   pawprint_link_plugins(${name})
+  target_include_directories(${name} PRIVATE ${PAWPRINT_TEST_SUPPORT_DIR})
   target_compile_definitions(${name} PRIVATE
     PAWPRINT_SOURCE_DIR="${CMAKE_SOURCE_DIR}" PAWPRINT_BINARY_DIR="${CMAKE_BINARY_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT

@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
 // Mapping speed: one pixel → floor point, amortised over a batch of 4096 pixels spread over the
-// part of the image that sees the floor, through the FloorMapper interface as the pipeline calls
-// it. calibration and lookup_table (the committed table, at its pose) in the same run, against a
-// baseline that only reads the batch, and their ratio. Issue 6's targets: ≤ 20 ns and ≤ 5 ns per
-// pixel.
+// part of the image that sees the floor. calibration and lookup_table (the committed table, at its
+// pose) in the same run, each through FloorMapper::to_floor_batch (one call per batch: the figure
+// issue 6's targets, ≤ 20 ns and ≤ 5 ns per pixel, are about) and through to_floor (one virtual
+// call and a FloorPoint with its reason string per pixel, as the pipeline maps one detection),
+// against a baseline that only reads the batch, and their ratios.
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -24,13 +25,25 @@ const HeadAngles kHead{-1.0, 0.0, 0.0};  // the pose of configs/tables/ers7_head
 
 struct Setup {
   SimClock clock;
-  std::unique_ptr<Pipeline> calibration, table;
+  std::unique_ptr<Pipeline> calibration, table, table_nearest;
   ViewGeometry view;
   std::vector<Eigen::Vector2d> pixels;
+  // Every pixel both mappers map, in row-major (scan) order, a quarter pixel off the centres so
+  // the interpolation is exercised: the access pattern of mapping a mask or a whole image.
+  std::vector<Eigen::Vector2d> scan;
   Setup() {
     const std::string dir = std::string(PAWPRINT_SOURCE_DIR) + "/configs/";
     calibration = load_pipeline(dir + "map_calibration.yaml", clock);
     table = load_pipeline(dir + "map_lookup_table.yaml", clock);
+    // The same table with `interpolation: nearest` (the seed report's per-pixel matrices).
+    table_nearest = load_pipeline_text("schema_version: 1\nrobot: {description: " + dir +
+                                           "robots/ers7.yaml}\npipeline:\n  detection: "
+                                           "{plugin: color_mask}\n  mapping:\n    plugin: "
+                                           "lookup_table\n    params: {tables: [" +
+                                           dir +
+                                           "tables/ers7_head_-1.0_0_0.lut], "
+                                           "interpolation: nearest}\n",
+                                       "bench_mapping (nearest)", clock);
     JointVector joints = calibration->robot()->default_posture();
     set_head_angles(joints, kHead);
     view = view_geometry(*calibration->robot(), joints, kHead);
@@ -41,6 +54,14 @@ struct Setup {
       // Only pixels both mappers map: the figure is the cost of a floor point.
       if (calibration->mapper()->to_floor(p, view).ok() && table->mapper()->to_floor(p, view).ok())
         pixels.push_back(p);
+    }
+    for (int v = 0; v < 160; ++v) {
+      for (int u = 0; u < 208; ++u) {
+        const Eigen::Vector2d p(u + 0.25, v + 0.25);
+        if (calibration->mapper()->to_floor(p, view).ok() &&
+            table->mapper()->to_floor(p, view).ok())
+          scan.push_back(p);
+      }
     }
   }
 };
@@ -60,11 +81,48 @@ void run(benchmark::State& state, const FloorMapper* mapper) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * kBatch);
 }
 
-void BM_Calibration(benchmark::State& state) { run(state, setup().calibration->mapper()); }
+void run_batch(benchmark::State& state, const FloorMapper* mapper,
+               const std::vector<Eigen::Vector2d>& pixels) {
+  const Setup& s = setup();
+  std::vector<FloorSample> out(pixels.size());
+  for (auto _ : state) {
+    mapper->to_floor_batch(pixels.data(), pixels.size(), s.view, out.data());
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * pixels.size()));
+  state.counters["pixels"] = static_cast<double>(pixels.size());
+}
+void run_batch(benchmark::State& state, const FloorMapper* mapper) {
+  run_batch(state, mapper, setup().pixels);
+}
+
+void BM_Calibration(benchmark::State& state) { run_batch(state, setup().calibration->mapper()); }
 BENCHMARK(BM_Calibration);
 
-void BM_LookupTable(benchmark::State& state) { run(state, setup().table->mapper()); }
+void BM_LookupTable(benchmark::State& state) { run_batch(state, setup().table->mapper()); }
 BENCHMARK(BM_LookupTable);
+
+void BM_LookupTable_Nearest(benchmark::State& state) {
+  run_batch(state, setup().table_nearest->mapper());
+}
+BENCHMARK(BM_LookupTable_Nearest);
+
+void BM_Calibration_Scan(benchmark::State& state) {
+  run_batch(state, setup().calibration->mapper(), setup().scan);
+}
+BENCHMARK(BM_Calibration_Scan);
+
+void BM_LookupTable_Scan(benchmark::State& state) {
+  run_batch(state, setup().table->mapper(), setup().scan);
+}
+BENCHMARK(BM_LookupTable_Scan);
+
+void BM_Calibration_PerCall(benchmark::State& state) { run(state, setup().calibration->mapper()); }
+BENCHMARK(BM_Calibration_PerCall);
+
+void BM_LookupTable_PerCall(benchmark::State& state) { run(state, setup().table->mapper()); }
+BENCHMARK(BM_LookupTable_PerCall);
 
 // The table lookup alone (no interface call, no pose match, no FloorPoint).
 void BM_LookupTable_CellsOnly(benchmark::State& state) {
@@ -104,18 +162,31 @@ class Reporter : public benchmark::ConsoleReporter {
       if (r.run_type == Run::RT_Aggregate && r.aggregate_name != "median") continue;
       if (r.run_type == Run::RT_Aggregate || !ns_.count(name)) {
         // CPU time per iteration in ns (the default unit), per pixel.
-        ns_[name] = r.GetAdjustedCPUTime() / kBatch;
+        const auto pixels = r.counters.find("pixels");
+        ns_[name] = r.GetAdjustedCPUTime() /
+                    (pixels != r.counters.end() ? pixels->second.value : double(kBatch));
       }
     }
     ConsoleReporter::ReportRuns(runs);
   }
   void print() const {
     auto ns = [&](const char* n) { return ns_.count(n) ? ns_.at(n) : 0.0; };
-    std::printf("\nPer pixel (CPU time, batch of %d):\n", kBatch);
+    auto verdict = [&](const char* n, double target) {
+      return !ns_.count(n) ? "not run" : ns(n) <= target ? "met" : "NOT MET";
+    };
+    std::printf("\nPer pixel (CPU time, to_floor_batch over %d pixels):\n", kBatch);
     std::printf("  calibration   %6.2f ns   target <= 20 ns   %s\n", ns("BM_Calibration"),
-                ns("BM_Calibration") <= 20.0 ? "met" : "NOT MET");
+                verdict("BM_Calibration", 20.0));
     std::printf("  lookup_table  %6.2f ns   target <= 5 ns    %s\n", ns("BM_LookupTable"),
-                ns("BM_LookupTable") <= 5.0 ? "met" : "NOT MET");
+                verdict("BM_LookupTable", 5.0));
+    std::printf("  lookup_table, interpolation: nearest  %6.2f ns   target <= 5 ns    %s\n",
+                ns("BM_LookupTable_Nearest"), verdict("BM_LookupTable_Nearest", 5.0));
+    std::printf("Per pixel, to_floor_batch over the image's floor pixels in scan order:\n");
+    std::printf("  calibration   %6.2f ns\n  lookup_table  %6.2f ns\n", ns("BM_Calibration_Scan"),
+                ns("BM_LookupTable_Scan"));
+    std::printf("Per call of to_floor (FloorPoint with reason text, one virtual call each):\n");
+    std::printf("  calibration   %6.2f ns\n  lookup_table  %6.2f ns\n",
+                ns("BM_Calibration_PerCall"), ns("BM_LookupTable_PerCall"));
     std::printf("  table cells only %6.2f ns   (LookupTable::lookup, no interface)\n",
                 ns("BM_LookupTable_CellsOnly"));
     std::printf("  baseline      %6.2f ns   (read the batch)\n", ns("BM_Baseline_ReadPixels"));

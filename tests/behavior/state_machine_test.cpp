@@ -4,7 +4,6 @@
 // behaviour is ticked by hand (period 0.1 s, t = tick * 0.1) except where the real scheduler's
 // mark events are the point.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -18,6 +17,7 @@
 #include "pawprint/runtime/pipeline.hpp"
 #include "pawprint/runtime/scheduler.hpp"
 #include "test_skills.hpp"
+#include "tool_run.hpp"
 
 namespace pawprint {
 namespace {
@@ -636,13 +636,9 @@ states:
 
   // pawprint check prints it and still exits 0.
   const std::string config = write("config.yaml", config_text("main.yaml"));
-  FILE* pipe = popen((std::string(PAWPRINT_TOOL) + " check " + config + " 2>&1").c_str(), "r");
-  ASSERT_NE(pipe, nullptr);
-  std::string output;
-  char buffer[512];
-  while (fgets(buffer, sizeof buffer, pipe) != nullptr) output += buffer;
-  const int status = pclose(pipe);
-  EXPECT_EQ(WEXITSTATUS(status), 0) << output;
+  const test::ToolRun run = test::run_tool("check " + config, test::Stderr::merge);
+  const std::string& output = run.out;
+  EXPECT_EQ(run.code, 0) << output;
   EXPECT_NE(output.find((dir_ / "main.yaml").string() +
                         ":7:11: warning: states[1].name: state 'orphan' is unreachable"),
             std::string::npos)

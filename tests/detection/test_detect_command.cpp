@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // `pawprint detect`: PNG and raw YCbCr input, text and JSON output, --overlay and --mask files,
 // exit codes 2 (config error) and 1 (unreadable image).
-#include <sys/wait.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -14,32 +13,17 @@
 #include "pawprint/vision/frame_file.hpp"
 #include "pawprint/vision/image_io.hpp"
 #include "scene.hpp"
+#include "tool_run.hpp"
 
 namespace pawprint {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct ToolRun {
-  int status = -1;
-  std::string out;  // stdout
-  std::string err;  // stderr
-};
+using test::ToolRun;
 
-ToolRun run(const std::string& args, const fs::path& dir) {
-  const fs::path err_file = dir / "stderr.txt";
-  const std::string command =
-      std::string(PAWPRINT_TOOL) + " detect " + args + " 2>" + err_file.string();
-  ToolRun r;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return r;
-  char buffer[512];
-  while (fgets(buffer, sizeof buffer, pipe) != nullptr) r.out += buffer;
-  const int status = pclose(pipe);
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(err_file);
-  r.err.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  return r;
+ToolRun run(const std::string& args) {
+  return test::run_tool("detect " + args, test::Stderr::capture);
 }
 
 class DetectCommand : public ::testing::Test {
@@ -74,12 +58,10 @@ class DetectCommand : public ::testing::Test {
 TEST_F(DetectCommand, FindsTheMarkInPngAndRawFramesWithEitherPlugin) {
   for (const char* cfg : {"detect_color_mask.yaml", "detect_hough_shape.yaml"}) {
     SCOPED_TRACE(cfg);
-    const ToolRun r =
-        run("--config " + config(cfg) + " --json " + (dir_ / "mark.png").string() + " " +
-                (dir_ / "mark.pawframe").string() + " --overlay " + (dir_ / "over.png").string() +
-                " --mask " + (dir_ / "mask.png").string(),
-            dir_);
-    ASSERT_EQ(r.status, 0) << r.err;
+    const ToolRun r = run("--config " + config(cfg) + " --json " + (dir_ / "mark.png").string() +
+                          " " + (dir_ / "mark.pawframe").string() + " --overlay " +
+                          (dir_ / "over.png").string() + " --mask " + (dir_ / "mask.png").string());
+    ASSERT_EQ(r.code, 0) << r.err;
     const nlohmann::json j = nlohmann::json::parse(r.out);
     ASSERT_EQ(j.size(), 2u);
     EXPECT_EQ(j[0]["format"], "rgb8");
@@ -111,9 +93,8 @@ TEST_F(DetectCommand, FindsTheMarkInPngAndRawFramesWithEitherPlugin) {
 TEST_F(DetectCommand, TextOutputAndTheEmptyCase) {
   const ToolRun r =
       run("--config " + config("detect_color_mask.yaml") + " " + (dir_ / "mark.png").string() +
-              " " + (dir_ / "empty.png").string() + " --overlay " + (dir_ / "one.png").string(),
-          dir_);
-  ASSERT_EQ(r.status, 0) << r.err;
+          " " + (dir_ / "empty.png").string() + " --overlay " + (dir_ / "one.png").string());
+  ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("mark.png (208x160 rgb8, color_mask): 1 mark"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("#1 centre ("), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("empty.png (208x160 rgb8, color_mask): no mark"), std::string::npos)
@@ -129,8 +110,8 @@ TEST_F(DetectCommand, ConfigErrorsExitTwoWithTheDiagnostics) {
     out << "schema_version: 1\npipeline:\n  detection:\n    plugin: color_mask\n"
            "    params: { window_px: 8, r_mn: 3 }\n";
   }
-  const ToolRun r = run("--config " + bad.string() + " " + (dir_ / "mark.png").string(), dir_);
-  EXPECT_EQ(r.status, 2);
+  const ToolRun r = run("--config " + bad.string() + " " + (dir_ / "mark.png").string());
+  EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("window_px must be odd"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("r_mn"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("bad.yaml:5"), std::string::npos) << "diagnostics name file and line\n"
@@ -141,8 +122,8 @@ TEST_F(DetectCommand, ConfigErrorsExitTwoWithTheDiagnostics) {
     std::ofstream out(none);
     out << "schema_version: 1\n";
   }
-  const ToolRun n = run("--config " + none.string() + " " + (dir_ / "mark.png").string(), dir_);
-  EXPECT_EQ(n.status, 2);
+  const ToolRun n = run("--config " + none.string() + " " + (dir_ / "mark.png").string());
+  EXPECT_EQ(n.code, 2);
   EXPECT_NE(n.err.find("no pipeline.detection"), std::string::npos) << n.err;
 }
 
@@ -153,9 +134,8 @@ TEST_F(DetectCommand, AnUnreadableImageExitsOneAfterTheOthers) {
   }
   const ToolRun r =
       run("--config " + config("detect_color_mask.yaml") + " " + (dir_ / "junk.png").string() +
-              " " + (dir_ / "missing.png").string() + " " + (dir_ / "mark.png").string(),
-          dir_);
-  EXPECT_EQ(r.status, 1);
+          " " + (dir_ / "missing.png").string() + " " + (dir_ / "mark.png").string());
+  EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("junk.png"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("missing.png"), std::string::npos) << r.err;
   EXPECT_NE(r.out.find("mark.png (208x160 rgb8, color_mask): 1 mark"), std::string::npos)

@@ -11,6 +11,7 @@
 
 #include "pawprint/core/errors.hpp"
 #include "pawprint/runtime/pipeline.hpp"
+#include "tool_run.hpp"
 
 namespace pawprint {
 namespace {
@@ -104,15 +105,9 @@ TEST_P(ConfigErrors, ReportsExactlyTheExpectedDiagnostics) {
 
 TEST_P(ConfigErrors, PawprintCheckPrintsThemAndExitsTwo) {
   const Case& c = GetParam();
-  const std::string command = std::string(PAWPRINT_TOOL) + " check " + c.file + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  ASSERT_NE(pipe, nullptr);
-  std::string output;
-  char buffer[512];
-  while (fgets(buffer, sizeof buffer, pipe) != nullptr) output += buffer;
-  const int status = pclose(pipe);
-  EXPECT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 2) << output;
+  const test::ToolRun run = test::run_tool("check " + c.file, test::Stderr::merge);
+  const std::string& output = run.out;
+  EXPECT_EQ(run.code, 2) << output;
   std::vector<std::string> lines;
   std::istringstream stream(output);
   for (std::string line; std::getline(stream, line);) lines.push_back(line);

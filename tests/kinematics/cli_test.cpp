@@ -7,26 +7,13 @@
 #include <nlohmann/json.hpp>
 
 #include "kin_test_support.hpp"
+#include "tool_run.hpp"
 
 namespace pawprint {
 namespace {
 
-struct ToolRun {
-  int code = -1;
-  std::string out;
-};
-
-ToolRun run_tool(const std::string& args) {
-  ToolRun r;
-  const std::string cmd = std::string(PAWPRINT_TOOL) + " " + args + " 2>/dev/null";
-  FILE* p = popen(cmd.c_str(), "r");
-  if (p == nullptr) return r;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), p) != nullptr) r.out += buf.data();
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using test::run_tool;
+using test::ToolRun;
 
 Eigen::Vector3d vec(const nlohmann::json& j) {
   return Eigen::Vector3d(j[0].get<double>(), j[1].get<double>(), j[2].get<double>());

@@ -14,28 +14,14 @@
 #include "mapping_test_support.hpp"
 #include "pawprint/kinematics/stance.hpp"
 #include "pawprint/vision/image_io.hpp"
+#include "tool_run.hpp"
 
 namespace pawprint {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct ToolRun {
-  int code = -1;
-  std::string out;
-};
-
-ToolRun run_tool(const std::string& args) {
-  ToolRun r;
-  const std::string cmd = std::string(PAWPRINT_TOOL) + " " + args + " 2>/dev/null";
-  FILE* p = popen(cmd.c_str(), "r");
-  if (p == nullptr) return r;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), p) != nullptr) r.out += buf.data();
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using test::run_tool;
+using test::ToolRun;
 
 const std::string kSource = PAWPRINT_SOURCE_DIR;
 

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <random>
 
 #include "lookup_table.hpp"
@@ -84,6 +85,99 @@ TEST(LookupTable, FilledFromPinholeSamplesMatchesTheCalibrationMapper) {
   EXPECT_LT(worst, 5e-4);
   // Well below the horizon, the table covers the image (not sampled only near the edges).
   EXPECT_GT(t.valid_cells(), 208 * 60);
+  fs::remove(file);
+}
+
+TEST(LookupTable, NearestInterpolationUsesTheCellOfThePixel) {
+  const lut::LookupTable t = synthetic_table(kHead);
+  const fs::path file = temp_file("n.lut");
+  t.write(file);
+  auto nearest = test::make_mapper("lookup_table",
+                                   "{ tables: [" + file.string() + "], interpolation: nearest }");
+  auto calibration = test::make_mapper("calibration", "{}");
+  const ViewGeometry view = view_geometry(*test::robot(), test::robot()->default_posture(), kHead);
+  std::mt19937 rng(5);
+  int compared = 0;
+  double worst = 0.0;
+  for (int i = 0; i < 3000; ++i) {
+    const double u = std::uniform_real_distribution<double>(-0.5, 207.5)(rng);
+    const double v = std::uniform_real_distribution<double>(-0.5, 159.5)(rng);
+    // The pixel whose square [i−½, i+½) contains the point, the far edge in the last one.
+    const int i_px = std::min(static_cast<int>(std::floor(u + 0.5)), 207);
+    const int j_px = std::min(static_cast<int>(std::floor(v + 0.5)), 159);
+    const float* cell = t.cell(i_px, j_px);
+    const lut::Lookup l = t.nearest(u, v);
+    if (std::isnan(cell[0])) {
+      EXPECT_NE(l.status, MappingStatus::ok);
+      continue;
+    }
+    ASSERT_EQ(l.status, MappingStatus::ok);
+    EXPECT_EQ(l.x_m, cell[0]);
+    EXPECT_EQ(l.y_m, cell[1]);
+    const FloorPoint a = calibration->to_floor({u, v}, view);
+    const FloorPoint b = nearest->to_floor({u, v}, view);
+    if (!b.ok()) {  // a valid cell beyond max_range_m (1 m; the samples reach 1.2 m)
+      EXPECT_EQ(b.status, MappingStatus::out_of_range) << b.reason;
+      EXPECT_GT(std::hypot(cell[0], cell[1]), 1.0);
+      continue;
+    }
+    if (!a.ok() || a.point_m.head<2>().norm() > 0.4) continue;
+    worst = std::max(worst, (a.point_m - b.point_m).norm());
+    ++compared;
+  }
+  EXPECT_GT(compared, 800);
+  // Off by up to half a pixel: within 40 cm a pixel spans a few millimetres of floor, and more
+  // than the bilinear bound (0.5 mm), or it would not be nearest.
+  EXPECT_LT(worst, 0.006);
+  EXPECT_GT(worst, 5e-4);
+  EXPECT_EQ(t.nearest(-0.6, 10.0).status, MappingStatus::outside_image);
+  EXPECT_EQ(t.nearest(100.0, std::nan("")).status, MappingStatus::outside_image);
+  fs::remove(file);
+}
+
+// to_floor_batch must give exactly what to_floor gives, pixel by pixel, for every mapper and
+// every status: inside and outside the image, above the horizon, out of range, another pose.
+TEST(FloorMapperBatch, GivesWhatToFloorGivesForEachPixel) {
+  const fs::path file = temp_file("b.lut");
+  synthetic_table(kHead).write(file);
+  const std::string tables = "tables: [" + file.string() + "]";
+  struct Case {
+    std::string name, params;
+  };
+  const std::vector<Case> cases = {
+      {"calibration", "{}"},
+      {"calibration", "{ k1: -0.1, k2: 0.02, max_range_m: 0.5 }"},
+      {"lookup_table", "{ " + tables + " }"},
+      {"lookup_table", "{ " + tables + ", interpolation: nearest, max_range_m: 0.5 }"},
+  };
+  const JointVector stand = test::robot()->default_posture();
+  const std::vector<ViewGeometry> views = {view_geometry(*test::robot(), stand, kHead),
+                                           view_geometry(*test::robot(), stand, HeadAngles{})};
+  std::mt19937 rng(7);
+  std::vector<Eigen::Vector2d> pixels;
+  for (int i = 0; i < 4000; ++i) {
+    pixels.emplace_back(std::uniform_real_distribution<double>(-5.0, 213.0)(rng),
+                        std::uniform_real_distribution<double>(-5.0, 165.0)(rng));
+  }
+  pixels.emplace_back(std::nan(""), 80.0);
+  for (const Case& c : cases) {
+    auto mapper = test::make_mapper(c.name, c.params);
+    std::map<MappingStatus, int> seen;
+    for (const ViewGeometry& view : views) {
+      std::vector<FloorSample> batch(pixels.size());
+      mapper->to_floor_batch(pixels.data(), pixels.size(), view, batch.data());
+      for (std::size_t i = 0; i < pixels.size(); ++i) {
+        const FloorPoint one = mapper->to_floor(pixels[i], view);
+        ASSERT_EQ(batch[i].status, one.status) << c.name << " " << c.params << " pixel " << i;
+        ASSERT_EQ(batch[i].point_m, one.point_m) << c.name << " " << c.params << " pixel " << i;
+        ++seen[one.status];
+      }
+    }
+    // ok, outside_image and at least one of above_horizon / out_of_range / pose_not_calibrated:
+    // the comparison covers more than the easy case.
+    EXPECT_GE(seen.size(), 3u) << c.name << " " << c.params;
+    EXPECT_GT(seen[MappingStatus::ok], 500) << c.name << " " << c.params;
+  }
   fs::remove(file);
 }
 

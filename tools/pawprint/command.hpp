@@ -11,6 +11,7 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -28,6 +29,10 @@ bool register_command(const char* name, std::function<void(CLI::App&)> setup);
 
 /// Prints `value` as indented JSON followed by a newline to stdout.
 void print_json(const nlohmann::json& value);
+
+/// Adds the required option `--head TILT,PAN,NOD` (radians) of the commands that work at one head
+/// pose; it fills `head` with the three angles.
+CLI::Option* add_head_option(CLI::App& cmd, std::vector<double>& head);
 
 }  // namespace pawprint::cli
 

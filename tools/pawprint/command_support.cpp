@@ -18,4 +18,11 @@ bool register_command(const char* name, std::function<void(CLI::App&)> setup) {
 
 void print_json(const nlohmann::json& value) { std::cout << value.dump(2) << "\n"; }
 
+CLI::Option* add_head_option(CLI::App& cmd, std::vector<double>& head) {
+  return cmd.add_option("--head", head, "Head TILT,PAN,NOD in radians")
+      ->required()
+      ->expected(3)
+      ->delimiter(',');
+}
+
 }  // namespace pawprint::cli

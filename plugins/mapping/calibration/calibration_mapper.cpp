@@ -42,42 +42,31 @@ class CalibrationMapper final : public FloorMapper {
 
   FloorPoint to_floor(const Eigen::Vector2d& pixel, const ViewGeometry& view) const override {
     FloorPoint out;
-    if (pixel.x() < -0.5 || pixel.y() < -0.5 || pixel.x() > width_ - 0.5 ||
-        pixel.y() > height_ - 0.5) {
-      out.status = MappingStatus::outside_image;
-      out.reason = "pixel is outside the " + std::to_string(width_) + "x" +
-                   std::to_string(height_) + " image";
-      return out;
+    out.status = map_pixel(pixel, view, out.point_m);
+    switch (out.status) {
+      case MappingStatus::ok:
+        break;
+      case MappingStatus::outside_image:
+        out.reason = "pixel is outside the " + std::to_string(width_) + "x" +
+                     std::to_string(height_) + " image";
+        break;
+      case MappingStatus::above_horizon:
+        out.reason = "the pixel's ray does not go down to the floor (at or above the horizon)";
+        break;
+      default:
+        out.reason = "the floor point is farther than max_range_m";
+        break;
     }
-    // Normalised image coordinates, undistorted by fixed-point iteration (converges for the
-    // mild distortion of a small camera; no-op when k1 = k2 = 0).
-    const Eigen::Vector2d distorted((pixel.x() - cx_) / fx_, (pixel.y() - cy_) / fy_);
-    Eigen::Vector2d xy = distorted;
-    if (k1_ != 0.0 || k2_ != 0.0) {
-      for (int i = 0; i < 20; ++i) {
-        const double r2 = xy.squaredNorm();
-        xy = distorted / (1.0 + k1_ * r2 + k2_ * r2 * r2);
-      }
-    }
-    const Eigen::Vector3d ray =
-        (view.camera.axes * Eigen::Vector3d(xy.x(), xy.y(), 1.0)).normalized();
-    const Eigen::Vector3d& n = view.floor.normal;
-    const double down = -n.dot(ray);  // sine of the ray's depression below the horizon
-    if (down <= sin_min_depression_) {
-      out.status = MappingStatus::above_horizon;
-      out.reason = "the pixel's ray does not go down to the floor (at or above the horizon)";
-      return out;
-    }
-    const double t = (n.dot(view.camera.position_m) - view.floor.offset_m) / down;
-    const Eigen::Vector3d point = view.camera.position_m + t * ray;
-    const Eigen::Vector3d horizontal = point - n * n.dot(point);
-    if (horizontal.norm() > max_range_m_) {
-      out.status = MappingStatus::out_of_range;
-      out.reason = "the floor point is farther than max_range_m";
-      return out;
-    }
-    out.point_m = point;
+    if (!out.ok()) out.point_m.setZero();
     return out;
+  }
+
+  void to_floor_batch(const Eigen::Vector2d* pixels, std::size_t count, const ViewGeometry& view,
+                      FloorSample* out) const override {
+    for (std::size_t i = 0; i < count; ++i) {
+      out[i].status = map_pixel(pixels[i], view, out[i].point_m);
+      if (!out[i].ok()) out[i].point_m.setZero();
+    }
   }
 
  protected:
@@ -109,14 +98,49 @@ class CalibrationMapper final : public FloorMapper {
     k1_ = p.get_number("k1");
     k2_ = p.get_number("k2");
     max_range_m_ = p.get_number("max_range_m");
-    sin_min_depression_ = std::sin(p.get_number("min_depression_deg") * M_PI / 180.0);
+    const double sin_min_depression = std::sin(p.get_number("min_depression_deg") * M_PI / 180.0);
+    sin2_min_depression_ = sin_min_depression * sin_min_depression;
   }
 
  private:
+  // The one pixel → floor computation behind to_floor and to_floor_batch (so both give the same
+  // answer). Writes `point` only when it returns ok.
+  MappingStatus map_pixel(const Eigen::Vector2d& pixel, const ViewGeometry& view,
+                          Eigen::Vector3d& point) const {
+    if (!(pixel.x() >= -0.5 && pixel.y() >= -0.5 && pixel.x() <= width_ - 0.5 &&
+          pixel.y() <= height_ - 0.5)) {
+      return MappingStatus::outside_image;
+    }
+    // Normalised image coordinates, undistorted by fixed-point iteration (converges for the
+    // mild distortion of a small camera; skipped when k1 = k2 = 0).
+    const Eigen::Vector2d distorted((pixel.x() - cx_) / fx_, (pixel.y() - cy_) / fy_);
+    Eigen::Vector2d xy = distorted;
+    if (k1_ != 0.0 || k2_ != 0.0) {
+      for (int i = 0; i < 20; ++i) {
+        const double r2 = xy.squaredNorm();
+        xy = distorted / (1.0 + k1_ * r2 + k2_ * r2 * r2);
+      }
+    }
+    // The ray's direction, not normalised: the tests below compare squares instead.
+    const Eigen::Vector3d ray = view.camera.axes * Eigen::Vector3d(xy.x(), xy.y(), 1.0);
+    const Eigen::Vector3d& n = view.floor.normal;
+    // down / |ray| is the sine of the ray's depression below the horizon.
+    const double down = -n.dot(ray);
+    if (down <= 0.0 || down * down <= sin2_min_depression_ * ray.squaredNorm()) {
+      return MappingStatus::above_horizon;
+    }
+    const double t = (n.dot(view.camera.position_m) - view.floor.offset_m) / down;
+    const Eigen::Vector3d p = view.camera.position_m + t * ray;
+    const Eigen::Vector3d horizontal = p - n * n.dot(p);
+    if (horizontal.squaredNorm() > max_range_m_ * max_range_m_) return MappingStatus::out_of_range;
+    point = p;
+    return MappingStatus::ok;
+  }
+
   double fx_ = 1.0, fy_ = 1.0, cx_ = 0.0, cy_ = 0.0, k1_ = 0.0, k2_ = 0.0;
   int width_ = 208, height_ = 160;
   double max_range_m_ = 1.0;
-  double sin_min_depression_ = 0.0;
+  double sin2_min_depression_ = 0.0;
 };
 
 }  // namespace

@@ -7,6 +7,7 @@
 // without a floor point has x = NaN and y = its reason code (CellReason).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -78,8 +79,13 @@ class LookupTable {
   /// around it. If any of the four has no floor point there is none (the nearest cell's reason,
   /// or out_of_range at the rim of the valid region): no extrapolation. Pixels outside
   /// [-0.5, W-0.5] × [-0.5, H-0.5] are outside_image; between the outermost pixel centres and the
-  /// image edge the edge cells are used.
-  Lookup lookup(double u, double v) const {
+  /// image edge the edge cells are used. Always inlined: it is the whole per-pixel cost of the
+  /// mapper (issue 6: ≤ 5 ns), and a call returning the struct through memory doubles it.
+#if defined(__GNUC__)
+  __attribute__((always_inline))
+#endif
+  Lookup
+  lookup(double u, double v) const {
     Lookup out;
     const int w = width(), h = height();
     if (!(u >= -0.5 && v >= -0.5 && u <= w - 0.5 && v <= h - 0.5)) {
@@ -100,6 +106,30 @@ class LookupTable {
     out.x_m = x0 + fv * (x1 - x0);
     out.y_m = y0 + fv * (y1 - y0);
     if (std::isnan(out.x_m)) out.status = none_status(uc, vc);
+    return out;
+  }
+
+  /// The cell of the pixel that contains (u, v), with no interpolation: the seed report's
+  /// correspondence matrices exactly. Up to half a pixel coarser than lookup() and about half
+  /// its cost. Statuses as lookup().
+#if defined(__GNUC__)
+  __attribute__((always_inline))
+#endif
+  Lookup
+  nearest(double u, double v) const {
+    Lookup out;
+    const int w = width(), h = height();
+    if (!(u >= -0.5 && v >= -0.5 && u <= w - 0.5 && v <= h - 0.5)) {
+      out.status = MappingStatus::outside_image;
+      return out;
+    }
+    // u + 0.5 ≥ 0 here, so truncation rounds down; the far edge belongs to the last cell.
+    const int i = std::min(static_cast<int>(u + 0.5), w - 1);
+    const int j = std::min(static_cast<int>(v + 0.5), h - 1);
+    const float* c = cell(i, j);
+    out.x_m = c[0];
+    out.y_m = c[1];
+    if (std::isnan(out.x_m)) out.status = none_status(i, j);
     return out;
   }
 

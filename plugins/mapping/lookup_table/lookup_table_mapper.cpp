@@ -26,6 +26,9 @@ class LookupTableMapper final : public FloorMapper {
         .range(0.0, 1.0);
     s.number("max_range_m", 1.0, "floor points farther than this from the body are not mapped")
         .range(0.01, 100.0);
+    s.choice("interpolation", {"bilinear", "nearest"}, "bilinear",
+             "bilinear between the four cells around the point (sub-pixel), or the cell of the "
+             "pixel that contains it (the seed report's matrices; coarser, about twice as fast)");
     return s;
   }
   static const char* description() {
@@ -34,17 +37,7 @@ class LookupTableMapper final : public FloorMapper {
 
   FloorPoint to_floor(const Eigen::Vector2d& pixel, const ViewGeometry& view) const override {
     FloorPoint out;
-    const lut::LookupTable* table = nullptr;
-    for (const lut::LookupTable& t : tables_) {
-      const lut::TableHeader& h = t.header();
-      if (std::abs(h.head.tilt_rad - view.head.tilt_rad) <= head_tolerance_ &&
-          std::abs(h.head.pan_rad - view.head.pan_rad) <= head_tolerance_ &&
-          std::abs(h.head.nod_rad - view.head.nod_rad) <= head_tolerance_ &&
-          std::abs(h.floor.offset_m - view.floor.offset_m) <= height_tolerance_) {
-        table = &t;
-        break;
-      }
-    }
+    const lut::LookupTable* table = table_for(view);
     if (table == nullptr) {
       out.status = MappingStatus::pose_not_calibrated;
       out.reason = "no lookup table for head (" + std::to_string(view.head.tilt_rad) + ", " +
@@ -52,31 +45,47 @@ class LookupTableMapper final : public FloorMapper {
                    ") rad at this body height";
       return out;
     }
-    const lut::Lookup l = table->lookup(pixel.x(), pixel.y());
-    out.status = l.status;
-    switch (l.status) {
+    out.status = nearest_ ? map_pixel<true>(table_view(*table), pixel, out.point_m)
+                          : map_pixel<false>(table_view(*table), pixel, out.point_m);
+    switch (out.status) {
       case MappingStatus::ok:
         break;
       case MappingStatus::outside_image:
         out.reason = "pixel is outside the table's image";
-        return out;
+        break;
       case MappingStatus::above_horizon:
         out.reason = "the table has no floor point here: the pixel sees above the horizon";
-        return out;
+        break;
+      case MappingStatus::out_of_range:
+        out.reason = "the floor point is farther than max_range_m";
+        break;
       default:
         out.reason = "the table has no floor point here: outside the floor region it was built on";
-        return out;
-    }
-    // The table's floor plane gives z; the floor point is reported in the body frame.
-    const FloorPlane& f = table->header().floor;
-    const double z = (f.offset_m - f.normal.x() * l.x_m - f.normal.y() * l.y_m) / f.normal.z();
-    out.point_m = Eigen::Vector3d(l.x_m, l.y_m, z);
-    if (out.point_m.x() * out.point_m.x() + out.point_m.y() * out.point_m.y() >
-        max_range_m_ * max_range_m_) {
-      out.status = MappingStatus::out_of_range;
-      out.reason = "the floor point is farther than max_range_m";
+        break;
     }
     return out;
+  }
+
+  void to_floor_batch(const Eigen::Vector2d* pixels, std::size_t count, const ViewGeometry& view,
+                      FloorSample* out) const override {
+    const lut::LookupTable* table = table_for(view);  // once for the whole batch
+    if (table == nullptr) {
+      for (std::size_t i = 0; i < count; ++i) {
+        out[i].status = MappingStatus::pose_not_calibrated;
+        out[i].point_m.setZero();
+      }
+      return;
+    }
+    const TableView t = table_view(*table);
+    if (nearest_) {
+      for (std::size_t i = 0; i < count; ++i) {
+        out[i].status = map_pixel<true>(t, pixels[i], out[i].point_m);
+      }
+    } else {
+      for (std::size_t i = 0; i < count; ++i) {
+        out[i].status = map_pixel<false>(t, pixels[i], out[i].point_m);
+      }
+    }
   }
 
  protected:
@@ -101,13 +110,58 @@ class LookupTableMapper final : public FloorMapper {
     head_tolerance_ = p.get_number("head_tolerance_rad");
     height_tolerance_ = p.get_number("body_height_tolerance_m");
     max_range_m_ = p.get_number("max_range_m");
+    nearest_ = p.get_string("interpolation") == "nearest";
   }
 
  private:
+  // The table whose head pose and body height match the view's, or null.
+  const lut::LookupTable* table_for(const ViewGeometry& view) const {
+    for (const lut::LookupTable& t : tables_) {
+      const lut::TableHeader& h = t.header();
+      if (std::abs(h.head.tilt_rad - view.head.tilt_rad) <= head_tolerance_ &&
+          std::abs(h.head.pan_rad - view.head.pan_rad) <= head_tolerance_ &&
+          std::abs(h.head.nod_rad - view.head.nod_rad) <= head_tolerance_ &&
+          std::abs(h.floor.offset_m - view.floor.offset_m) <= height_tolerance_) {
+        return &t;
+      }
+    }
+    return nullptr;
+  }
+
+  // A table with what map_pixel needs of it, worked out once per view: its floor plane as
+  // z = z0 + dz_dx·x + dz_dy·y, and the squared range limit.
+  struct TableView {
+    const lut::LookupTable* table = nullptr;
+    double z0 = 0.0, dz_dx = 0.0, dz_dy = 0.0, max_range2 = 0.0;
+  };
+  TableView table_view(const lut::LookupTable& table) const {
+    const FloorPlane& f = table.header().floor;  // normal.z() is not ~0 (checked at configure)
+    return {&table, f.offset_m / f.normal.z(), -f.normal.x() / f.normal.z(),
+            -f.normal.y() / f.normal.z(), max_range_m_ * max_range_m_};
+  }
+
+  // The one pixel → floor computation behind to_floor and to_floor_batch (so both give the same
+  // answer). `point` is zero unless it returns ok.
+  template <bool kNearest>
+  static MappingStatus map_pixel(const TableView& t, const Eigen::Vector2d& pixel,
+                                 Eigen::Vector3d& point) {
+    const lut::Lookup l =
+        kNearest ? t.table->nearest(pixel.x(), pixel.y()) : t.table->lookup(pixel.x(), pixel.y());
+    const double x = l.x_m, y = l.y_m;
+    if (l.status != MappingStatus::ok || x * x + y * y > t.max_range2) {
+      point.setZero();
+      return l.status != MappingStatus::ok ? l.status : MappingStatus::out_of_range;
+    }
+    // The table's floor plane gives z; the floor point is reported in the body frame.
+    point = Eigen::Vector3d(x, y, t.z0 + t.dz_dx * x + t.dz_dy * y);
+    return MappingStatus::ok;
+  }
+
   std::vector<lut::LookupTable> tables_;
   double head_tolerance_ = 0.01;
   double height_tolerance_ = 0.005;
   double max_range_m_ = 1.0;
+  bool nearest_ = false;
 };
 
 }  // namespace

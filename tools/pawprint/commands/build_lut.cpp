@@ -112,10 +112,7 @@ void setup(CLI::App& app) {
   cmd->add_option("--world", o->world, "World file (floor and lighting; configs/worlds/*.yaml)")
       ->required()
       ->check(CLI::ExistingFile);
-  cmd->add_option("--head", o->head, "Head TILT,PAN,NOD in radians")
-      ->required()
-      ->expected(3)
-      ->delimiter(',');
+  pawprint::cli::add_head_option(*cmd, o->head);
   cmd->add_option("--out", o->out, "Table file to write")->required();
   cmd->add_option("--robot", o->robot, "Robot description (default configs/robots/ers7.yaml)");
   cmd->add_option("--posture", o->posture, "Posture of the description (default: its default)");

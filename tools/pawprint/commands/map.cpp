@@ -136,10 +136,7 @@ void add_common(CLI::App* cmd, Options& o) {
   cmd->add_option("--config", o.config, "Config with pipeline.mapping (and robot.description)")
       ->required()
       ->check(CLI::ExistingFile);
-  cmd->add_option("--head", o.head, "Head TILT,PAN,NOD in radians")
-      ->required()
-      ->expected(3)
-      ->delimiter(',');
+  pawprint::cli::add_head_option(*cmd, o.head);
   cmd->add_option("--posture", o.posture, "Posture of the description (default: its default)");
   cmd->add_flag("--json", o.json, "machine-readable output");
 }

@@ -101,10 +101,7 @@ void setup(CLI::App& app) {
   cmd->add_option("--world", o->world, "World file (floor, lighting, first mark)")
       ->required()
       ->check(CLI::ExistingFile);
-  cmd->add_option("--head", o->head, "Head TILT,PAN,NOD in radians")
-      ->required()
-      ->expected(3)
-      ->delimiter(',');
+  pawprint::cli::add_head_option(*cmd, o->head);
   cmd->add_option("--samples", o->samples, "Marks to place")
       ->capture_default_str()
       ->check(CLI::Range(1, 100000));

@@ -7,8 +7,7 @@ states:
   - name: initialise
     skill: go_to_posture            # a crouched stance (longer reach), head at the first search tilt
     params:
-      front_leg_rad: [-0.19, 0.0, 1.39]   # front paws 12 cm ahead, 11 cm below the body origin
-      hind_leg_rad: [-0.89, 0.0, 1.88]    # hind paws 6.5 cm behind it
+      posture: reach_crouch         # configs/robots/ers7.yaml: front paws 12 cm ahead, 11 cm below the body origin
       head_rad: [-0.35, 0.0, -0.2]
       max_speed_rad_s: 1.0
     timeout_s: 10
@@ -25,7 +24,7 @@ states:
       - { on: timeout, finish: not_found }
   - name: locate
     skill: locate_mark
-    params: { frames: 5, margin_m: 0.015, centre_tolerance_px: 20 }
+    params: { frames: 5, margin_m: 0.015, centre_tolerance_px: 20, lift_m: 0.03, press_m: 0.002 }  # lift/press: reach's
     timeout_s: 5
     transitions:
       - { on: succeeded, to: shift_weight }
@@ -42,7 +41,7 @@ states:
       - { on: timeout, finish: timed_out }
   - name: reach
     skill: reach_paw
-    params: { lift_m: 0.03, max_speed_rad_s: 0.8, hold_s: 0.5 }
+    params: { lift_m: 0.03, press_m: 0.002, max_speed_rad_s: 0.8, hold_s: 0.5 }
     timeout_s: 15
     transitions:
       - { on: succeeded, finish: succeeded }

@@ -193,4 +193,7 @@ postures:                            # named joint sets; joints not given are 0
                  rf_j1: -0.011116, rf_j2: -0.017453, rf_j3: 0.408716,
                  lh_j1: -0.080376, lh_j2: -0.011635, lh_j3: 0.678121,
                  rh_j1: -0.057036, rh_j2: -0.040724, rh_j3: 0.627227}
+  reach_crouch:                      # the reach stance of behaviors/reach_mark.yaml: front paws 12 cm ahead of and 11 cm below the body origin, hind paws 6.5 cm behind it (docs/reach_mark.md)
+    joints_rad: {lf_j1: -0.19, lf_j3: 1.39, rf_j1: -0.19, rf_j3: 1.39,
+                 lh_j1: -0.89, lh_j3: 1.88, rh_j1: -0.89, rh_j3: 1.88}
 default_posture: webots_default

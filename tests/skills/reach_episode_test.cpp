@@ -3,6 +3,7 @@
 // point and mark centre, world frame), never by what the robot believes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 
 #include "episode.hpp"
@@ -39,8 +40,7 @@ const char* kSequence = R"(behavior:
     skills: [go_to_posture, head_sweep, locate_mark, shift_weight, reach_paw]
     params:
       go_to_posture:
-        front_leg_rad: [-0.19, 0.0, 1.39]
-        hind_leg_rad: [-0.89, 0.0, 1.88]
+        posture: reach_crouch
         head_rad: [-0.35, 0.0, -0.2]
 )";
 
@@ -86,6 +86,22 @@ TEST(ReachEpisodeUnreachable, FarMarkEndsUnreachableStanding) {
   EXPECT_EQ(r.outcome, "unreachable") << r.reason;
   EXPECT_FALSE(r.fell);
   EXPECT_FALSE(r.leg);
+}
+
+// A mark just inside the paw's line (eval seed 1's old failure): the final ball position is
+// reachable, but lifting and hovering there needs the elevator (J2) past its limit. locate_mark
+// checks the whole path, so the episode ends `unreachable` before the weight shift, standing.
+TEST(ReachEpisodeUnreachable, MarkInsideThePawLineIsRejectedBeforeTheShift) {
+  EpisodeOptions o;
+  o.mark_position_m = Eigen::Vector2d(0.109, 0.039);
+  o.max_time_s = 40.0;
+  const EpisodeResult r = run_episode(write_config("skills_sequence_inside.yaml", kSequence), o);
+  EXPECT_EQ(r.outcome, "unreachable") << r.reason;
+  EXPECT_NE(r.reason.find("segment"), std::string::npos) << r.reason;
+  EXPECT_FALSE(r.fell);
+  std::vector<std::string> names;
+  for (const auto& s : r.states) names.push_back(s.name);
+  EXPECT_EQ(std::find(names.begin(), names.end(), "shift_weight"), names.end());
 }
 
 }  // namespace

@@ -19,7 +19,7 @@ class TestSkillSequence final : public Behavior {
     ParamSchema s;
     s.strings("skills", {}, "skill plugins to run in order");
     s.node("params",
-           "per skill name: a map of number or number-list parameters overriding "
+           "per skill name: a map of number, number-list or string parameters overriding "
            "the defaults (not validated: test only)");
     return s;
   }
@@ -62,10 +62,13 @@ class TestSkillSequence final : public Behavior {
       if (p.has("params")) {
         for (const auto& kv : p.get_node("params")[name]) {
           const auto key = kv.first.as<std::string>();
+          double number = 0.0;
           if (kv.second.IsSequence()) {
             params.set(key, kv.second.as<std::vector<double>>(), true);
+          } else if (YAML::convert<double>::decode(kv.second, number)) {
+            params.set(key, number, true);
           } else {
-            params.set(key, kv.second.as<double>(), true);
+            params.set(key, kv.second.as<std::string>(), true);
           }
         }
       }

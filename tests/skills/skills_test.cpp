@@ -119,13 +119,7 @@ struct Harness {
 };
 
 /// The stance of behaviors/reach_mark.yaml (initialise): knees bent for a longer reach.
-JointVector reach_stance() {
-  JointVector q = model()->default_posture();
-  for (Leg l : kAllLegs) {
-    set_leg_angles(q, l, is_front(l) ? LegAngles(-0.19, 0.0, 1.39) : LegAngles(-0.89, 0.0, 1.88));
-  }
-  return q;
-}
+JointVector reach_stance() { return model()->posture("reach_crouch"); }
 
 JointVector crouched() {
   JointVector q = model()->default_posture();
@@ -337,6 +331,57 @@ TEST(ReachPaw, PutsTheContactPointOnTheMarkAfterTheShift) {
   for (Leg l : {Leg::RF, Leg::LH, Leg::RH}) {
     EXPECT_LT((leg_angles(h.sensors.joint_rad, l) - leg_angles(shifted, l)).norm(), 1e-12);
   }
+}
+
+}  // namespace
+}  // namespace pawprint
+
+namespace pawprint {
+namespace {
+
+// A mark 30 mm inside the LF paw's line and 20 mm ahead (body frame; the (0.109, 0.039) world
+// mark of eval seed 1): the ball's final position is reachable after the balance shift, so the
+// end-point check alone accepted it; but every lift → hover path leaves the leg's limits. The
+// expectation is recomputed here with the model's exact IK along the straight hover line.
+TEST(LocateMark, RejectsAPawWhoseHoverPathLeavesTheLimits) {
+  Stages stages({{"left_front", "LF"}, {"right_front", "RF"}});
+  const JointVector q = reach_stance();
+  const Eigen::Vector3d target = near_paw(Leg::LF, 0.020, -0.030);
+  const PawChoice end_point_only = choose_reaching_paw(*model(), q, target, 0.015);
+  ASSERT_TRUE(end_point_only.options[0].usable) << end_point_only.options[0].reason;
+  // Independent: at every hover height reach_paw may use (30 down to 10 mm), some point of the
+  // hover line from above the paw to above the target has no IK solution inside the limits.
+  const LiftShift& shift = end_point_only.options[0].balance;
+  const Eigen::Vector3d n = shift.stance.floor.normal;
+  const Eigen::Vector3d start =
+      model()->foot_point(Leg::LF, leg_angles(q, Leg::LF), FootPoint::ball_centre) - shift.shift_m;
+  const Eigen::Vector3d ball = target - shift.shift_m + model()->ball_radius_m() * n;
+  for (double h = 0.03; h >= 0.0099; h -= 0.005) {
+    bool blocked = false;
+    for (double s = 0.0; s <= 1.0 && !blocked; s += 0.01) {
+      const Eigen::Vector3d p = start + h * n + s * (ball - start);
+      blocked =
+          !model()->solve_leg(Leg::LF, p, FootPoint::ball_centre, leg_angles(q, Leg::LF)).ok();
+    }
+    EXPECT_TRUE(blocked) << "hover at " << h << " m is solvable";
+  }
+  const auto d = skills::decide_paw(*model(), stages, q, target, 0.015);
+  EXPECT_FALSE(d.leg) << d.reason;
+  EXPECT_NE(d.reason.find("LF: reach instance 'left_front': the hover segment"), std::string::npos)
+      << d.reason;
+}
+
+TEST(LocateMark, AcceptsTheBandAndRejectsJustBeyondIt) {
+  Stages stages({{"left_front", "LF"}, {"right_front", "RF"}});
+  const JointVector q = reach_stance();
+  const auto inside = skills::decide_paw(*model(), stages, q, near_paw(Leg::RF, 0.015, 0.0), 0.015);
+  ASSERT_TRUE(inside.leg) << inside.reason;
+  EXPECT_EQ(*inside.leg, Leg::RF);
+  EXPECT_NE(inside.reason.find("whole path checked"), std::string::npos) << inside.reason;
+  // 35 mm ahead of the paw: beyond the leg's reach after the shift (end point already fails).
+  const auto beyond = skills::decide_paw(*model(), stages, q, near_paw(Leg::RF, 0.035, 0.0), 0.015);
+  EXPECT_FALSE(beyond.leg) << beyond.reason;
+  EXPECT_NE(beyond.reason.find("neither front paw"), std::string::npos) << beyond.reason;
 }
 
 }  // namespace

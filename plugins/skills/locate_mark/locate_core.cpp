@@ -7,40 +7,73 @@
 #include <Eigen/LU>
 
 #include "pawprint/kinematics/stance.hpp"
+#include "pawprint/skills/reach_path.hpp"
 
 namespace pawprint::skills {
 
 PawDecision decide_paw(const RobotModel& model, const StageAccess& stages,
-                       const JointVector& joints, const Eigen::Vector3d& target_m,
-                       double margin_m) {
+                       const JointVector& joints, const Eigen::Vector3d& target_m, double margin_m,
+                       const ReachPathRequest& path) {
   PawDecision out;
   const PawChoice choice = choose_reaching_paw(model, joints, target_m, margin_m);
-  if (!choice.chosen) {
-    out.reason = choice.reason;
-    return out;
-  }
-  const Leg leg = *choice.chosen;
-  const PawOption& option = choice.options[leg == Leg::LF ? 0 : 1];
-  for (const std::string& name : stages.leg_solver_names()) {
-    const LegSolver* solver = stages.leg_solver(name);
-    if (solver == nullptr || solver->leg() != leg) continue;
-    // The configured solver must agree: ball centre over the target after the balance shift.
-    const Eigen::Vector3d ball = target_m +
-                                 model.ball_radius_m() * option.balance.stance.floor.normal -
-                                 option.balance.shift_m;
-    const IkResult r = solver->solve(ball, FootPoint::ball_centre, leg_angles(joints, leg));
-    if (!r.ok()) {
-      out.reason = "reach instance '" + name +
-                   "' cannot reach the target: " + std::string(ik_status_name(r.status));
-      return out;
+  // Candidates nearer first; a candidate must pass the whole reach path with its reach instance.
+  std::array<const PawOption*, 2> order{&choice.options[0], &choice.options[1]};
+  if (order[1]->distance_m < order[0]->distance_m) std::swap(order[0], order[1]);
+  std::string why_not;
+  for (const PawOption* o : order) {
+    const std::string name(leg_name(o->leg));
+    const auto reject = [&](const std::string& why) {
+      why_not += (why_not.empty() ? "" : "; ") + why;
+    };
+    if (!o->usable) {
+      reject(o->reason);
+      continue;
     }
-    out.leg = leg;
-    out.solver = name;
-    out.reason = choice.reason;
+    const LegSolver* solver = nullptr;
+    std::string solver_name;
+    for (const std::string& n : stages.leg_solver_names()) {
+      const LegSolver* s = stages.leg_solver(n);
+      if (s != nullptr && s->leg() == o->leg) {
+        solver = s;
+        solver_name = n;
+        break;
+      }
+    }
+    if (solver == nullptr) {
+      reject(name + ": the config has no reach instance for " + name +
+             " (add one under pipeline.reach)");
+      continue;
+    }
+    // Where reach_paw starts: after shift_weight, which moves every foot (the reaching one too)
+    // by −shift in the body frame; the floor target moves with them.
+    const Eigen::Vector3d ball_now =
+        model.foot_point(o->leg, leg_angles(joints, o->leg), FootPoint::ball_centre);
+    const IkResult start = solver->solve(ball_now - o->balance.shift_m, FootPoint::ball_centre,
+                                         leg_angles(joints, o->leg));
+    if (!start.ok()) {
+      reject(name + ": reach instance '" + solver_name + "' cannot follow the balance shift (" +
+             std::string(ik_status_name(start.status)) + ")");
+      continue;
+    }
+    JointVector after = o->balance.joints_after;
+    set_leg_angles(after, o->leg, start.angles_rad);
+    ReachPathRequest r = path;
+    r.start_rad = start.angles_rad;
+    r.floor_normal = standing_floor_normal(model, after, o->leg);
+    r.target_m = target_m - o->balance.shift_m;
+    r.ball_radius_m = model.ball_radius_m();
+    const ReachPath p = plan_reach_path(*solver, r);
+    if (!p.ok()) {
+      reject(name + ": reach instance '" + solver_name + "': " + p.failure);
+      continue;
+    }
+    out.leg = o->leg;
+    out.solver = solver_name;
+    out.reason = o->reason + " (whole path checked)";
+    if (!why_not.empty()) out.reason += "; not the nearer paw: " + why_not;
     return out;
   }
-  out.reason = choice.reason + "; but the config has no reach instance for " +
-               std::string(leg_name(leg)) + " (add one under pipeline.reach)";
+  out.reason = "neither front paw: " + why_not;
   return out;
 }
 

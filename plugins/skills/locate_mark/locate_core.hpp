@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // The decision of locate_mark, apart from the plugin so tests can call it directly: given the
 // averaged floor target, which front paw reaches it (kinematics' choose_reaching_paw: balance
-// shift exists, exact IK ok after it), confirmed by the configured reach instance of that leg.
+// shift exists, exact IK ok after it), confirmed by the configured reach instance of that leg
+// along the whole path reach_paw will take.
 #pragma once
 
 #include <optional>
@@ -11,6 +12,7 @@
 
 #include "pawprint/core/behavior.hpp"
 #include "pawprint/kinematics/robot_model.hpp"
+#include "pawprint/skills/reach_path.hpp"
 
 namespace pawprint::skills {
 
@@ -20,10 +22,15 @@ struct PawDecision {
   std::string reason;
 };
 
-/// `stages` supplies the reach instances (one per front leg, e.g. left_front, right_front); a
-/// leg without one cannot be chosen.
+/// The nearest front paw that can be lifted with a balance shift of `margin_m` (kinematics'
+/// choose_reaching_paw) and whose whole reach path after that shift (plan_reach_path, the one
+/// reach_paw executes: `path` gives its lift and press; start, normal and target are filled in
+/// here) is solvable by the configured reach instance; otherwise the other paw; otherwise none,
+/// with the reason (naming the failing path segment). `stages` supplies the reach instances
+/// (e.g. left_front, right_front); a leg without one cannot be chosen.
 PawDecision decide_paw(const RobotModel& model, const StageAccess& stages,
-                       const JointVector& joints, const Eigen::Vector3d& target_m, double margin_m);
+                       const JointVector& joints, const Eigen::Vector3d& target_m, double margin_m,
+                       const ReachPathRequest& path = {});
 
 /// Head tilt and pan (nod fixed at `nod_rad`) that put `target_m` (body frame) on the camera's
 /// optical axis, within the head's joint limits (the closest the limits allow). Gauss–Newton on

@@ -5,9 +5,13 @@
 // the nearest front paw that can be lifted with a balance shift of `margin_m` and reaches the
 // target after it (exact IK, confirmed by the configured reach instance). Outcomes: succeeded,
 // unreachable (with the reason), lost (the mark is not mapped for `max_missed_frames` frames).
+#include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "locate_core.hpp"
+#include "pawprint/core/errors.hpp"
+#include "pawprint/kinematics/stance.hpp"
 #include "pawprint/runtime/registry.hpp"
 #include "pawprint/skills/skill_support.hpp"
 
@@ -25,10 +29,19 @@ class LocateMark final : public Skill {
              "first turn the head until the mark is this close to the image centre (a mark at the "
              "edge is partly cut off, which biases its centre); 0: no centring")
         .range(0.0, 1000.0);
+    s.numbers("locate_poses_rad", {},
+              "fixed head poses to locate from, as tilt, pan, nod triples (e.g. one per front "
+              "paw's reachable region, the poses a lookup table was built for); when set the head "
+              "goes to the one nearest the mark instead of centring on it. Empty: centre");
     s.integer("max_centring_moves", 4, "head moves tried to centre the mark").range(0, 100);
     s.number("settle_s", 0.3, "wait after a head move before using frames").range(0.0, 10.0);
     s.number("margin_m", 0.015, "centre-of-mass margin the balance shift must give")
         .range(0.0, 0.1);
+    s.number("lift_m", 0.03,
+             "hover height of the reach path that is checked (the reach_paw state's lift_m)")
+        .range(0.005, 0.1);
+    s.number("press_m", 0.002, "press depth of the checked reach path (reach_paw's press_m)")
+        .range(0.0, 0.02);
     return s;
   }
   static const char* description() {
@@ -46,6 +59,28 @@ class LocateMark final : public Skill {
     const bool settled = !head_move_ || head_age >= head_move_->duration_s() + settle_s_;
     if (!settled) return SkillResult::running();
     const bool mapped = t.tick.perception.target && t.tick.perception.target->ok();
+    if (!poses_.empty() && !head_move_) {
+      // Go to the fixed pose nearest the mark: its floor point from the head-chain geometry
+      // (the configured mapper may only work at those poses), then the head angles aiming at it.
+      if (t.tick.perception.detections.empty()) return SkillResult::running();
+      const JointVector now = skills::commanded_joints(t);
+      const auto seen =
+          kinematic_floor_point(model, now, t.tick.perception.detections.front().centre_px);
+      if (!seen) return SkillResult::running();
+      const HeadAngles aim =
+          skills::look_at(model, *seen, head_angles(now), head_angles(now).nod_rad);
+      const HeadAngles* best = &poses_.front();
+      for (const HeadAngles& h : poses_) {
+        if (std::hypot(h.tilt_rad - aim.tilt_rad, h.pan_rad - aim.pan_rad) <
+            std::hypot(best->tilt_rad - aim.tilt_rad, best->pan_rad - aim.pan_rad))
+          best = &h;
+      }
+      JointVector goal = now;
+      set_head_angles(goal, *best);
+      head_move_ = JointTrajectory(model, now, goal, head_joints(), 1.0);
+      head_move_s_ = t.time_in_state_s;
+      return SkillResult::running();
+    }
     if (centring_ && mapped && !t.tick.perception.detections.empty()) {
       const Eigen::Vector2d px = t.tick.perception.detections.front().centre_px;
       const PinholeIntrinsics& k = model.camera().intrinsics();
@@ -80,7 +115,7 @@ class LocateMark final : public Skill {
     t.blackboard.set(skills::key::kTarget, target);
     t.blackboard.set(skills::key::kFeetAtLocate, skills::paw_contacts(model, measured));
     const skills::PawDecision d =
-        skills::decide_paw(model, t.tick.stages, measured, target, margin_m_);
+        skills::decide_paw(model, t.tick.stages, measured, target, margin_m_, path_);
     t.blackboard.set(skills::key::kChoiceReason, d.reason);
     char where[96];
     std::snprintf(where, sizeof where, "mark at (%.3f, %.3f) m: ", target.x(), target.y());
@@ -99,18 +134,41 @@ class LocateMark final : public Skill {
     centre_tolerance_px_ = p.get_number("centre_tolerance_px");
     max_moves_ = static_cast<int>(p.get_int("max_centring_moves"));
     settle_s_ = p.get_number("settle_s");
+    const auto& poses = p.get_numbers("locate_poses_rad");
+    if (poses.size() % 3 != 0) {
+      throw PluginError("locate_mark: locate_poses_rad needs tilt, pan, nod triples (" +
+                        std::to_string(poses.size()) + " numbers given)");
+    }
+    poses_.clear();
+    for (std::size_t i = 0; i + 2 < poses.size(); i += 3)
+      poses_.push_back(HeadAngles{poses[i], poses[i + 1], poses[i + 2]});
+    path_.lift_m = p.get_number("lift_m");
+    path_.press_m = p.get_number("press_m");
   }
   void on_activate() override {
     sum_.setZero();
     count_ = 0;
     missed_ = 0;
-    centring_ = centre_tolerance_px_ > 0.0;
+    centring_ = poses_.empty() && centre_tolerance_px_ > 0.0;
     moves_ = 0;
     head_move_.reset();
     head_move_s_ = 0.0;
   }
 
  private:
+  /// Where the ray through `pixel` meets the floor of the current stance (head-chain geometry).
+  static std::optional<Eigen::Vector3d> kinematic_floor_point(const RobotModel& model,
+                                                              const JointVector& joints,
+                                                              const Eigen::Vector2d& pixel) {
+    const ViewGeometry v = view_geometry(model, joints, head_angles(joints));
+    const Eigen::Vector3d ray = v.camera.axes * pixel_ray(model.camera().intrinsics(), pixel);
+    const double along = v.floor.normal.dot(ray);
+    if (along > -1e-6) return std::nullopt;  // at or above the horizon
+    return v.camera.position_m +
+           (v.floor.offset_m - v.floor.normal.dot(v.camera.position_m)) / along * ray;
+  }
+
+  std::vector<HeadAngles> poses_;
   double centre_tolerance_px_ = 20.0;
   int max_moves_ = 4;
   double settle_s_ = 0.3;
@@ -121,6 +179,7 @@ class LocateMark final : public Skill {
   int frames_ = 5;
   int max_missed_ = 30;
   double margin_m_ = 0.015;
+  skills::ReachPathRequest path_;
   Eigen::Vector3d sum_ = Eigen::Vector3d::Zero();
   int count_ = 0;
   int missed_ = 0;

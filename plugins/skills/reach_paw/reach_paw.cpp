@@ -12,6 +12,7 @@
 
 #include "pawprint/kinematics/stance.hpp"
 #include "pawprint/runtime/registry.hpp"
+#include "pawprint/skills/reach_path.hpp"
 #include "pawprint/skills/skill_support.hpp"
 
 namespace pawprint {
@@ -66,7 +67,8 @@ class ReachPaw final : public Skill {
       return SkillResult::running();
     }
     skills::send_joints(t, model, sent, leg_joints(), max_speed_, context().instance);
-    if (t.time_in_state_s - segment_start_s_ >= hold_s_) return SkillResult::succeeded(summary_);
+    if (t.time_in_state_s - segment_start_s_ >= hold_s_)
+      return SkillResult::succeeded(summary_ + self_check(t, model, sent));
     return SkillResult::running();
   }
 
@@ -92,32 +94,33 @@ class ReachPaw final : public Skill {
     if (solver_ == nullptr) {
       return SkillResult::failed("failed", "no reach instance '" + solver_name + "'");
     }
-    const auto& target_then = t.blackboard.get<Eigen::Vector3d>(skills::key::kTarget);
-    const auto& feet_then =
-        t.blackboard.get<std::array<Eigen::Vector3d, 4>>(skills::key::kFeetAtLocate);
-    const auto feet_now = skills::paw_contacts(model, t.tick.sensors.joint_rad);
-    Eigen::Vector3d moved = Eigen::Vector3d::Zero();
-    for (Leg l : kAllLegs) {
-      if (l == leg_) continue;
-      const auto i = static_cast<std::size_t>(l);
-      moved += (feet_now[i] - feet_then[i]) / 3.0;
-    }
+    target_then_ = t.blackboard.get<Eigen::Vector3d>(skills::key::kTarget);
+    feet_then_ = t.blackboard.get<std::array<Eigen::Vector3d, 4>>(skills::key::kFeetAtLocate);
     const JointVector start = skills::commanded_joints(t);
-    const Eigen::Vector3d n = compute_stance(model, start).floor.normal;
-    const Eigen::Vector3d target = target_then + moved;
-    const Eigen::Vector3d ball = target + model.ball_radius_m() * n;
-    start_ball_ = model.foot_point(leg_, leg_angles(start, leg_), FootPoint::ball_centre);
-    // The hover height: lift_m, or lower if the leg's limits do not allow it there (a mark
-    // inside the paw's line needs the elevator near its inner limit, more so the higher the paw).
-    std::optional<SkillResult> failure;
-    for (double h = lift_m_; h >= 0.0099; h -= 0.005) {
-      failure = plan_path(model, start, start_ball_ + h * n, ball + h * n, ball - press_m_ * n);
-      if (!failure) {
-        lift_used_m_ = h;
-        break;
-      }
+    const Eigen::Vector3d target = reanchored_target(model, t.tick.sensors.joint_rad);
+    const Eigen::Vector3d moved = target - target_then_;
+    skills::ReachPathRequest request;
+    request.start_rad = leg_angles(start, leg_);
+    request.floor_normal = skills::standing_floor_normal(model, start, leg_);
+    request.target_m = target;
+    request.ball_radius_m = model.ball_radius_m();
+    request.lift_m = lift_m_;
+    request.press_m = press_m_;
+    const skills::ReachPath path = skills::plan_reach_path(*solver_, request);
+    if (!path.ok()) return SkillResult::failed("unreachable", path.failure);
+    start_ball_ = path.start_ball_m;
+    waypoints_ = path.waypoints_m;
+    lift_used_m_ = path.lift_m;
+    durations_.clear();
+    LegAngles branch = leg_angles(start, leg_);
+    for (const LegAngles& w : path.angles_rad) {
+      JointVector a = start, b = start;
+      set_leg_angles(a, leg_, branch);
+      set_leg_angles(b, leg_, w);
+      // Straight lines in space are not straight in joint space: 1.3× margin for the bend.
+      durations_.push_back(1.3 * motion_duration_s(model, a, b, leg_joints(), max_speed_, 0.3));
+      branch = w;
     }
-    if (failure) return failure;
     char buf[160];
     std::snprintf(buf, sizeof buf,
                   "%s on (%.3f, %.3f) m (re-anchored by %.1f mm to the standing feet)",
@@ -126,30 +129,42 @@ class ReachPaw final : public Skill {
     return std::nullopt;
   }
 
-  /// Waypoints and segment durations of start → lift → hover → down; the failure if a waypoint
-  /// is out of the solver's reach.
-  std::optional<SkillResult> plan_path(const RobotModel& model, const JointVector& start,
-                                       const Eigen::Vector3d& lift, const Eigen::Vector3d& hover,
-                                       const Eigen::Vector3d& down) {
-    waypoints_ = {lift, hover, down};
-    durations_.clear();
-    LegAngles branch = leg_angles(start, leg_);
-    for (const Eigen::Vector3d& w : waypoints_) {
-      const IkResult r = solver_->solve(w, FootPoint::ball_centre, branch);
-      if (!r.ok()) {
-        return SkillResult::failed("unreachable", "waypoint out of the leg's reach (" +
-                                                      std::string(ik_status_name(r.status)) + ")");
-      }
-      JointVector a = start, b = start;
-      set_leg_angles(a, leg_, branch);
-      set_leg_angles(b, leg_, r.angles_rad);
-      // Straight lines in space are not straight in joint space: 1.3× margin for the bend.
-      durations_.push_back(1.3 * motion_duration_s(model, a, b, leg_joints(), max_speed_, 0.3));
-      branch = r.angles_rad;
+  /// The located mark moved with the three standing feet (which stay put on the floor): where
+  /// the mark is now in the body frame, from the measured joints.
+  Eigen::Vector3d reanchored_target(const RobotModel& model, const JointVector& measured) const {
+    const auto feet_now = skills::paw_contacts(model, measured);
+    Eigen::Vector3d moved = Eigen::Vector3d::Zero();
+    for (Leg l : kAllLegs) {
+      if (l == leg_) continue;
+      const auto i = static_cast<std::size_t>(l);
+      moved += (feet_now[i] - feet_then_[i]) / 3.0;
     }
-    return std::nullopt;
+    return target_then_ + moved;
   }
 
+  /// What the robot itself measures at the end (joint encoders): the paw's contact point to the
+  /// re-anchored mark, and the paw to where it was commanded, both along the floor.
+  std::string self_check(const SkillTick& t, const RobotModel& model,
+                         const JointVector& commanded) const {
+    const JointVector& measured = t.tick.sensors.joint_rad;
+    const Eigen::Vector3d n = skills::standing_floor_normal(model, measured, leg_);
+    const auto along_floor = [&](const Eigen::Vector3d& v) { return (v - n.dot(v) * n).norm(); };
+    const Eigen::Vector3d ball =
+        model.foot_point(leg_, leg_angles(measured, leg_), FootPoint::ball_centre);
+    const Eigen::Vector3d ball_commanded =
+        model.foot_point(leg_, leg_angles(commanded, leg_), FootPoint::ball_centre);
+    const Eigen::Vector3d contact = ball - model.ball_radius_m() * n;
+    char buf[160];
+    std::snprintf(buf, sizeof buf,
+                  "; measured: contact %.1f mm from the re-anchored mark, paw %.1f mm from its "
+                  "command",
+                  along_floor(contact - reanchored_target(model, measured)) * 1e3,
+                  along_floor(ball - ball_commanded) * 1e3);
+    return buf;
+  }
+
+  Eigen::Vector3d target_then_ = Eigen::Vector3d::Zero();
+  std::array<Eigen::Vector3d, 4> feet_then_;
   double lift_used_m_ = 0.03;
   double lift_m_ = 0.03;
   double press_m_ = 0.002;

@@ -36,9 +36,18 @@ states:
     params: { margin_m: 0.015, max_speed_rad_s: 0.6 }
     timeout_s: 10
     transitions:
-      - { on: succeeded, to: reach }
+      - { on: succeeded, to: relocate }
       - { on: unbalanced, finish: unreachable }
       - { on: timeout, finish: timed_out }
+  - name: relocate                  # re-detect from the shifted stance (the issue's "re-detect before lowering")
+    skill: locate_mark
+    params: { frames: 5, margin_m: 0.015, centre_tolerance_px: 20, lift_m: 0.03, press_m: 0.002, keep_paw: true }
+    timeout_s: 5
+    transitions:
+      - { on: succeeded, to: reach }
+      - { on: unreachable, to: reach }  # the new estimate is out of reach: keep the first location
+      - { on: lost, to: reach }         # (reach_paw re-anchors it to the standing feet)
+      - { on: timeout, to: reach }
   - name: reach
     skill: reach_paw
     params: { lift_m: 0.03, press_m: 0.002, max_speed_rad_s: 0.8, hold_s: 0.5 }

@@ -13,8 +13,43 @@ namespace pawprint::skills {
 
 PawDecision decide_paw(const RobotModel& model, const StageAccess& stages,
                        const JointVector& joints, const Eigen::Vector3d& target_m, double margin_m,
-                       const ReachPathRequest& path) {
+                       const ReachPathRequest& path, const Leg* shifted_for) {
   PawDecision out;
+  const auto find_solver = [&](Leg leg, std::string& name) -> const LegSolver* {
+    for (const std::string& n : stages.leg_solver_names()) {
+      const LegSolver* s = stages.leg_solver(n);
+      if (s != nullptr && s->leg() == leg) {
+        name = n;
+        return s;
+      }
+    }
+    return nullptr;
+  };
+  if (shifted_for != nullptr) {
+    // Re-locating after the weight shift for this paw: no new shift, the path from here.
+    const Leg leg = *shifted_for;
+    const std::string name(leg_name(leg));
+    const LegSolver* solver = find_solver(leg, out.solver);
+    if (solver == nullptr) {
+      out.reason = name + ": the config has no reach instance for " + name;
+      return out;
+    }
+    ReachPathRequest r = path;
+    r.start_rad = leg_angles(joints, leg);
+    r.floor_normal = standing_floor_normal(model, joints, leg);
+    r.target_m = target_m;
+    r.ball_radius_m = model.ball_radius_m();
+    const ReachPath p = plan_reach_path(*solver, r);
+    if (!p.ok()) {
+      out.reason =
+          name + " (weight already shifted): reach instance '" + out.solver + "': " + p.failure;
+      out.solver.clear();
+      return out;
+    }
+    out.leg = leg;
+    out.reason = name + " (weight already shifted): whole path checked";
+    return out;
+  }
   const PawChoice choice = choose_reaching_paw(model, joints, target_m, margin_m);
   // Candidates nearer first; a candidate must pass the whole reach path with its reach instance.
   std::array<const PawOption*, 2> order{&choice.options[0], &choice.options[1]};
@@ -29,16 +64,8 @@ PawDecision decide_paw(const RobotModel& model, const StageAccess& stages,
       reject(o->reason);
       continue;
     }
-    const LegSolver* solver = nullptr;
     std::string solver_name;
-    for (const std::string& n : stages.leg_solver_names()) {
-      const LegSolver* s = stages.leg_solver(n);
-      if (s != nullptr && s->leg() == o->leg) {
-        solver = s;
-        solver_name = n;
-        break;
-      }
-    }
+    const LegSolver* solver = find_solver(o->leg, solver_name);
     if (solver == nullptr) {
       reject(name + ": the config has no reach instance for " + name +
              " (add one under pipeline.reach)");

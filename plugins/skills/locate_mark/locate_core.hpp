@@ -27,10 +27,12 @@ struct PawDecision {
 /// reach_paw executes: `path` gives its lift and press; start, normal and target are filled in
 /// here) is solvable by the configured reach instance; otherwise the other paw; otherwise none,
 /// with the reason (naming the failing path segment). `stages` supplies the reach instances
-/// (e.g. left_front, right_front); a leg without one cannot be chosen.
+/// (e.g. left_front, right_front); a leg without one cannot be chosen. `shifted_for`: the weight is
+/// already shifted for lifting this paw (re-locating after shift_weight): only it is considered,
+/// with no further shift, its path checked from `joints`.
 PawDecision decide_paw(const RobotModel& model, const StageAccess& stages,
                        const JointVector& joints, const Eigen::Vector3d& target_m, double margin_m,
-                       const ReachPathRequest& path = {});
+                       const ReachPathRequest& path = {}, const Leg* shifted_for = nullptr);
 
 /// Head tilt and pan (nod fixed at `nod_rad`) that put `target_m` (body frame) on the camera's
 /// optical axis, within the head's joint limits (the closest the limits allow). Gauss–Newton on

@@ -37,6 +37,10 @@ class LocateMark final : public Skill {
     s.number("settle_s", 0.3, "wait after a head move before using frames").range(0.0, 10.0);
     s.number("margin_m", 0.015, "centre-of-mass margin the balance shift must give")
         .range(0.0, 0.1);
+    s.boolean("keep_paw", false,
+              "re-locate after the weight shift for the paw already chosen (blackboard "
+              "reach.leg): only it is considered, with no further shift; if it cannot reach "
+              "the new location the blackboard keeps the first one");
     s.number("lift_m", 0.03,
              "hover height of the reach path that is checked (the reach_paw state's lift_m)")
         .range(0.005, 0.1);
@@ -112,11 +116,16 @@ class LocateMark final : public Skill {
 
     const Eigen::Vector3d target = sum_ / count_;
     const JointVector& measured = t.tick.sensors.joint_rad;
-    t.blackboard.set(skills::key::kTarget, target);
-    t.blackboard.set(skills::key::kFeetAtLocate, skills::paw_contacts(model, measured));
     const skills::PawDecision d =
-        skills::decide_paw(model, t.tick.stages, measured, target, margin_m_, path_);
-    t.blackboard.set(skills::key::kChoiceReason, d.reason);
+        skills::decide_paw(model, t.tick.stages, measured, target, margin_m_, path_,
+                           keep_paw_ ? t.blackboard.find<Leg>(skills::key::kLeg) : nullptr);
+    // Re-locating (keep_paw), a failed decision leaves the first location on the blackboard, so
+    // the behaviour may still reach with it.
+    if (!keep_paw_ || d.leg) {
+      t.blackboard.set(skills::key::kTarget, target);
+      t.blackboard.set(skills::key::kFeetAtLocate, skills::paw_contacts(model, measured));
+      t.blackboard.set(skills::key::kChoiceReason, d.reason);
+    }
     char where[96];
     std::snprintf(where, sizeof where, "mark at (%.3f, %.3f) m: ", target.x(), target.y());
     if (!d.leg) return SkillResult::failed("unreachable", where + d.reason);
@@ -142,6 +151,7 @@ class LocateMark final : public Skill {
     poses_.clear();
     for (std::size_t i = 0; i + 2 < poses.size(); i += 3)
       poses_.push_back(HeadAngles{poses[i], poses[i + 1], poses[i + 2]});
+    keep_paw_ = p.get_bool("keep_paw");
     path_.lift_m = p.get_number("lift_m");
     path_.press_m = p.get_number("press_m");
   }
@@ -180,6 +190,7 @@ class LocateMark final : public Skill {
   int max_missed_ = 30;
   double margin_m_ = 0.015;
   skills::ReachPathRequest path_;
+  bool keep_paw_ = false;
   Eigen::Vector3d sum_ = Eigen::Vector3d::Zero();
   int count_ = 0;
   int missed_ = 0;

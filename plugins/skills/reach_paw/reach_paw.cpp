@@ -29,6 +29,11 @@ class ReachPaw final : public Skill {
     s.number("press_m", 0.002, "how far below the floor the last target is (firm contact)")
         .range(0.0, 0.02);
     s.number("max_speed_rad_s", 0.8, "fastest any leg joint moves").range(0.01, 10.0);
+    s.number("track_gain", 0.15,
+             "on the floor, per-tick gain of the correction that moves the commanded contact "
+             "point until the measured one (joint encoders) is on the mark; 0: off")
+        .range(0.0, 1.0);
+    s.number("max_correction_m", 0.006, "largest such correction").range(0.0, 0.02);
     s.number("hold_s", 0.5, "hold the paw on the mark this long before succeeding")
         .range(0.0, 60.0);
     return s;
@@ -66,9 +71,33 @@ class ReachPaw final : public Skill {
       }
       return SkillResult::running();
     }
-    skills::send_joints(t, model, sent, leg_joints(), max_speed_, context().instance);
-    if (t.time_in_state_s - segment_start_s_ >= hold_s_)
-      return SkillResult::succeeded(summary_ + self_check(t, model, sent));
+    // On the floor: close the loop on the encoders. The loaded servos leave the paw off its
+    // command; move the command (integrally, bounded) until the measured contact point is on
+    // the mark re-anchored to the measured standing feet.
+    double error_m = 0.0;
+    if (track_gain_ > 0.0) {
+      const JointVector& measured = t.tick.sensors.joint_rad;
+      const Eigen::Vector3d n = skills::standing_floor_normal(model, measured, leg_);
+      const Eigen::Vector3d contact =
+          model.foot_point(leg_, leg_angles(measured, leg_), FootPoint::ball_centre) -
+          model.ball_radius_m() * n;
+      Eigen::Vector3d e = reanchored_target(model, measured) - contact;
+      e -= n.dot(e) * n;
+      error_m = e.norm();
+      correction_ += track_gain_ * e;
+      if (correction_.norm() > max_correction_m_)
+        correction_ *= max_correction_m_ / correction_.norm();
+      const IkResult r =
+          solver_->solve(waypoints_.back() + correction_, FootPoint::ball_centre, current);
+      if (r.ok()) set_leg_angles(sent, leg_, r.angles_rad);
+    }
+    sent = skills::send_joints(t, model, sent, leg_joints(), max_speed_, context().instance);
+    const double held = t.time_in_state_s - segment_start_s_;
+    if (held >= hold_s_ && (error_m < 0.0005 || held >= hold_s_ + kMaxTrackingS)) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "; tracking correction %.1f mm", correction_.norm() * 1e3);
+      return SkillResult::succeeded(summary_ + self_check(t, model, sent) + buf);
+    }
     return SkillResult::running();
   }
 
@@ -79,11 +108,14 @@ class ReachPaw final : public Skill {
     press_m_ = p.get_number("press_m");
     max_speed_ = p.get_number("max_speed_rad_s");
     hold_s_ = p.get_number("hold_s");
+    track_gain_ = p.get_number("track_gain");
+    max_correction_m_ = p.get_number("max_correction_m");
   }
   void on_activate() override {
     planned_ = false;
     segment_ = 0;
     segment_start_s_ = 0.0;
+    correction_.setZero();
   }
 
  private:
@@ -163,6 +195,11 @@ class ReachPaw final : public Skill {
     return buf;
   }
 
+  /// The tracking correction stops after hold_s plus this even if not within 0.5 mm.
+  static constexpr double kMaxTrackingS = 2.0;
+  double track_gain_ = 0.15;
+  double max_correction_m_ = 0.006;
+  Eigen::Vector3d correction_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d target_then_ = Eigen::Vector3d::Zero();
   std::array<Eigen::Vector3d, 4> feet_then_;
   double lift_used_m_ = 0.03;

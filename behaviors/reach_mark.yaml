@@ -24,7 +24,12 @@ states:
       - { on: timeout, finish: not_found }
   - name: locate
     skill: locate_mark
-    params: { frames: 5, margin_m: 0.015, centre_tolerance_px: 20, lift_m: 0.03, press_m: 0.002 }  # lift/press: reach's
+    params:
+      frames: 5
+      margin_m: 0.015
+      locate_poses_rad: [-1.30, 0.33, -0.2, -1.30, -0.33, -0.2]   # one per front paw's region (the lookup tables' poses)
+      lift_m: 0.03                  # the reach state's path
+      press_m: 0.002
     timeout_s: 5
     transitions:
       - { on: succeeded, to: shift_weight }
@@ -41,7 +46,13 @@ states:
       - { on: timeout, finish: timed_out }
   - name: relocate                  # re-detect from the shifted stance (the issue's "re-detect before lowering")
     skill: locate_mark
-    params: { frames: 5, margin_m: 0.015, centre_tolerance_px: 20, lift_m: 0.03, press_m: 0.002, keep_paw: true }
+    params:
+      frames: 5
+      margin_m: 0.015
+      locate_poses_rad: [-1.30, 0.33, -0.2, -1.30, -0.33, -0.2]
+      lift_m: 0.03
+      press_m: 0.002
+      keep_paw: true
     timeout_s: 5
     transitions:
       - { on: succeeded, to: reach }

@@ -18,9 +18,10 @@ namespace pawprint::sim {
 namespace {
 
 // The region the reach stance sees and reaches (world frame, robot at the origin facing +x;
-// |y| >= 0.042: nearer the paw line the hover path leaves the elevator limit),
+// x <= 0.108: farther needs more than the reach after the balance shift; |y| >= 0.042: nearer
+// the paw line the hover path leaves the elevator limit),
 // docs/reach_mark.md "The reach stance and the reachable region"; and far out of any reach.
-constexpr double kReachXMin = 0.10, kReachXMax = 0.112;
+constexpr double kReachXMin = 0.10, kReachXMax = 0.108;
 constexpr double kReachAbsYMin = 0.042, kReachAbsYMax = 0.055;
 constexpr double kFarXMin = 0.28, kFarXMax = 0.36, kFarAbsYMax = 0.08;
 constexpr double kUnreachableShare = 0.2;
@@ -58,7 +59,7 @@ double percentile(std::vector<double> v, double p) {
 TEST(Issue7CiSample, TenEpisodesOfTheMainJobMeetTheIssueBounds) {
   const std::filesystem::path config =
       std::filesystem::path(PAWPRINT_SOURCE_DIR) / "configs/reach_mark.yaml";
-  const std::uint64_t seed = 1;
+  const std::uint64_t seed = 2;  // its first 10 draws hold 2 out-of-reach marks
   std::vector<double> errors_mm;
   int far = 0;
   for (int i = 0; i < 10; ++i) {

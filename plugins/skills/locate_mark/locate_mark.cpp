@@ -30,9 +30,10 @@ class LocateMark final : public Skill {
              "edge is partly cut off, which biases its centre); 0: no centring")
         .range(0.0, 1000.0);
     s.numbers("locate_poses_rad", {},
-              "fixed head poses to locate from, as tilt, pan, nod triples (e.g. one per front "
-              "paw's reachable region, the poses a lookup table was built for); when set the head "
-              "goes to the one nearest the mark instead of centring on it. Empty: centre");
+              "fixed head poses (tilt, pan, nod triples) to locate from when the mapper cannot map "
+              "the mark at the current pose (e.g. lookup tables built for these poses only): the "
+              "head goes to the nearest one and stays (no centring; none either when the head "
+              "already is at one). Empty: none");
     s.integer("max_centring_moves", 4, "head moves tried to centre the mark").range(0, 100);
     s.number("settle_s", 0.3, "wait after a head move before using frames").range(0.0, 10.0);
     s.number("margin_m", 0.015, "centre-of-mass margin the balance shift must give")
@@ -63,10 +64,20 @@ class LocateMark final : public Skill {
     const bool settled = !head_move_ || head_age >= head_move_->duration_s() + settle_s_;
     if (!settled) return SkillResult::running();
     const bool mapped = t.tick.perception.target && t.tick.perception.target->ok();
-    if (!poses_.empty() && !head_move_) {
-      // Go to the fixed pose nearest the mark: its floor point from the head-chain geometry
-      // (the configured mapper may only work at those poses), then the head angles aiming at it.
-      if (t.tick.perception.detections.empty()) return SkillResult::running();
+    if (!poses_.empty() && !head_move_ && !t.tick.perception.detections.empty()) {
+      // At one of the fixed poses: locate from here, no centring (the mapper may work only
+      // there). Seen but not mapped elsewhere: go to the fixed pose nearest the mark (its floor
+      // point from the head-chain geometry, then the head angles aiming at it).
+      const HeadAngles here = head_angles(skills::commanded_joints(t));
+      for (const HeadAngles& h : poses_) {
+        if (std::fabs(h.tilt_rad - here.tilt_rad) < 1e-3 &&
+            std::fabs(h.pan_rad - here.pan_rad) < 1e-3 &&
+            std::fabs(h.nod_rad - here.nod_rad) < 1e-3)
+          centring_ = false;
+      }
+    }
+    if (!poses_.empty() && !head_move_ && centring_ && !mapped &&
+        !t.tick.perception.detections.empty()) {
       const JointVector now = skills::commanded_joints(t);
       const auto seen =
           kinematic_floor_point(model, now, t.tick.perception.detections.front().centre_px);
@@ -83,6 +94,7 @@ class LocateMark final : public Skill {
       set_head_angles(goal, *best);
       head_move_ = JointTrajectory(model, now, goal, head_joints(), 1.0);
       head_move_s_ = t.time_in_state_s;
+      centring_ = false;
       return SkillResult::running();
     }
     if (centring_ && mapped && !t.tick.perception.detections.empty()) {
@@ -159,7 +171,7 @@ class LocateMark final : public Skill {
     sum_.setZero();
     count_ = 0;
     missed_ = 0;
-    centring_ = poses_.empty() && centre_tolerance_px_ > 0.0;
+    centring_ = centre_tolerance_px_ > 0.0;
     moves_ = 0;
     head_move_.reset();
     head_move_s_ = 0.0;

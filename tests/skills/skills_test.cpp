@@ -386,21 +386,3 @@ TEST(LocateMark, AcceptsTheBandAndRejectsJustBeyondIt) {
 
 }  // namespace
 }  // namespace pawprint
-
-namespace pawprint {
-namespace {
-TEST(ScratchPoses, DISABLED_Print) {
-  const JointVector q = reach_stance();
-  const Stance s = compute_stance(*model(), q);
-  for (double y : {0.0485, -0.0485}) {
-    // world (0.106, y) ≈ body (0.136, y) in the reach stance
-    Eigen::Vector3d p(0.136, y, 0.0);
-    p.z() = (s.floor.offset_m - s.floor.normal.x() * p.x() - s.floor.normal.y() * p.y()) /
-            s.floor.normal.z();
-    const HeadAngles h = skills::look_at(*model(), p, HeadAngles{-1.0, 0.0, -0.2}, -0.2);
-    std::printf("y %.4f: tilt %.4f pan %.4f nod %.4f (floor z %.4f)\n", y, h.tilt_rad, h.pan_rad,
-                h.nod_rad, p.z());
-  }
-}
-}  // namespace
-}  // namespace pawprint

@@ -111,7 +111,8 @@ namespace pawprint::sim {
 namespace {
 
 // The shipped main job (configs/reach_mark.yaml: state_machine running behaviors/reach_mark.yaml),
-// one deterministic episode: the CI sample of issue 7.
+// one deterministic episode through every state (the CI sample of issue 7 is
+// reach_sample_test.cpp).
 TEST(ReachMarkConfig, DefaultEpisodePutsThePawOnTheMark) {
   EpisodeOptions o;
   o.max_time_s = 40.0;
@@ -124,8 +125,8 @@ TEST(ReachMarkConfig, DefaultEpisodePutsThePawOnTheMark) {
   EXPECT_FALSE(r.fell);
   std::vector<std::string> names;
   for (const auto& s : r.states) names.push_back(s.name);
-  EXPECT_EQ(names,
-            (std::vector<std::string>{"initialise", "search", "locate", "shift_weight", "reach"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"initialise", "search", "locate", "shift_weight",
+                                             "relocate", "reach"}));
 }
 
 }  // namespace

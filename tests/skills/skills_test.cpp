@@ -333,6 +333,39 @@ TEST(ReachPaw, PutsTheContactPointOnTheMarkAfterTheShift) {
   }
 }
 
+// A sagging servo: the LF joints measure a constant offset from what is commanded (as a loaded
+// position servo settles off its target). With the tracking correction the measured contact
+// point ends on the mark; without it, off by the offset's effect.
+TEST(ReachPaw, TrackingCorrectionPutsTheMeasuredContactOnTheMark) {
+  const LegAngles sag(0.02, -0.01, 0.015);
+  const auto run = [&](double gain) {
+    const JointVector start = reach_stance();
+    Harness h(start);
+    const Eigen::Vector3d target = near_paw(Leg::LF, 0.015, 0.01);
+    h.blackboard.set(skills::key::kTarget, target);
+    h.blackboard.set(skills::key::kFeetAtLocate, skills::paw_contacts(*model(), start));
+    h.blackboard.set(skills::key::kLeg, Leg::LF);
+    h.blackboard.set(skills::key::kSolver, std::string("left_front"));
+    auto shift = make_skill("shift_weight");
+    EXPECT_EQ(h.run(*shift, 1000).status, BehaviorStatus::succeeded);
+    const Eigen::Vector3d expected =
+        target - h.blackboard.get<Eigen::Vector3d>(skills::key::kShift);
+    auto reach = make_skill("reach_paw", {{"press_m", 0.0}, {"track_gain", gain}});
+    const SkillResult r = h.run(*reach, 3000, [&](int) {
+      set_leg_angles(h.sensors.joint_rad, Leg::LF, leg_angles(h.sensors.joint_rad, Leg::LF) + sag);
+    });
+    EXPECT_EQ(r.status, BehaviorStatus::succeeded) << r.reason;
+    // What the encoders measured last (commanded + sag), through the model's forward kinematics.
+    const LegAngles measured = leg_angles(h.sensors.joint_rad, Leg::LF) + sag;
+    const Eigen::Vector3d contact = model()->foot_point(Leg::LF, measured, FootPoint::contact);
+    return (contact - expected).head<2>().norm();
+  };
+  const double without = run(0.0), with = run(0.15);
+  std::printf("[ tracking ] sag leaves the contact %.2f mm off; corrected %.2f mm\n", without * 1e3,
+              with * 1e3);
+  EXPECT_GT(without, 0.002);
+  EXPECT_LT(with, 0.0006);
+}
 }  // namespace
 }  // namespace pawprint
 

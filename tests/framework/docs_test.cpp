@@ -43,6 +43,7 @@ TEST(ShippedConfigs, AllValidate) {
     if (entry.path().extension() != ".yaml") continue;
     if (entry.path().parent_path().filename() == "robots") continue;  // robot descriptions
     if (entry.path().parent_path().filename() == "worlds") continue;  // simulator worlds
+    if (entry.path().parent_path().filename() == "eval") continue;    // eval sampling regions
     const Diagnostics d = check_config(entry.path());
     EXPECT_FALSE(d.has_errors()) << d.to_string();
     ++checked;

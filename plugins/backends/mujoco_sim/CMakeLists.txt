@@ -5,4 +5,5 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pawprint_add_plugin(NAME mujoco_sim STAGE backend
   SOURCES mujoco_sim.cpp simulator.cpp world.cpp snapshot.cpp floor_survey.cpp episode.cpp
+          evaluation.cpp
   LIBRARIES mujoco::mujoco PkgConfig::OSMESA pawprint_vision)  # vision: colour model, PNG

@@ -57,6 +57,11 @@ EpisodeResult run_episode(const std::filesystem::path& config_file, const Episod
         config_file.string() +
         ": the episode needs the simulator: backend: { plugin: mujoco_sim }");
   }
+  if (o.world_variant) {
+    auto* backend = dynamic_cast<MujocoSim*>(pipeline->backend());
+    backend->rebuild_world(o.world_variant(*sim));
+    sim = &backend->simulator();
+  }
   const auto marks = sim->mark_names();
   if (marks.empty()) {
     throw std::invalid_argument(config_file.string() + ": the simulator world has no mark");
@@ -144,6 +149,7 @@ EpisodeResult run_episode(const std::filesystem::path& config_file, const Episod
     r.paw_to_mark_m = (point.head<2>() - r.mark_m).norm();
   }
   r.fell = r.fell || sim->fallen();
+  for (const std::uint64_t n : sim->clamp_counts()) r.clamped_targets += n;
   r.sim_time_s = clock.now_s();
   if (o.snapshots) r.snapshots.push_back(take_snapshot(*sim, pipeline->detector(), "end", o));
   pipeline->deactivate();

@@ -2,7 +2,8 @@
 // One episode of a behaviour on the simulator, judged by the simulator's ground truth: load the
 // config, optionally move the mark, tick until the behaviour finishes (or a time limit), and
 // report the outcome, the chosen paw, the paw-to-mark distance, falls and timing. `pawprint run`
-// runs one; `pawprint eval` (later) runs many with different seeds and mark positions.
+// runs one; `pawprint eval` runs many with different seeds, mark positions and world variants
+// (evaluation.hpp).
 #pragma once
 
 #include <filesystem>
@@ -33,6 +34,10 @@ struct EpisodeProgress {
 
 struct EpisodeOptions {
   double max_time_s = 60.0;  ///< simulated seconds before the episode is cut (outcome time_limit)
+  /// Set: the episode runs in the world this returns instead of the config's (it is given the
+  /// simulator built from the config, whose world() it may start from). The simulator is rebuilt
+  /// in it before anything else (MujocoSim::rebuild_world).
+  std::function<World(const Simulator& config_simulator)> world_variant;
   /// Place the world's first mark here (world frame) before the first tick.
   std::optional<Eigen::Vector2d> mark_position_m;
   double mark_yaw_rad = 0.0;
@@ -74,6 +79,8 @@ struct EpisodeResult {
   std::optional<double> locate_error_m;
   bool paw_in_contact = false;  ///< the chosen paw touches the floor at the end
   bool fell = false;            ///< fallen() was true at any tick
+  /// The backend's clamp report: commanded joint targets outside the limits (joint × command).
+  std::uint64_t clamped_targets = 0;
   double sim_time_s = 0.0;
   double wall_time_s = 0.0;
   std::vector<StateVisit> states;

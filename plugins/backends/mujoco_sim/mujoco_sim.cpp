@@ -78,7 +78,14 @@ void MujocoSim::on_configure(const ParamSet& p) {
   o.fall_tilt_rad = p.get_number("fall_tilt_deg") * 3.14159265358979323846 / 180.0;
   o.third_width_px = static_cast<int>(p.get_numbers("third_person_px")[0]);
   o.third_height_px = static_cast<int>(p.get_numbers("third_person_px")[1]);
+  robot_ = robot;
   sim_ = std::make_unique<Simulator>(std::move(robot), std::move(world), o);
+}
+
+void MujocoSim::rebuild_world(World world) {
+  const SimOptions options = sim_->options();
+  sim_.reset();  // one OSMesa context at a time
+  sim_ = std::make_unique<Simulator>(robot_, std::move(world), options);
 }
 
 SensorSnapshot MujocoSim::read() {

@@ -21,11 +21,16 @@ class MujocoSim final : public RobotBackend {
 
   /// The supervisor: ground truth, marks, reset. Valid after configure().
   Simulator& simulator() { return *sim_; }
+  /// Replaces the simulator by one built in `world` (same robot, same options; time 0). For
+  /// evaluation's world variants (episode.hpp); call it before the pipeline is activated, since
+  /// it invalidates any Simulator reference taken before.
+  void rebuild_world(World world);
 
  protected:
   void on_configure(const ParamSet& params) override;
 
  private:
+  std::shared_ptr<const RobotModel> robot_;
   std::unique_ptr<Simulator> sim_;
 };
 

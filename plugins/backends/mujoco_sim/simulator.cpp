@@ -437,6 +437,7 @@ Pose Simulator::standing_pose(const JointVector& joints) const {
 void Simulator::reset(std::uint64_t seed) {
   mj_resetData(m_, d_);
   rng_.seed(seed);
+  clamp_counts_.fill(0);
   JointVector start = robot_->default_posture();
   if (!world_.robot.posture.empty()) start = robot_->posture(world_.robot.posture);
   start = robot_->clamp(start);
@@ -542,7 +543,10 @@ WriteReport Simulator::command(const JointCommand& command) {
     if (!command.target_rad[i]) continue;
     const double wanted = *command.target_rad[i];
     const double clamped = robot_->limits(static_cast<JointId>(i)).clamp(wanted);
-    if (!(clamped == wanted)) report.clamped.push_back(static_cast<JointId>(i));
+    if (!(clamped == wanted)) {
+      report.clamped.push_back(static_cast<JointId>(i));
+      ++clamp_counts_[i];
+    }
     target_[i] = clamped;
   }
   return report;

@@ -108,6 +108,9 @@ class Simulator {
   WriteReport command(const JointCommand& command);
   /// Current targets (after clamping).
   const JointVector& targets() const { return target_; }
+  /// The clamp report since the last reset(): per joint, how many commanded targets were outside
+  /// its limits (or NaN) and were clamped. All zero: no command ever left the limits.
+  const std::array<std::uint64_t, kJointCount>& clamp_counts() const { return clamp_counts_; }
   /// Measured joint angles (plus the configured noise). Tail and mouth are not simulated:
   /// they report their speed-limited setpoints.
   JointVector measured_joints();
@@ -172,6 +175,7 @@ class Simulator {
   std::vector<bool> mark_follows_;          ///< false after place_mark()
   std::vector<Eigen::Vector3d> mark_pose_;  ///< x, y, yaw per mark
 
+  std::array<std::uint64_t, kJointCount> clamp_counts_{};
   JointVector target_{};    ///< clamped targets
   JointVector setpoint_{};  ///< speed-limited servo setpoints
   JointVector max_speed_{};

@@ -5,6 +5,7 @@
 // variation really changes what the head camera sees.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
 
 #include "episode.hpp"
@@ -241,6 +242,12 @@ TEST(EvalReport, MergedShardsGiveTheBreakdownOfTheWholeRun) {
 TEST(EvalReport, MergeRefusesOverlapsAndOtherRuns) {
   const json s0 = report_of({record(0, "a.yaml", true, "succeeded", 2.0, "grey")}, "0/2");
   EXPECT_THROW(merge_reports({s0, s0}, {"x.json", "y.json"}), std::invalid_argument);
+  // The same region read from another checkout merges; other numbers do not.
+  json moved = report_of({record(1, "a.yaml", true, "succeeded", 2.0, "grey")}, "1/2");
+  moved["region"]["file"] = "/elsewhere/r.yaml";
+  EXPECT_EQ(merge_reports({s0, moved}, {"x.json", "y.json"})["episodes"].size(), 2u);
+  moved["region"]["reachable"] = {{"x_m", {0.1, 0.2}}};
+  EXPECT_THROW(merge_reports({s0, moved}, {"x.json", "y.json"}), std::invalid_argument);
   json other = report_of({record(1, "a.yaml", true, "succeeded", 2.0, "grey")}, "1/2");
   other["seed"] = 2;
   try {
@@ -263,6 +270,32 @@ TEST(EvalReport, FallsAndClampsFailTheirTargets) {
   EXPECT_EQ(t[5]["pass"], false);
   EXPECT_TRUE(t[4]["pass"].is_null());  // no out-of-reach marks: n/a
   EXPECT_DOUBLE_EQ(r["by_config"]["a.yaml"]["summary"]["success_rate"].get<double>(), 0.5);
+}
+
+TEST(EvalVariations, WorldVariantReplacesFloorAndLightingAndAddsDistractors) {
+  Diagnostics d;
+  const auto base = load_world(kSource + "/configs/worlds/wood_floor.yaml", d);
+  ASSERT_TRUE(base) << d.to_string();
+  const EpisodeSpec spec = sample_episode(2, 5, SamplingRegion{}, 0.2, kAll, kFeet, 0.04);
+  const World w = world_variant(*base, spec);
+  const Floor& floor =
+      std::find_if(variation_floors().begin(), variation_floors().end(), [&](const auto& f) {
+        return f.first == spec.floor;
+      })->second;
+  EXPECT_EQ(w.floor.kind, floor.kind);
+  EXPECT_EQ(w.floor.colour, floor.colour);
+  EXPECT_EQ(w.lighting.direction, spec.light_direction_m);
+  EXPECT_NEAR(w.lighting.intensity, spec.lighting == "dim" ? 0.35 : 0.9, 1e-12);
+  // The world's own orange ball stays; the spec's come after it.
+  ASSERT_EQ(w.distractors.size(), base->distractors.size() + spec.distractors.size());
+  EXPECT_EQ(w.distractors.front().name, "orange_ball");
+  EXPECT_EQ(w.distractors.back().position_m, spec.distractors.back().position_m);
+  EXPECT_EQ(w.marks.size(), base->marks.size());
+  // No variation: the world as it was.
+  const World same =
+      world_variant(*base, sample_episode(2, 5, SamplingRegion{}, 0.2, {}, kFeet, 0.04));
+  EXPECT_EQ(same.floor.colour, base->floor.colour);
+  EXPECT_EQ(same.distractors.size(), base->distractors.size());
 }
 
 /// Mean R, G, B over the bottom quarter of an RGB image (the floor in front of the robot).

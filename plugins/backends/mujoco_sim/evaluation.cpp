@@ -479,7 +479,13 @@ json merge_reports(const std::vector<json>& reports, const std::vector<std::stri
     if (!rep.is_object() || !rep.contains("episodes") || !rep.contains("configs"))
       throw std::invalid_argument(label + ": not a pawprint eval report (no episodes/configs)");
     for (const char* key : same) {
-      if (field(rep, key) != field(first, key))
+      // The region's numbers must agree; its file path may differ between machines.
+      auto comparable = [&](const json& j) {
+        json v = field(j, key);
+        if (v.is_object()) v.erase("file");
+        return v;
+      };
+      if (comparable(rep) != comparable(first))
         throw std::invalid_argument(label + ": '" + key + "' differs from " + labels.front() +
                                     " (" + field(rep, key).dump() + " vs " +
                                     field(first, key).dump() + "): not slices of one run");

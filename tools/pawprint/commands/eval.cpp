@@ -98,6 +98,14 @@ json episode_json(const sim::EpisodeSpec& spec, const std::string& config,
   j["clamped_targets"] = r.clamped_targets;
   j["sim_time_s"] = r.sim_time_s;
   j["wall_time_s"] = r.wall_time_s;
+  // The state machine's visits (name, entered, left; left < 0: still current), to see where a
+  // failing episode went wrong.
+  j["states"] = json::array();
+  for (const sim::StateVisit& v : r.states)
+    j["states"].push_back({{"name", v.name},
+                           {"entered_s", v.entered_s},
+                           {"left_s", v.left_s},
+                           {"outcome", v.outcome}});
   return j;
 }
 

@@ -11,7 +11,10 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "mujoco_sim.hpp"
+#include "pawprint/core/clock.hpp"
 #include "pawprint/core/config_node.hpp"
+#include "pawprint/runtime/pipeline.hpp"
 
 namespace pawprint::sim {
 
@@ -437,6 +440,48 @@ json check_targets(const json& s, const Targets& t) {
                  {"bound", "<= " + std::to_string(t.max_clamped_targets)},
                  {"pass", s["clamped_targets"].get<std::uint64_t>() <= t.max_clamped_targets}});
   return out;
+}
+
+StartGeometry start_geometry(const std::filesystem::path& config) {
+  SimClock clock;
+  auto pipeline = load_pipeline(config, clock);
+  Simulator* s = simulator_of(*pipeline);
+  if (s == nullptr)
+    throw std::invalid_argument(config.string() + ": eval needs backend: { plugin: mujoco_sim }");
+  if (s->world().marks.empty())
+    throw std::invalid_argument(config.string() + ": the simulator world has no mark");
+  StartGeometry g;
+  for (const PawTruth& paw : s->paw_truth()) g.feet_m.push_back(paw.ball_centre_m.head<2>());
+  g.mark_size_m = s->world().marks.front().size_m;
+  return g;
+}
+
+json episode_record(const EpisodeSpec& spec, const std::string& config, const EpisodeResult& r) {
+  json j;
+  j["index"] = spec.index;
+  j["config"] = config;
+  j["expected"] = spec.reachable ? "succeeded" : "unreachable";
+  j["mark_m"] = {spec.mark_m.x(), spec.mark_m.y()};
+  j["mark_yaw_rad"] = spec.mark_yaw_rad;
+  j["world"] = variation_json(spec);
+  j["outcome"] = r.outcome;
+  j["reason"] = r.reason;
+  j["paw"] = r.leg ? json(std::string(leg_name(*r.leg))) : json();
+  j["paw_to_mark_m"] = r.paw_to_mark_m ? json(*r.paw_to_mark_m) : json();
+  j["locate_error_m"] = r.locate_error_m ? json(*r.locate_error_m) : json();
+  j["fell"] = r.fell;
+  j["clamped_targets"] = r.clamped_targets;
+  j["sim_time_s"] = r.sim_time_s;
+  j["wall_time_s"] = r.wall_time_s;
+  // The state machine's visits (name, entered, left; left < 0: still current), to see where a
+  // failing episode went wrong.
+  j["states"] = json::array();
+  for (const StateVisit& v : r.states)
+    j["states"].push_back({{"name", v.name},
+                           {"entered_s", v.entered_s},
+                           {"left_s", v.left_s},
+                           {"outcome", v.outcome}});
+  return j;
 }
 
 void complete_report(json& report, const Targets& targets) {

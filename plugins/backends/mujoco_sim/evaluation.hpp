@@ -20,6 +20,7 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include "episode.hpp"
 #include "pawprint/core/diagnostics.hpp"
 #include "world.hpp"
 
@@ -34,9 +35,9 @@ struct Interval {
 /// Where `pawprint eval` places marks and distractors (world frame, robot at the origin facing
 /// +x; |y| bands are mirrored to both sides).
 struct SamplingRegion {
-  std::filesystem::path source;     ///< the file it came from ("" for the defaults)
-  Interval reach_x_m{0.10, 0.112};  ///< reachable band (seen and reached by the reach stance)
-  Interval reach_abs_y_m{0.038, 0.055};
+  std::filesystem::path source;      ///< the file it came from ("" for the defaults)
+  Interval reach_x_m{0.100, 0.108};  ///< reachable band (seen and reached by the reach stance)
+  Interval reach_abs_y_m{0.042, 0.055};
   Interval far_x_m{0.28, 0.36};  ///< out-of-reach band: the right outcome there is `unreachable`
   Interval far_abs_y_m{0.0, 0.08};
   Interval mark_yaw_rad{0.0, 1.5707963267948966};
@@ -89,6 +90,16 @@ EpisodeSpec sample_episode(std::uint64_t seed, int index, const SamplingRegion& 
                            double unreachable_share, const WorldVariations& variations,
                            const std::vector<Eigen::Vector2d>& feet_m, double mark_size_m);
 
+/// Where the paws stand (world x, y) at the start of `config`'s world, and the size of its first
+/// mark: what sample_episode keeps distractors clear of. Throws ConfigError for a bad config and
+/// std::invalid_argument naming the config if it is not on the simulator or its world has no
+/// mark.
+struct StartGeometry {
+  std::vector<Eigen::Vector2d> feet_m;
+  double mark_size_m = 0.04;
+};
+StartGeometry start_geometry(const std::filesystem::path& config);
+
 /// Episode `index` belongs to shard I of N when index % N == I: the shards partition the run.
 bool in_shard(int index, int shard, int shards);
 
@@ -101,6 +112,11 @@ World world_variant(const World& base, const EpisodeSpec& spec);
 nlohmann::json variation_json(const EpisodeSpec& spec);
 
 // --- Report --------------------------------------------------------------------------------
+/// One episode's record in a report: the spec (index, expected outcome, mark, variation), the
+/// config, and the result (outcome, reason, paw, errors, fall, clamps, times, state visits).
+nlohmann::json episode_record(const EpisodeSpec& spec, const std::string& config,
+                              const EpisodeResult& result);
+
 /// The issue-7 targets per configuration.
 struct Targets {
   double min_success_rate = 0.98;  ///< on reachable marks

@@ -65,50 +65,6 @@ void write_reports(const json& report, const std::string& out) {
     throw pawprint::cli::CommandExit{1, "eval: a target failed (see the report)"};
 }
 
-/// Where the paws stand at the start of the first config's world (kept clear of distractors),
-/// and the size of its first mark.
-void start_geometry(const std::string& config, std::vector<Eigen::Vector2d>& feet,
-                    double& mark_size_m) {
-  pawprint::SimClock clock;
-  auto pipeline = pawprint::load_pipeline(config, clock);
-  sim::Simulator* s = sim::simulator_of(*pipeline);
-  if (s == nullptr)
-    throw pawprint::cli::CommandExit{2, config + ": eval needs backend: { plugin: mujoco_sim }"};
-  if (s->world().marks.empty())
-    throw pawprint::cli::CommandExit{2, config + ": the simulator world has no mark"};
-  for (const sim::PawTruth& paw : s->paw_truth()) feet.push_back(paw.ball_centre_m.head<2>());
-  mark_size_m = s->world().marks.front().size_m;
-}
-
-json episode_json(const sim::EpisodeSpec& spec, const std::string& config,
-                  const sim::EpisodeResult& r) {
-  json j;
-  j["index"] = spec.index;
-  j["config"] = config;
-  j["expected"] = spec.reachable ? "succeeded" : "unreachable";
-  j["mark_m"] = {spec.mark_m.x(), spec.mark_m.y()};
-  j["mark_yaw_rad"] = spec.mark_yaw_rad;
-  j["world"] = sim::variation_json(spec);
-  j["outcome"] = r.outcome;
-  j["reason"] = r.reason;
-  j["paw"] = r.leg ? json(std::string(pawprint::leg_name(*r.leg))) : json();
-  j["paw_to_mark_m"] = r.paw_to_mark_m ? json(*r.paw_to_mark_m) : json();
-  j["locate_error_m"] = r.locate_error_m ? json(*r.locate_error_m) : json();
-  j["fell"] = r.fell;
-  j["clamped_targets"] = r.clamped_targets;
-  j["sim_time_s"] = r.sim_time_s;
-  j["wall_time_s"] = r.wall_time_s;
-  // The state machine's visits (name, entered, left; left < 0: still current), to see where a
-  // failing episode went wrong.
-  j["states"] = json::array();
-  for (const sim::StateVisit& v : r.states)
-    j["states"].push_back({{"name", v.name},
-                           {"entered_s", v.entered_s},
-                           {"left_s", v.left_s},
-                           {"outcome", v.outcome}});
-  return j;
-}
-
 void run_eval(const Options& o) {
   int shard = 0, shards = 1;
   if (std::sscanf(o.shard.c_str(), "%d/%d", &shard, &shards) != 2 || shards < 1 || shard < 0 ||
@@ -127,11 +83,12 @@ void run_eval(const Options& o) {
   const auto region = sim::load_sampling_region(region_file, d);
   if (!region) throw pawprint::cli::CommandExit{2, d.to_string()};
 
-  std::vector<Eigen::Vector2d> feet;
-  double mark_size_m = 0.04;
+  sim::StartGeometry start;
   try {
-    start_geometry(o.configs.front(), feet, mark_size_m);
+    start = sim::start_geometry(o.configs.front());
   } catch (const pawprint::ConfigError& err) {
+    throw pawprint::cli::CommandExit{2, err.what()};
+  } catch (const std::invalid_argument& err) {
     throw pawprint::cli::CommandExit{2, err.what()};
   }
 
@@ -142,8 +99,8 @@ void run_eval(const Options& o) {
   long done = 0;
   json episodes = json::array();
   for (const int i : indices) {
-    const sim::EpisodeSpec spec =
-        sim::sample_episode(o.seed, i, *region, o.unreachable_share, variations, feet, mark_size_m);
+    const sim::EpisodeSpec spec = sim::sample_episode(o.seed, i, *region, o.unreachable_share,
+                                                      variations, start.feet_m, start.mark_size_m);
     for (const std::string& config : o.configs) {
       sim::EpisodeOptions e;
       e.max_time_s = o.max_time_s;
@@ -162,7 +119,7 @@ void run_eval(const Options& o) {
       } catch (const std::invalid_argument& err) {
         throw pawprint::cli::CommandExit{2, err.what()};
       }
-      episodes.push_back(episode_json(spec, config, r));
+      episodes.push_back(sim::episode_record(spec, config, r));
       bar.tick(++done);
     }
   }

@@ -297,14 +297,19 @@ TEST(ShiftWeight, PutsTheComInsideTheTriangleWithTheMarginWithoutMovingAFoot) {
   EXPECT_LE(h.worst_speed_ratio(start, 0.6), 1.0 + 1e-9);
 }
 
-TEST(ReachPaw, PutsTheContactPointOnTheMarkAfterTheShift) {
-  const JointVector start = reach_stance();
-  Harness h(start);
-  const Eigen::Vector3d target = near_paw(Leg::LF, 0.015, 0.01);
+// What locate_mark leaves on the blackboard for a reach of LF to `target`, located at `start`.
+void locate_for_lf(Harness& h, const JointVector& start, const Eigen::Vector3d& target) {
   h.blackboard.set(skills::key::kTarget, target);
   h.blackboard.set(skills::key::kFeetAtLocate, skills::paw_contacts(*model(), start));
   h.blackboard.set(skills::key::kLeg, Leg::LF);
   h.blackboard.set(skills::key::kSolver, std::string("left_front"));
+}
+
+TEST(ReachPaw, PutsTheContactPointOnTheMarkAfterTheShift) {
+  const JointVector start = reach_stance();
+  Harness h(start);
+  const Eigen::Vector3d target = near_paw(Leg::LF, 0.015, 0.01);
+  locate_for_lf(h, start, target);
   auto shift = make_skill("shift_weight");
   ASSERT_EQ(h.run(*shift, 1000).status, BehaviorStatus::succeeded);
   const JointVector shifted = h.sensors.joint_rad;
@@ -342,10 +347,7 @@ TEST(ReachPaw, TrackingCorrectionPutsTheMeasuredContactOnTheMark) {
     const JointVector start = reach_stance();
     Harness h(start);
     const Eigen::Vector3d target = near_paw(Leg::LF, 0.015, 0.01);
-    h.blackboard.set(skills::key::kTarget, target);
-    h.blackboard.set(skills::key::kFeetAtLocate, skills::paw_contacts(*model(), start));
-    h.blackboard.set(skills::key::kLeg, Leg::LF);
-    h.blackboard.set(skills::key::kSolver, std::string("left_front"));
+    locate_for_lf(h, start, target);
     auto shift = make_skill("shift_weight");
     EXPECT_EQ(h.run(*shift, 1000).status, BehaviorStatus::succeeded);
     const Eigen::Vector3d expected =

@@ -4,7 +4,9 @@
 // straight line of the ball centre, eased in and out, solved with the configured reach instance
 // every tick and rate-limited. The mark was located before the balance shift, so it is first
 // re-anchored to the three standing feet (which do not move on the floor): target now = target at
-// locate + (their centroid now − their centroid then), from the measured joints.
+// locate + (their centroid now − their centroid then), from the measured joints. On the floor it
+// corrects for its own tracking error (servo sag under load): the measured contact point, from
+// the joint encoders, is steered onto the mark (track_gain, at most max_correction_m).
 // Outcomes: succeeded, unreachable (the solver fails along the path).
 #include <algorithm>
 #include <cstdio>
@@ -142,7 +144,6 @@ class ReachPaw final : public Skill {
     if (!path.ok()) return SkillResult::failed("unreachable", path.failure);
     start_ball_ = path.start_ball_m;
     waypoints_ = path.waypoints_m;
-    lift_used_m_ = path.lift_m;
     durations_.clear();
     LegAngles branch = leg_angles(start, leg_);
     for (const LegAngles& w : path.angles_rad) {
@@ -202,7 +203,6 @@ class ReachPaw final : public Skill {
   Eigen::Vector3d correction_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d target_then_ = Eigen::Vector3d::Zero();
   std::array<Eigen::Vector3d, 4> feet_then_;
-  double lift_used_m_ = 0.03;
   double lift_m_ = 0.03;
   double press_m_ = 0.002;
   double max_speed_ = 0.8;

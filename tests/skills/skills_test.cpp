@@ -274,6 +274,45 @@ TEST(LocateMark, ReportsUnreachableWithTheReason) {
   EXPECT_FALSE(h.blackboard.has(skills::key::kLeg));
 }
 
+// A mark the mapper cannot map (a lookup table has no table for this pose): with fixed locate
+// poses the head goes to the nearest one; if the mark is still not mapped there it lies outside
+// the region those poses cover, so the outcome is `unreachable` (not `lost`, which would send
+// the behaviour back to searching, to find the same mark again). Without poses it is `lost`.
+TEST(LocateMark, AMarkTheLocatePosesCannotMapIsUnreachable) {
+  const auto run = [](bool with_poses) {
+    JointVector start = reach_stance();
+    set_head_angles(start, HeadAngles{-1.0, 0.45, -0.2});
+    Harness h(start);
+    std::map<std::string, ParamValue> params = {{"max_missed_frames", std::int64_t{5}}};
+    if (with_poses)
+      params["locate_poses_rad"] = std::vector<double>{-1.30, 0.33, -0.2, -1.30, -0.33, -0.2};
+    auto skill = make_skill("locate_mark", params);
+    CameraFrame frame;
+    const SkillResult r = h.run(*skill, 300, [&](int) {
+      h.perception = Perception{};
+      h.perception.frame = &frame;
+      Detection d;
+      d.centre_px = Eigen::Vector2d(103.5, 100.0);
+      h.perception.detections = {d};
+      FloorPoint p;
+      p.status = MappingStatus::pose_not_calibrated;
+      h.perception.target = p;
+    });
+    return std::make_pair(r, head_angles(h.sensors.joint_rad));
+  };
+  const auto [with, head] = run(true);
+  EXPECT_EQ(with.outcome, "unreachable") << with.reason;
+  EXPECT_NE(with.reason.find("outside the region the locate poses cover"), std::string::npos)
+      << with.reason;
+  // It went to the locate pose nearest the mark (pan +0.33: the mark is seen to the left).
+  EXPECT_NEAR(head.tilt_rad, -1.30, 1e-9);
+  EXPECT_NEAR(head.pan_rad, 0.33, 1e-9);
+  EXPECT_NEAR(head.nod_rad, -0.2, 1e-9);
+  const auto [without, unused] = run(false);
+  (void)unused;
+  EXPECT_EQ(without.outcome, "lost") << without.reason;
+}
+
 TEST(ShiftWeight, PutsTheComInsideTheTriangleWithTheMarginWithoutMovingAFoot) {
   const JointVector start = reach_stance();
   Harness h(start);

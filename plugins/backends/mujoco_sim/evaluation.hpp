@@ -36,7 +36,7 @@ struct Interval {
 /// +x; |y| bands are mirrored to both sides).
 struct SamplingRegion {
   std::filesystem::path source;      ///< the file it came from ("" for the defaults)
-  Interval reach_x_m{0.100, 0.108};  ///< reachable band (seen and reached by the reach stance)
+  Interval reach_x_m{0.100, 0.106};  ///< reachable band (seen and reached by the reach stance)
   Interval reach_abs_y_m{0.042, 0.055};
   Interval far_x_m{0.28, 0.36};  ///< out-of-reach band: the right outcome there is `unreachable`
   Interval far_abs_y_m{0.0, 0.08};

@@ -5,6 +5,9 @@
 // the nearest front paw that can be lifted with a balance shift of `margin_m` and reaches the
 // target after it (exact IK, confirmed by the configured reach instance). Outcomes: succeeded,
 // unreachable (with the reason), lost (the mark is not mapped for `max_missed_frames` frames).
+// With locate_poses_rad, a mark still not mapped from the fixed pose is `unreachable`: the poses
+// cover the region the paws reach, so a mark they cannot map lies outside it (without this a
+// lookup-table config would go back to searching, find the same mark, and loop).
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -72,8 +75,10 @@ class LocateMark final : public Skill {
       for (const HeadAngles& h : poses_) {
         if (std::fabs(h.tilt_rad - here.tilt_rad) < 1e-3 &&
             std::fabs(h.pan_rad - here.pan_rad) < 1e-3 &&
-            std::fabs(h.nod_rad - here.nod_rad) < 1e-3)
+            std::fabs(h.nod_rad - here.nod_rad) < 1e-3) {
           centring_ = false;
+          at_fixed_pose_ = &h;
+        }
       }
     }
     if (!poses_.empty() && !head_move_ && centring_ && !mapped &&
@@ -95,6 +100,7 @@ class LocateMark final : public Skill {
       head_move_ = JointTrajectory(model, now, goal, head_joints(), 1.0);
       head_move_s_ = t.time_in_state_s;
       centring_ = false;
+      at_fixed_pose_ = best;
       return SkillResult::running();
     }
     if (centring_ && mapped && !t.tick.perception.detections.empty()) {
@@ -121,6 +127,15 @@ class LocateMark final : public Skill {
       if (!t.tick.perception.detections.empty())
         t.blackboard.set(skills::key::kPixel, t.tick.perception.detections.front().centre_px);
     } else if (++missed_ >= max_missed_) {
+      if (at_fixed_pose_ != nullptr) {
+        char why[192];
+        std::snprintf(why, sizeof why,
+                      "the mark is not mapped from the locate pose (%.2f, %.2f, %.2f) rad in %d "
+                      "frames: it lies outside the region the locate poses cover",
+                      at_fixed_pose_->tilt_rad, at_fixed_pose_->pan_rad, at_fixed_pose_->nod_rad,
+                      missed_);
+        return SkillResult::failed("unreachable", why);
+      }
       return SkillResult::failed(
           "lost", "the mark was not mapped in " + std::to_string(missed_) + " frames");
     }
@@ -175,6 +190,7 @@ class LocateMark final : public Skill {
     moves_ = 0;
     head_move_.reset();
     head_move_s_ = 0.0;
+    at_fixed_pose_ = nullptr;
   }
 
  private:
@@ -195,6 +211,7 @@ class LocateMark final : public Skill {
   int max_moves_ = 4;
   double settle_s_ = 0.3;
   bool centring_ = true;
+  const HeadAngles* at_fixed_pose_ = nullptr;  ///< the locate pose the head is at (or going to)
   int moves_ = 0;
   std::optional<JointTrajectory> head_move_;
   double head_move_s_ = 0.0;

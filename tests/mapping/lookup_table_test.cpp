@@ -137,9 +137,16 @@ TEST(LookupTable, NearestInterpolationUsesTheCellOfThePixel) {
 
 // to_floor_batch must give exactly what to_floor gives, pixel by pixel, for every mapper and
 // every status: inside and outside the image, above the horizon, out of range, another pose.
+// Bit-for-bit: lookup_table's bilinear batch has its own SIMD kernel (on x86-64 with AVX2), which
+// must do the same arithmetic as the scalar lookup; it maps groups of four pixels that are all
+// ok, so each case also maps a run of pixels that are.
 TEST(FloorMapperBatch, GivesWhatToFloorGivesForEachPixel) {
   const fs::path file = temp_file("b.lut");
-  synthetic_table(kHead).write(file);
+  lut::LookupTable table = synthetic_table(kHead);
+  // A floor tilted both ways, so z = z0 + dz_dx x + dz_dy y has two non-zero slopes whose
+  // rounding shows an evaluation-order difference (the table's x, y need not fit it here).
+  table.header().floor.normal = Eigen::Vector3d(0.07, -0.05, 1.0).normalized();
+  table.write(file);
   const std::string tables = "tables: [" + file.string() + "]";
   struct Case {
     std::string name, params;
@@ -148,6 +155,7 @@ TEST(FloorMapperBatch, GivesWhatToFloorGivesForEachPixel) {
       {"calibration", "{}"},
       {"calibration", "{ k1: -0.1, k2: 0.02, max_range_m: 0.5 }"},
       {"lookup_table", "{ " + tables + " }"},
+      {"lookup_table", "{ " + tables + ", max_range_m: 0.5 }"},
       {"lookup_table", "{ " + tables + ", interpolation: nearest, max_range_m: 0.5 }"},
   };
   const JointVector stand = test::robot()->default_posture();
@@ -159,15 +167,26 @@ TEST(FloorMapperBatch, GivesWhatToFloorGivesForEachPixel) {
     pixels.emplace_back(std::uniform_real_distribution<double>(-5.0, 213.0)(rng),
                         std::uniform_real_distribution<double>(-5.0, 165.0)(rng));
   }
-  pixels.emplace_back(std::nan(""), 80.0);
+  // The image's edges and pixel centres, where lookup() clamps and the cell index steps.
+  for (const double u : {-0.5, 0.0, 0.5, 103.0, 206.0, 206.5, 207.0, 207.5}) {
+    for (const double v : {-0.5, 0.0, 80.0, 158.0, 158.5, 159.0, 159.5}) pixels.emplace_back(u, v);
+  }
+  pixels.emplace_back(std::nan(""), 80.0);  // 4057 pixels: the last group of four is partial
   for (const Case& c : cases) {
     auto mapper = test::make_mapper(c.name, c.params);
     std::map<MappingStatus, int> seen;
     for (const ViewGeometry& view : views) {
-      std::vector<FloorSample> batch(pixels.size());
-      mapper->to_floor_batch(pixels.data(), pixels.size(), view, batch.data());
-      for (std::size_t i = 0; i < pixels.size(); ++i) {
-        const FloorPoint one = mapper->to_floor(pixels[i], view);
+      std::vector<Eigen::Vector2d> all = pixels;
+      for (int v = 0; v < 160; v += 3) {  // a run of pixels that all map, in scan order
+        for (int u = 0; u < 208; u += 3) {
+          const Eigen::Vector2d p(u + 0.37, v + 0.61);
+          if (mapper->to_floor(p, view).ok()) all.push_back(p);
+        }
+      }
+      std::vector<FloorSample> batch(all.size());
+      mapper->to_floor_batch(all.data(), all.size(), view, batch.data());
+      for (std::size_t i = 0; i < all.size(); ++i) {
+        const FloorPoint one = mapper->to_floor(all[i], view);
         ASSERT_EQ(batch[i].status, one.status) << c.name << " " << c.params << " pixel " << i;
         ASSERT_EQ(batch[i].point_m, one.point_m) << c.name << " " << c.params << " pixel " << i;
         ++seen[one.status];

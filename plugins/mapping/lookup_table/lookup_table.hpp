@@ -74,6 +74,8 @@ class LookupTable {
     return &cells_[2 * (static_cast<std::size_t>(v) * width() + u)];
   }
   int valid_cells() const;
+  /// All cells, row-major, two floats (x, y) each: for batch kernels that read them directly.
+  const float* cells() const { return cells_.data(); }
 
   /// The floor point seen at sub-pixel (u, v): bilinear interpolation between the four cells
   /// around it. If any of the four has no floor point there is none (the nearest cell's reason,

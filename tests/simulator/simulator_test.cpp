@@ -10,6 +10,8 @@
 
 #include "mujoco_sim.hpp"
 #include "pawprint/core/clock.hpp"
+#include "pawprint/core/config_node.hpp"
+#include "pawprint/core/detector.hpp"
 #include "pawprint/core/errors.hpp"
 #include "pawprint/kinematics/robot_model.hpp"
 #include "pawprint/kinematics/stance.hpp"
@@ -307,6 +309,98 @@ TEST(Camera, YCbCrFrameConvertsBackToTheRgbFrame) {
   EXPECT_LE(worst_y, 1);
   EXPECT_LE(worst_rgb, 3);
   EXPECT_GT(chroma_pixels, rgb.width * rgb.height / 2);  // a green carpet is not grey
+}
+
+// hough_shape on the reach behaviour's view from its locate pose of a mark next to the left front
+// paw, whose ball hides part of it (seen in 200-episode evals: without handling the bite in the
+// outline, no square was found and the mark ended `unreachable`). Expected: the centroid of the
+// red pixels MuJoCo rendered (what is left visible; the detector reports the visible centroid),
+// and the paw must really hide part of the mark's projected outline.
+TEST(Camera, HoughShapeFindsAMarkThePawPartlyHides) {
+  World world = default_world();
+  Mark mark;
+  mark.name = "target";
+  mark.size_m = 0.04;
+  mark.colour = {220 / 255.0, 20 / 255.0, 20 / 255.0};
+  // A mark of a failing eval episode (world frame, robot starting at the origin facing +x): the
+  // left front paw's ball stands on one corner of the 4 cm square once the robot has crouched.
+  mark.position_m = {0.1025, 0.0543};
+  mark.yaw_rad = 1.53;
+  world.marks.push_back(mark);
+  Simulator sim(robot(), world, physics_only());
+  // As the behaviour's initialise state: from the default stand, smoothly into the crouch (the
+  // feet stay where they stood), head at the locate pose of behaviors/reach_mark.yaml.
+  const JointVector stand = robot()->default_posture();
+  JointVector crouch = robot()->posture("reach_crouch");
+  set_head_angles(crouch, HeadAngles{-1.30, 0.33, -0.2});
+  for (int i = 1; i <= 75; ++i) {
+    JointCommand c;
+    for (std::size_t j = 0; j < kJointCount; ++j)
+      c.target_rad[j] = stand[j] + (crouch[j] - stand[j]) * i / 75.0;
+    sim.command(c);
+    sim.advance_to(i * 0.032);
+  }
+  sim.advance_to(3.0);
+  const Image img = sim.render_head();
+
+  long n_red = 0;
+  Eigen::Vector2d sum_red = Eigen::Vector2d::Zero();
+  for (int v = 0; v < img.height; ++v)
+    for (int u = 0; u < img.width; ++u) {
+      const std::uint8_t* p = img.row(v) + 3 * u;
+      if (p[0] > 60 && p[0] > 2 * p[1] && p[0] > 2 * p[2])
+        sum_red += Eigen::Vector2d(u, v), ++n_red;
+    }
+  ASSERT_GT(n_red, 500);
+  // The mark's top face, projected with the camera pose the simulator reports (inside the frame:
+  // only the paw hides anything).
+  const PinholeIntrinsics& k = robot()->camera().intrinsics();
+  const Pose body = sim.body_pose();
+  const CameraPose cam_b = sim.camera_in_body();
+  const Eigen::Vector3d cam_w = body.rotation * cam_b.position_m + body.position_m;
+  const Eigen::Matrix3d axes_w = body.rotation * cam_b.axes;
+  std::vector<Eigen::Vector2d> corners;
+  for (const auto& e : {Eigen::Vector2d(1, 1), Eigen::Vector2d(-1, 1), Eigen::Vector2d(-1, -1),
+                        Eigen::Vector2d(1, -1)}) {
+    const Eigen::Vector2d off = Eigen::Rotation2Dd(mark.yaw_rad) * (0.5 * mark.size_m * e);
+    const Eigen::Vector3d p(mark.position_m.x() + off.x(), mark.position_m.y() + off.y(),
+                            sim.mark("target").top_z_m);
+    const auto px = project(k, axes_w.transpose() * (p - cam_w));
+    ASSERT_TRUE(px.has_value());
+    EXPECT_TRUE(px->x() >= 0 && px->y() >= 0 && px->x() < k.width_px && px->y() < k.height_px)
+        << "corner " << px->transpose() << " outside the frame";
+    corners.push_back(*px);
+  }
+  double area = 0;
+  for (std::size_t i = 0; i < 4; ++i) {
+    const Eigen::Vector2d& a = corners[i];
+    const Eigen::Vector2d& b = corners[(i + 1) % 4];
+    area += a.x() * b.y() - b.x() * a.y();
+  }
+  area = std::abs(area) / 2;
+  EXPECT_LT(static_cast<double>(n_red), 0.93 * area) << "the paw hides too little of the mark";
+  EXPECT_GT(static_cast<double>(n_red), 0.6 * area);
+
+  const PluginInfo* info = Registry::instance().find(Detector::kStage, "hough_shape");
+  ASSERT_NE(info, nullptr);
+  Diagnostics d;
+  const ParamSet params =
+      validate_params(ConfigNode::detached(YAML::Node(), "params", d), info->schema(), "hough");
+  auto hough = Registry::instance().create<Detector>("hough_shape");
+  PluginContext context;
+  context.instance = "pipeline.detection";
+  context.plugin = "hough_shape";
+  hough->configure(params, context);
+  hough->activate();
+  CameraFrame frame;
+  frame.image = img;
+  const std::vector<Detection> marks = hough->detect(frame, nullptr);
+  ASSERT_EQ(marks.size(), 1u);
+  EXPECT_EQ(marks[0].shape, "square");
+  const Eigen::Vector2d visible = sum_red / static_cast<double>(n_red);
+  EXPECT_LT((marks[0].centre_px - visible).norm(), 1.5)
+      << "detected " << marks[0].centre_px.transpose() << ", red pixels' centroid "
+      << visible.transpose();
 }
 
 TEST(Physics, StandsStillFor30Seconds) {

@@ -208,6 +208,44 @@ double HoughShapeCore::square_residual(const std::vector<cv::Point>& contour, do
     }
     return residual_to_polygon(contour, polygon, w, h);
   }
+  return occluded_square_residual(contour, area, w, h);
+}
+
+double HoughShapeCore::occluded_square_residual(const std::vector<cv::Point>& contour, double area,
+                                                int w, int h) const {
+  // A square with something in front of it (the robot's own paw over a mark it is about to
+  // reach) has a bite out of its outline, so the outline is not convex. Its convex hull restores
+  // the square's sides, with the bite's chord as one more side where it cuts a corner; the bite's
+  // own points lie inside the hull and are left out of the residual, as the frame border's are.
+  std::vector<cv::Point> hull;
+  cv::convexHull(contour, hull);
+  const double hull_area = cv::contourArea(hull);
+  // A bite: at least 5 % of the hull missing (a whole disc or square misses under 3 %, its
+  // pixel steps), and most of the square visible, not a fragment.
+  if (hull_area <= 0 || area > 0.95 * hull_area || area < 0.75 * hull_area) return -1;
+  const double perimeter = cv::arcLength(hull, true);
+  for (double scale : {1.0, 1.5, 2.0}) {
+    std::vector<cv::Point> approx;
+    cv::approxPolyDP(hull, approx, scale * settings_.polygon_epsilon * perimeter, true);
+    if (approx.size() != 4 && approx.size() != 5) continue;  // 5: a corner cut by the chord
+    const std::vector<cv::Point2f> polygon(approx.begin(), approx.end());
+    // The square's own sides are the four longest (the chord may be short): the same aspect
+    // bound as a whole square's.
+    std::vector<double> sides;
+    for (std::size_t i = 0; i < polygon.size(); ++i) {
+      sides.push_back(cv::norm(polygon[(i + 1) % polygon.size()] - polygon[i]));
+    }
+    std::sort(sides.begin(), sides.end());
+    if (sides.back() > kMaxSquareAspect * sides[sides.size() - 4]) continue;
+    // The outline's points on the hull (within 1.5 px): the visible sides. They must be most of
+    // the outline, and fit the polygon as a whole square's would.
+    std::vector<cv::Point> on_hull;
+    for (const cv::Point& p : contour) {
+      if (cv::pointPolygonTest(approx, cv::Point2f(p), true) < 1.5) on_hull.push_back(p);
+    }
+    if (on_hull.size() < 0.7 * contour.size()) continue;
+    return residual_to_polygon(on_hull, polygon, w, h);
+  }
   return -1;
 }
 

@@ -13,7 +13,9 @@
 //  3. Shape evidence for every region the edges enclose (a hole contour of the edge image):
 //     - square: the polygon approximation has four corners, is convex and fills the region. A
 //       square seen in perspective is a trapezoid: still four convex corners (the seed report
-//       feared perspective would break shape recognition; it does not);
+//       feared perspective would break shape recognition; it does not). A square partly hidden
+//       by something in front of it (the robot's paw) is not convex: its convex hull stands in
+//       for it (occluded_square_residual);
 //     - disc: an ellipse fitted to the region's outline (away from the frame border) matches it
 //       (a disc seen in perspective is an ellipse, which HoughCircles fits poorly), or a Hough
 //       circle (cv::HoughCircles, step 4) has its centre in the region.
@@ -84,6 +86,8 @@ class HoughShapeCore {
   /// Mean distance (px) of the region's outline to its quadrilateral / ellipse, or -1 if the
   /// region is not one.
   double square_residual(const std::vector<cv::Point>& contour, double area, int w, int h) const;
+  double occluded_square_residual(const std::vector<cv::Point>& contour, double area, int w,
+                                  int h) const;
   double ellipse_residual(const std::vector<cv::Point>& contour, int w, int h) const;
   bool evaluate(const Image& image, const Candidate& c, Detection& out);
   cv::Rect search_region(int w, int h);

@@ -31,6 +31,8 @@ states:
       lift_m: 0.03                  # the reach state's path
       press_m: 0.002
     timeout_s: 5
+    max_visits: 3                   # a mark the sweep sees but locate keeps losing would loop search <-> locate
+    after_max_visits: { finish: lost }   # to the episode's time limit; give up: seen, but could not be located
     transitions:
       - { on: succeeded, to: shift_weight }
       - { on: unreachable, finish: unreachable }

@@ -390,6 +390,139 @@ states:
   EXPECT_EQ(behavior().blackboard()->get<int>("visits"), 3);
 }
 
+// --- max_visits / after_max_visits --------------------------------------------------------------
+
+// The loop of behaviors/reach_mark.yaml: locate keeps losing the mark, search keeps finding it.
+constexpr const char* kLocateLoop = R"(schema_version: 1
+initial: locate
+states:
+  - name: locate
+    skill: test_outcome
+    params: { outcome: lost, reason: "mark lost", visits_key: locate_visits }
+    max_visits: 3
+    after_max_visits: { finish: lost }
+    transitions: [{ on: lost, to: search }]
+  - name: search
+    skill: test_outcome
+    params: { reason: "mark seen" }
+    transitions: [{ on: succeeded, to: locate }]
+)";
+
+const Events kLocateLoopEvents{
+    "entered locate", "exited locate failed", "entered search", "exited search succeeded",
+    "entered locate", "exited locate failed", "entered search", "exited search succeeded",
+    "entered locate", "exited locate failed", "entered search", "exited search succeeded"};
+
+TEST_F(StateMachine, MaxVisitsEndsALoopAfterExactlyThatManyVisits) {
+  load(kLocateLoop);
+  // locate on ticks 0, 2, 4; search on 1, 3, 5; the 4th entry of locate (tick 5) finishes.
+  EXPECT_EQ(run(), BehaviorStatus::failed);
+  EXPECT_EQ(tick_, 6u);
+  EXPECT_EQ(behavior().outcome(), "lost");
+  EXPECT_EQ(behavior().reason(), "state 'locate' entered 3 times (max_visits); last: mark seen");
+  EXPECT_EQ(behavior().blackboard()->get<int>("locate_visits"), 3);
+  EXPECT_EQ(state_events(), kLocateLoopEvents);  // locate is not entered a 4th time
+}
+
+TEST_F(StateMachine, VisitCountsStartOverWhenTheBehaviourIsActivatedAgain) {
+  load(kLocateLoop);
+  EXPECT_EQ(run(), BehaviorStatus::failed);
+  pipeline_->deactivate();
+  test::trace().clear();
+  pipeline_->activate();
+  EXPECT_EQ(run(), BehaviorStatus::failed);
+  EXPECT_EQ(tick_, 12u);
+  EXPECT_EQ(behavior().outcome(), "lost");
+  EXPECT_EQ(behavior().blackboard()->get<int>("locate_visits"), 3);
+  EXPECT_EQ(state_events(), kLocateLoopEvents);
+}
+
+TEST_F(StateMachine, AfterMaxVisitsToAStateEntersThatStateInstead) {
+  load(R"(schema_version: 1
+initial: retry
+states:
+  - name: retry
+    skill: test_outcome
+    params: { outcome: missed, visits_key: retries }
+    max_visits: 2
+    after_max_visits: { to: fallback }
+    transitions: [{ on: missed, to: retry }]
+  - name: fallback
+    skill: test_outcome
+    params: { reason: "fell back" }
+    transitions: [{ on: succeeded, finish: succeeded }]
+)");
+  EXPECT_TRUE(pipeline_->warnings().empty());  // fallback is reached through after_max_visits
+  // retry on ticks 0 and 1 (a transition to itself is a visit), fallback on tick 2.
+  EXPECT_EQ(run(), BehaviorStatus::succeeded);
+  EXPECT_EQ(tick_, 3u);
+  EXPECT_EQ(behavior().outcome(), "succeeded");
+  EXPECT_EQ(behavior().reason(), "fell back");
+  EXPECT_EQ(behavior().blackboard()->get<int>("retries"), 2);
+  EXPECT_EQ(state_events(),
+            (Events{"entered retry", "exited retry failed", "entered retry", "exited retry failed",
+                    "entered fallback", "exited fallback succeeded"}));
+}
+
+TEST_F(StateMachine, ACycleOfUsedUpStatesFinishesInsteadOfSpinning) {
+  load(R"(schema_version: 1
+initial: a
+states:
+  - name: a
+    skill: test_outcome
+    params: { reason: "a done" }
+    max_visits: 1
+    after_max_visits: { to: b }
+    transitions: [{ on: succeeded, to: b }]
+  - name: b
+    skill: test_outcome
+    params: { reason: "b done" }
+    max_visits: 1
+    after_max_visits: { to: a }
+    transitions: [{ on: succeeded, to: a }]
+)");
+  EXPECT_EQ(run(), BehaviorStatus::failed);
+  EXPECT_EQ(tick_, 2u);
+  EXPECT_EQ(behavior().outcome(), "no_transition");
+  EXPECT_EQ(behavior().reason(),
+            "after_max_visits cycle: state 'a' entered 1 time (max_visits), then state 'b' "
+            "entered 1 time (max_visits), then 'a' again; last: b done");
+  EXPECT_EQ(state_events(),
+            (Events{"entered a", "exited a succeeded", "entered b", "exited b succeeded"}));
+}
+
+// A nested machine starts over (visit counts too) each time its state is entered; its
+// after_max_visits word is one a parent's `on:` may name.
+TEST_F(StateMachine, NestedMachineVisitCountsStartOverOnEachEntry) {
+  write("inner.yaml", R"(schema_version: 1
+initial: x
+states:
+  - name: x
+    skill: test_outcome
+    params: { outcome: again, visits_key: x_visits }
+    max_visits: 2
+    after_max_visits: { finish: tired }
+    transitions: [{ on: again, to: x }]
+)");
+  load(R"(schema_version: 1
+initial: inner
+states:
+  - name: inner
+    skill: state_machine
+    params: { definition: inner.yaml }
+    max_visits: 2
+    after_max_visits: { finish: succeeded }
+    transitions: [{ on: tired, to: inner }]
+)");
+  EXPECT_EQ(run(), BehaviorStatus::succeeded);
+  EXPECT_EQ(tick_, 4u);
+  EXPECT_EQ(behavior().outcome(), "succeeded");
+  EXPECT_EQ(behavior().reason(),
+            "state 'inner' entered 2 times (max_visits); last: state 'inner/x' entered 2 times "
+            "(max_visits); last: state 'inner/x' finished with outcome 'again'");
+  EXPECT_EQ(behavior().blackboard()->get<int>("x_visits"), 4);
+}
+
 TEST_F(StateMachine, FinishingWithoutATransitionIsAFailureThatSaysSo) {
   load(R"(schema_version: 1
 initial: locate
@@ -685,6 +818,68 @@ states:
               "mean 'to'?); known: on, event, to, finish",
               "DIR/main.yaml:15:9: error: states[0].transitions[8]: a transition needs `to:` (a "
               "state) or `finish:` (the outcome word the behaviour ends with)"}));
+}
+
+TEST_F(StateMachineChecks, MaxVisitsAndAfterMaxVisits) {
+  EXPECT_EQ(
+      check(R"(schema_version: 1
+initial: a
+states:
+  - name: a
+    skill: wait
+    max_visits: 0
+    after_max_visits: { finish: gave_up }
+    transitions: [{ on: succeeded, to: b }]
+  - name: b
+    skill: wait
+    max_visits: two
+    after_max_visits: { to: serach }
+  - name: search
+    skill: wait
+    max_visits: 2
+  - name: d
+    skill: wait
+    after_max_visits: { finish: done }
+  - name: e
+    skill: wait
+    max_visits: 1
+    after_max_visits: { to: e }
+  - name: f
+    skill: wait
+    max_visits: 1
+    after_max_visits: { to: a, finish: "Bad Word", goto: a }
+  - name: g
+    skill: wait
+    max_visits: 1
+    after_max_visits: finish
+  - name: h
+    skill: wait
+    max_visits: 1
+    after_max_visits: { finish: "Bad Word" }
+)"),
+      (Events{"DIR/main.yaml:6:17: error: states[0].max_visits: expected an integer >= 1 (how "
+              "often the state may be entered), got 0",
+              "DIR/main.yaml:11:17: error: states[1].max_visits: expected an integer, got 'two'",
+              "DIR/main.yaml:15:17: error: states[2].max_visits: max_visits needs "
+              "`after_max_visits: { to: STATE }` or `{ finish: WORD }` in the same state (where "
+              "the machine goes instead of entering it once more)",
+              "DIR/main.yaml:18:23: error: states[3].after_max_visits: after_max_visits needs "
+              "`max_visits: N` in the same state (how often the state may be entered before "
+              "after_max_visits applies)",
+              "DIR/main.yaml:22:29: error: states[4].after_max_visits.to: after_max_visits of "
+              "state 'e' leads to the state itself, whose visits are used up; name another "
+              "state or use `finish:`",
+              "DIR/main.yaml:26:52: error: states[5].after_max_visits.goto: unknown key (did you "
+              "mean 'to'?); known: to, finish",
+              "DIR/main.yaml:26:23: error: states[5].after_max_visits: after_max_visits has "
+              "either `to:` or `finish:`, not both",
+              "DIR/main.yaml:30:23: error: states[6].after_max_visits: expected a map (key: "
+              "value entries), got 'finish'",
+              "DIR/main.yaml:34:33: error: states[7].after_max_visits.finish: 'Bad Word' is not "
+              "an outcome word: expected snake_case, e.g. succeeded, not_found",
+              // Targets are checked once every state is read.
+              "DIR/main.yaml:12:29: error: states[1].after_max_visits.to: no state named "
+              "'serach' (did you mean 'search'?); states: a, b, search, d, e, f, g, h"}));
 }
 
 TEST_F(StateMachineChecks, NestedOutcomeWordsAreChecked) {

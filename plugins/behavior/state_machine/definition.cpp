@@ -16,8 +16,10 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::vector<std::string> kTopKeys{"schema_version", "description", "initial", "states"};
-const std::vector<std::string> kStateKeys{"name", "skill", "params", "timeout_s", "transitions"};
+const std::vector<std::string> kStateKeys{
+    "name", "skill", "params", "timeout_s", "transitions", "max_visits", "after_max_visits"};
 const std::vector<std::string> kTransitionKeys{"on", "event", "to", "finish"};
+const std::vector<std::string> kDestinationKeys{"to", "finish"};
 
 bool snake_case(const std::string& s) {
   if (s.empty() || s[0] < 'a' || s[0] > 'z') return false;
@@ -50,11 +52,86 @@ std::string no_state_message(const std::string& name, const std::vector<std::str
   return message + "; states: " + (names.empty() ? std::string("none") : join(names));
 }
 
-// A transition's `to:` and where it was written, for the target check after all states are read.
+// A `to:` (of a transition or an after_max_visits) and where it was written, for the target
+// check after all states are read.
 struct Target {
   std::string name;
   ConfigNode node;
 };
+
+// The `to:` or `finish:` of `node` (a transition or an after_max_visits, named `subject` in the
+// messages) into `out`; a `to:` is queued in `targets` for the check once all states are read.
+bool read_destination(const ConfigNode& node, const std::string& subject, Destination& out,
+                      std::vector<Target>& targets) {
+  const ConfigNode to = node["to"], finish = node["finish"];
+  if (to.present() == finish.present()) {
+    node.error(to.present() ? subject + " has either `to:` or `finish:`, not both"
+                            : subject +
+                                  " needs `to:` (a state) or `finish:` (the outcome word the "
+                                  "behaviour ends with)");
+    return false;
+  }
+  if (to.present()) {
+    auto name = to.as_string();
+    if (!name) return false;
+    out.to = *name;
+    targets.push_back({*name, to});
+    return true;
+  }
+  auto word = finish.as_string();
+  if (!word) return false;
+  if (!snake_case(*word)) {
+    finish.error("'" + *word +
+                 "' is not an outcome word: expected snake_case, e.g. succeeded, not_found");
+    return false;
+  }
+  out.finish = *word;
+  return true;
+}
+
+// A state's max_visits and after_max_visits (each needs the other).
+bool read_visit_limit(const ConfigNode& node, State& state, std::vector<Target>& targets) {
+  const ConfigNode max = node["max_visits"], after = node["after_max_visits"];
+  if (!max.present() && !after.present()) return true;
+  bool ok = true;
+  if (max.present()) {
+    if (auto n = max.as_int()) {
+      if (*n < 1) {
+        max.error("expected an integer >= 1 (how often the state may be entered), got " +
+                  max.yaml().Scalar());
+        ok = false;
+      } else {
+        state.max_visits = *n;
+      }
+    } else {
+      ok = false;
+    }
+  } else {
+    after.error(
+        "after_max_visits needs `max_visits: N` in the same state (how often the state "
+        "may be entered before after_max_visits applies)");
+    ok = false;
+  }
+  if (after.present()) {
+    if (!after.expect_map()) return false;
+    after.entries();  // reports duplicate keys
+    after.check_keys(kDestinationKeys);
+    if (!read_destination(after, "after_max_visits", state.after_max_visits, targets)) {
+      ok = false;
+    } else if (!state.name.empty() && state.after_max_visits.to == state.name) {
+      after["to"].error("after_max_visits of state '" + state.name +
+                        "' leads to the state itself, whose visits are used up; name another "
+                        "state or use `finish:`");
+      ok = false;
+    }
+  } else {
+    max.error(
+        "max_visits needs `after_max_visits: { to: STATE }` or `{ finish: WORD }` in the "
+        "same state (where the machine goes instead of entering it once more)");
+    ok = false;
+  }
+  return ok;
+}
 
 std::optional<Transition> read_transition(const ConfigNode& node, const State& state,
                                           const std::vector<std::string>& nested_finish_words,
@@ -64,7 +141,7 @@ std::optional<Transition> read_transition(const ConfigNode& node, const State& s
   node.check_keys(kTransitionKeys);
   Transition t;
   bool ok = true;
-  const ConfigNode on = node["on"], event = node["event"], to = node["to"], finish = node["finish"];
+  const ConfigNode on = node["on"], event = node["event"];
   if (on.present() == event.present()) {
     node.error(on.present() ? "a transition has either `on:` or `event:`, not both"
                             : "a transition needs `on:` (succeeded, failed, timeout or an "
@@ -119,29 +196,7 @@ std::optional<Transition> read_transition(const ConfigNode& node, const State& s
     ok = false;
   }
 
-  if (to.present() == finish.present()) {
-    node.error(to.present() ? "a transition has either `to:` or `finish:`, not both"
-                            : "a transition needs `to:` (a state) or `finish:` (the outcome "
-                              "word the behaviour ends with)");
-    ok = false;
-  } else if (to.present()) {
-    if (auto name = to.as_string()) {
-      t.to = *name;
-      targets.push_back({*name, to});
-    } else {
-      ok = false;
-    }
-  } else if (auto word = finish.as_string()) {
-    if (!snake_case(*word)) {
-      finish.error("'" + *word +
-                   "' is not an outcome word: expected snake_case, e.g. succeeded, not_found");
-      ok = false;
-    } else {
-      t.finish = *word;
-    }
-  } else {
-    ok = false;
-  }
+  if (!read_destination(node, "a transition", t.next, targets)) ok = false;
   if (!ok) return std::nullopt;
   return t;
 }
@@ -171,12 +226,14 @@ int Definition::index_of(const std::string& name) const {
 
 std::vector<std::string> Definition::finish_words() const {
   std::vector<std::string> out;
-  for (const State& s : states) {
-    for (const Transition& t : s.transitions) {
-      if (!t.finish.empty() && std::find(out.begin(), out.end(), t.finish) == out.end()) {
-        out.push_back(t.finish);
-      }
+  auto add = [&](const Destination& d) {
+    if (!d.finish.empty() && std::find(out.begin(), out.end(), d.finish) == out.end()) {
+      out.push_back(d.finish);
     }
+  };
+  for (const State& s : states) {
+    for (const Transition& t : s.transitions) add(t.next);
+    add(s.after_max_visits);
   }
   return out;
 }
@@ -259,6 +316,8 @@ std::optional<Definition> load_definition(const fs::path& file, Diagnostics& dia
           }
         }
 
+        if (!read_visit_limit(node, state, targets)) ok = false;
+
         const PluginInfo* info = nullptr;
         if (!node.require("skill")) {
           ok = false;
@@ -324,15 +383,18 @@ std::optional<Definition> load_definition(const fs::path& file, Diagnostics& dia
   }
   if (diagnostics.error_count() != errors_before) return std::nullopt;
 
-  // Reachability, from the initial state along every `to:`.
+  // Reachability, from the initial state along every `to:` (of transitions and
+  // after_max_visits).
   std::set<std::string> reached{def.initial};
   std::deque<std::string> queue{def.initial};
   while (!queue.empty()) {
     const State& s = def.states[static_cast<std::size_t>(def.index_of(queue.front()))];
     queue.pop_front();
-    for (const Transition& t : s.transitions) {
-      if (!t.to.empty() && reached.insert(t.to).second) queue.push_back(t.to);
-    }
+    auto visit = [&](const Destination& d) {
+      if (!d.to.empty() && reached.insert(d.to).second) queue.push_back(d.to);
+    };
+    for (const Transition& t : s.transitions) visit(t.next);
+    visit(s.after_max_visits);
   }
   for (std::size_t i = 0; i < def.states.size(); ++i) {
     if (reached.count(def.states[i].name) == 0) {

@@ -3,6 +3,7 @@
 // semantics: docs/behaviors.md.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -21,11 +22,16 @@ enum class Trigger {
   event,      ///< event: NAME    (the EventBus signal arrived since the last tick)
 };
 
+/// Where the machine goes: `to:` a state or `finish:` with an outcome word (exactly one is set).
+struct Destination {
+  std::string to;      ///< the next state; empty when the machine finishes
+  std::string finish;  ///< the outcome word the machine finishes with; empty with `to`
+};
+
 struct Transition {
   Trigger trigger = Trigger::succeeded;
-  std::string word;    ///< the outcome word (Trigger::outcome) or the event name (Trigger::event)
-  std::string to;      ///< the next state; empty when the transition finishes the machine
-  std::string finish;  ///< the outcome word the machine finishes with; empty with `to`
+  std::string word;  ///< the outcome word (Trigger::outcome) or the event name (Trigger::event)
+  Destination next;
 };
 
 struct State {
@@ -34,6 +40,10 @@ struct State {
   ParamSet params;    ///< validated against the skill's schema
   std::optional<double> timeout_s;
   std::vector<Transition> transitions;  ///< in declaration order: the first match fires
+  /// How often the state may be entered per run of the machine; entering it once more follows
+  /// after_max_visits instead (bounds loops such as search <-> locate).
+  std::optional<std::int64_t> max_visits;
+  Destination after_max_visits;  ///< set iff max_visits is
 };
 
 struct Definition {
@@ -44,7 +54,8 @@ struct Definition {
 
   /// The index of the state named `name`, or -1.
   int index_of(const std::string& name) const;
-  /// Every word a `finish:` of this machine can produce (for checking a parent's `on:`).
+  /// Every word a `finish:` of this machine (in a transition or an after_max_visits) can produce
+  /// (for checking a parent's `on:`).
   std::vector<std::string> finish_words() const;
 };
 

@@ -43,6 +43,12 @@ std::string trigger_text(const Transition& t) {
   return "?";
 }
 
+// The machine's result for `finish: WORD`: status succeeded iff WORD is `succeeded`.
+SkillResult finish_result(const std::string& word, std::string reason) {
+  return {word == "succeeded" ? BehaviorStatus::succeeded : BehaviorStatus::failed, word,
+          std::move(reason)};
+}
+
 }  // namespace
 
 Machine::Machine(Definition definition, const PluginContext& owner, std::string state_prefix)
@@ -69,6 +75,7 @@ Machine::Machine(Definition definition, const PluginContext& owner, std::string 
     }
     skills_.push_back(std::move(skill));
   }
+  visits_.assign(definition_.states.size(), 0);
 }
 
 Machine::~Machine() = default;
@@ -82,6 +89,7 @@ std::vector<boost::signals2::connection> Machine::start() {
   stop();
   result_ = SkillResult::running();
   pending_events_.clear();
+  visits_.assign(definition_.states.size(), 0);
   std::vector<boost::signals2::connection> connections;
   if (owner_.events != nullptr) {
     connections.push_back(owner_.events->mark_seen.connect([this](const Detection&) {
@@ -110,9 +118,46 @@ void Machine::enter(int index, double time_s) {
     throw PluginError(what);
   }
   current_ = index;
+  ++visits_[static_cast<std::size_t>(index)];
   entered_at_s_ = time_s;
   logger().info("{}: state '{}' entered at {:.3f} s", owner_.instance, name, time_s);
   if (owner_.events != nullptr) owner_.events->state_entered(name);
+}
+
+bool Machine::go_to(int index, const std::string& last_reason, double time_s) {
+  const std::string last = last_reason.empty() ? "" : "; last: " + last_reason;
+  std::vector<int> used_up;  // the states passed over on the way
+  std::string chain;         // "state 'a' entered 3 times (max_visits), then ..."
+  while (true) {
+    const State& state = definition_.states[static_cast<std::size_t>(index)];
+    const std::int64_t visits = visits_[static_cast<std::size_t>(index)];
+    if (!state.max_visits || visits < *state.max_visits) {
+      enter(index, time_s);
+      return true;
+    }
+    const std::string name = prefix_ + state.name;
+    if (std::find(used_up.begin(), used_up.end(), index) != used_up.end()) {
+      finish(SkillResult::failed("no_transition", fmt::format("after_max_visits cycle: {}, then "
+                                                              "'{}' again{}",
+                                                              chain, name, last)),
+             time_s);
+      return false;
+    }
+    used_up.push_back(index);
+    chain += fmt::format("{}state '{}' entered {} time{} (max_visits)",
+                         chain.empty() ? "" : ", then ", name, visits, visits == 1 ? "" : "s");
+    const Destination& next = state.after_max_visits;
+    logger().info(
+        "{}: state '{}' not entered at {:.3f} s, it was entered {} times (max_visits); "
+        "after_max_visits: {}",
+        owner_.instance, name, time_s, visits,
+        next.to.empty() ? "finish '" + next.finish + "'" : "to '" + prefix_ + next.to + "'");
+    if (!next.finish.empty()) {
+      finish(finish_result(next.finish, chain + last), time_s);
+      return false;
+    }
+    index = definition_.index_of(next.to);
+  }
 }
 
 void Machine::leave(BehaviorStatus status, double time_s) {
@@ -143,7 +188,9 @@ void Machine::finish(SkillResult result, double time_s) {
 SkillResult Machine::tick(TickContext& context, Blackboard& blackboard) {
   last_time_s_ = context.time_s;
   if (finished()) return result_;
-  if (current_ < 0) enter(definition_.index_of(definition_.initial), context.time_s);
+  if (current_ < 0 && !go_to(definition_.index_of(definition_.initial), "", context.time_s)) {
+    return result_;
+  }
   const std::size_t index = static_cast<std::size_t>(current_);
   const State& state = definition_.states[index];
   const std::string name = prefix_ + state.name;
@@ -194,13 +241,11 @@ SkillResult Machine::tick(TickContext& context, Blackboard& blackboard) {
                                   skill_tick.time_in_state_s, trigger_text(t));
     }
     leave(r.status, context.time_s);
-    if (!t.finish.empty()) {
-      finish({t.finish == "succeeded" ? BehaviorStatus::succeeded : BehaviorStatus::failed,
-              t.finish, reason},
-             context.time_s);
+    if (!t.next.finish.empty()) {
+      finish(finish_result(t.next.finish, reason), context.time_s);
       return result_;
     }
-    enter(definition_.index_of(t.to), context.time_s);
+    if (!go_to(definition_.index_of(t.next.to), reason, context.time_s)) return result_;
     return SkillResult::running();
   }
 

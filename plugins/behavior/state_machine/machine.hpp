@@ -3,6 +3,7 @@
 // skill (a machine nested in a state of another). Semantics: docs/behaviors.md.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -41,6 +42,11 @@ class Machine {
   const Definition& definition() const { return definition_; }
 
  private:
+  /// Enters state `index`, or, if it has used its max_visits, follows its after_max_visits
+  /// (again for every used-up state on the way; a cycle of them finishes with `no_transition`).
+  /// `last_reason` is the reason of the transition that led here ("" for the initial state).
+  /// Returns false if the machine finished instead.
+  bool go_to(int index, const std::string& last_reason, double time_s);
   void enter(int index, double time_s);
   void leave(BehaviorStatus status, double time_s);
   void finish(SkillResult result, double time_s);
@@ -49,6 +55,7 @@ class Machine {
   PluginContext owner_;
   std::string prefix_;
   std::vector<std::unique_ptr<Skill>> skills_;  // one per state, same order
+  std::vector<std::int64_t> visits_;            // per state: times entered since start()
   int current_ = -1;
   bool started_ = false;
   double entered_at_s_ = 0.0;

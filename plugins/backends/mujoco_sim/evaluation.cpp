@@ -111,18 +111,6 @@ const DistractorTemplate kDistractors[] = {
     {"pink_box", DistractorKind::box, {255, 120, 180}, {0.03, 0.045}},
 };
 
-const char* kind_name(DistractorKind k) {
-  switch (k) {
-    case DistractorKind::blob:
-      return "blob";
-    case DistractorKind::ball:
-      return "ball";
-    case DistractorKind::box:
-      return "box";
-  }
-  return "?";
-}
-
 }  // namespace
 
 std::optional<SamplingRegion> load_sampling_region(const std::filesystem::path& file,
@@ -300,7 +288,7 @@ json variation_json(const EpisodeSpec& spec) {
   for (const Distractor& d : spec.distractors) {
     v["distractors"].push_back(
         {{"name", d.name},
-         {"kind", kind_name(d.kind)},
+         {"kind", distractor_kind_name(d.kind)},
          {"colour", {d.colour[0] * 255, d.colour[1] * 255, d.colour[2] * 255}},
          {"size_m", d.size_m},
          {"position_m", {d.position_m.x(), d.position_m.y()}}});

@@ -185,11 +185,7 @@ void read_distractors(const ConfigNode& n, std::vector<Distractor>& out,
     if (e["name"].present())
       if (auto s = e["name"].as_string()) d.name = *s;
     if (!names.insert(d.name).second) e["name"].error("duplicate name '" + d.name + "'");
-    read_choice<DistractorKind>(e["kind"],
-                                {{"blob", DistractorKind::blob},
-                                 {"ball", DistractorKind::ball},
-                                 {"box", DistractorKind::box}},
-                                d.kind);
+    read_choice(e["kind"], distractor_kinds(), d.kind);
     read_colour(e["colour"], d.colour);
     if (e["size_m"].present())
       if (auto v = number_in(e["size_m"], 0.005, 1.0)) d.size_m = *v;
@@ -223,6 +219,16 @@ std::optional<World> read_world(const ConfigNode& root) {
 }
 
 }  // namespace
+
+const std::vector<std::pair<std::string, DistractorKind>>& distractor_kinds() {
+  static const std::vector<std::pair<std::string, DistractorKind>> kinds = {
+      {"blob", DistractorKind::blob}, {"ball", DistractorKind::ball}, {"box", DistractorKind::box}};
+  return kinds;
+}
+
+const std::string& distractor_kind_name(DistractorKind kind) {
+  return distractor_kinds()[static_cast<std::size_t>(kind)].first;
+}
 
 World default_world() {
   World w;

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -50,6 +51,9 @@ struct Mark {
 };
 
 enum class DistractorKind { blob, ball, box };
+/// The world files' names of the distractor kinds ("blob", "ball", "box"), in enum order.
+const std::vector<std::pair<std::string, DistractorKind>>& distractor_kinds();
+const std::string& distractor_kind_name(DistractorKind kind);
 struct Distractor {
   std::string name;
   DistractorKind kind = DistractorKind::ball;

@@ -5,9 +5,11 @@
 // live kinematics (ViewGeometry), it works for any head pose, not only the one it was calibrated
 // in. (The seed report's §3 treats (M·T)^-1 as mapping a pixel to a point; it maps it to a ray.)
 #include <cmath>
+#include <optional>
 
 #include "pawprint/core/errors.hpp"
 #include "pawprint/kinematics/robot_model.hpp"
+#include "pawprint/kinematics/stance.hpp"
 #include "pawprint/runtime/registry.hpp"
 
 namespace pawprint {
@@ -57,7 +59,6 @@ class CalibrationMapper final : public FloorMapper {
         out.reason = "the floor point is farther than max_range_m";
         break;
     }
-    if (!out.ok()) out.point_m.setZero();
     return out;
   }
 
@@ -65,7 +66,6 @@ class CalibrationMapper final : public FloorMapper {
                       FloorSample* out) const override {
     for (std::size_t i = 0; i < count; ++i) {
       out[i].status = map_pixel(pixels[i], view, out[i].point_m);
-      if (!out[i].ok()) out[i].point_m.setZero();
     }
   }
 
@@ -104,9 +104,10 @@ class CalibrationMapper final : public FloorMapper {
 
  private:
   // The one pixel → floor computation behind to_floor and to_floor_batch (so both give the same
-  // answer). Writes `point` only when it returns ok.
+  // answer). `point` is zero unless it returns ok.
   MappingStatus map_pixel(const Eigen::Vector2d& pixel, const ViewGeometry& view,
                           Eigen::Vector3d& point) const {
+    point.setZero();
     if (!(pixel.x() >= -0.5 && pixel.y() >= -0.5 && pixel.x() <= width_ - 0.5 &&
           pixel.y() <= height_ - 0.5)) {
       return MappingStatus::outside_image;
@@ -129,8 +130,9 @@ class CalibrationMapper final : public FloorMapper {
     if (down <= 0.0 || down * down <= sin2_min_depression_ * ray.squaredNorm()) {
       return MappingStatus::above_horizon;
     }
-    const double t = (n.dot(view.camera.position_m) - view.floor.offset_m) / down;
-    const Eigen::Vector3d p = view.camera.position_m + t * ray;
+    const std::optional<Eigen::Vector3d> hit = ray_floor_point(view, ray);
+    if (!hit) return MappingStatus::above_horizon;
+    const Eigen::Vector3d& p = *hit;
     const Eigen::Vector3d horizontal = p - n * n.dot(p);
     if (horizontal.squaredNorm() > max_range_m_ * max_range_m_) return MappingStatus::out_of_range;
     point = p;

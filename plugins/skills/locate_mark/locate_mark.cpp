@@ -199,11 +199,7 @@ class LocateMark final : public Skill {
                                                               const JointVector& joints,
                                                               const Eigen::Vector2d& pixel) {
     const ViewGeometry v = view_geometry(model, joints, head_angles(joints));
-    const Eigen::Vector3d ray = v.camera.axes * pixel_ray(model.camera().intrinsics(), pixel);
-    const double along = v.floor.normal.dot(ray);
-    if (along > -1e-6) return std::nullopt;  // at or above the horizon
-    return v.camera.position_m +
-           (v.floor.offset_m - v.floor.normal.dot(v.camera.position_m)) / along * ray;
+    return ray_floor_point(v, v.camera.axes * pixel_ray(model.camera().intrinsics(), pixel));
   }
 
   std::vector<HeadAngles> poses_;

@@ -90,7 +90,7 @@ class LookupTable {
   lookup(double u, double v) const {
     Lookup out;
     const int w = width(), h = height();
-    if (!(u >= -0.5 && v >= -0.5 && u <= w - 0.5 && v <= h - 0.5)) {
+    if (!inside_image(u, v)) {
       out.status = MappingStatus::outside_image;
       return out;
     }
@@ -121,7 +121,7 @@ class LookupTable {
   nearest(double u, double v) const {
     Lookup out;
     const int w = width(), h = height();
-    if (!(u >= -0.5 && v >= -0.5 && u <= w - 0.5 && v <= h - 0.5)) {
+    if (!inside_image(u, v)) {
       out.status = MappingStatus::outside_image;
       return out;
     }
@@ -133,6 +133,11 @@ class LookupTable {
     out.y_m = c[1];
     if (std::isnan(out.x_m)) out.status = none_status(i, j);
     return out;
+  }
+
+  /// (u, v) lies in [-0.5, W-0.5] × [-0.5, H-0.5], the image's pixels (NaN does not).
+  bool inside_image(double u, double v) const {
+    return u >= -0.5 && v >= -0.5 && u <= width() - 0.5 && v <= height() - 0.5;
   }
 
   /// Writes the file; throws std::runtime_error naming it if it cannot.

@@ -100,7 +100,8 @@ class LookupTableMapper final : public FloorMapper {
  protected:
   void on_configure(const ParamSet& p) override {
     tables_.clear();
-    max_range_m_ = p.get_number("max_range_m");
+    const double max_range_m = p.get_number("max_range_m");
+    max_range2_ = max_range_m * max_range_m;
     for (const std::string& name : p.get_strings("tables")) {
       std::filesystem::path file(name);
       if (file.is_relative()) file = context().config_dir / file;
@@ -129,15 +130,15 @@ class LookupTableMapper final : public FloorMapper {
 
  private:
   // A table with what map_pixel needs of it, worked out once at configure: its floor plane as
-  // z = z0 + dz_dx·x + dz_dy·y, and the squared range limit.
+  // z = z0 + dz_dx·x + dz_dy·y.
   struct Table {
     lut::LookupTable cells;
-    double z0 = 0.0, dz_dx = 0.0, dz_dy = 0.0, max_range2 = 0.0;
+    double z0 = 0.0, dz_dx = 0.0, dz_dy = 0.0;
   };
-  Table make_table(lut::LookupTable cells) const {
+  static Table make_table(lut::LookupTable cells) {
     const FloorPlane f = cells.header().floor;  // normal.z() is not ~0 (checked by the caller)
     return {std::move(cells), f.offset_m / f.normal.z(), -f.normal.x() / f.normal.z(),
-            -f.normal.y() / f.normal.z(), max_range_m_ * max_range_m_};
+            -f.normal.y() / f.normal.z()};
   }
 
   // The table whose head pose and body height match the view's, or null.
@@ -161,12 +162,12 @@ class LookupTableMapper final : public FloorMapper {
 #if defined(__GNUC__)
   __attribute__((always_inline))
 #endif
-  static MappingStatus
-  map_pixel(const Table& t, const Eigen::Vector2d& pixel, Eigen::Vector3d& point) {
+  MappingStatus
+  map_pixel(const Table& t, const Eigen::Vector2d& pixel, Eigen::Vector3d& point) const {
     const lut::Lookup l =
         kNearest ? t.cells.nearest(pixel.x(), pixel.y()) : t.cells.lookup(pixel.x(), pixel.y());
     const double x = l.x_m, y = l.y_m;
-    if (l.status != MappingStatus::ok || x * x + y * y > t.max_range2) {
+    if (l.status != MappingStatus::ok || x * x + y * y > max_range2_) {
       point.setZero();
       return l.status != MappingStatus::ok ? l.status : MappingStatus::out_of_range;
     }
@@ -182,15 +183,17 @@ class LookupTableMapper final : public FloorMapper {
   // checks it). A group of four in which any pixel is not ok (outside the image, no floor point,
   // out of range) goes through map_pixel, so statuses come from one place. Returns how many
   // pixels it mapped: a multiple of four; the caller maps the rest.
-  __attribute__((target("avx2"))) static std::size_t bilinear_batch_avx2(
-      const Table& t, const Eigen::Vector2d* pixels, std::size_t count, FloorSample* out) {
+  __attribute__((target("avx2"))) std::size_t bilinear_batch_avx2(const Table& t,
+                                                                  const Eigen::Vector2d* pixels,
+                                                                  std::size_t count,
+                                                                  FloorSample* out) const {
     const int w = t.cells.width(), h = t.cells.height();
     const __m256d zero = _mm256_setzero_pd(), lo_edge = _mm256_set1_pd(-0.5);
     const __m256d u_edge = _mm256_set1_pd(w - 0.5), v_edge = _mm256_set1_pd(h - 0.5);
     const __m256d u_last = _mm256_set1_pd(w - 1), v_last = _mm256_set1_pd(h - 1);
     const __m128i i_max = _mm_set1_epi32(w - 2), j_max = _mm_set1_epi32(h - 2);
     const __m128i row = _mm_set1_epi32(w);
-    const __m256d max_range2 = _mm256_set1_pd(t.max_range2);
+    const __m256d max_range2 = _mm256_set1_pd(max_range2_);
     const __m256d z0 = _mm256_set1_pd(t.z0),
                   slope = _mm256_setr_pd(t.dz_dx, t.dz_dy, t.dz_dx, t.dz_dy);
     const std::size_t groups = count / 4 * 4;
@@ -277,7 +280,7 @@ class LookupTableMapper final : public FloorMapper {
     }
     return groups;
   }
-  static void scalar_group(const Table& t, const Eigen::Vector2d* pixels, FloorSample* out) {
+  void scalar_group(const Table& t, const Eigen::Vector2d* pixels, FloorSample* out) const {
     for (int n = 0; n < 4; ++n) out[n].status = map_pixel<false>(t, pixels[n], out[n].point_m);
   }
 #endif
@@ -285,7 +288,7 @@ class LookupTableMapper final : public FloorMapper {
   std::vector<Table> tables_;
   double head_tolerance_ = 0.01;
   double height_tolerance_ = 0.005;
-  double max_range_m_ = 1.0;
+  double max_range2_ = 1.0;  ///< max_range_m squared
   bool nearest_ = false;
   bool avx2_ = false;  ///< the CPU has AVX2: bilinear batches use bilinear_batch_avx2
 };

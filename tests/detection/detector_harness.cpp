@@ -3,32 +3,12 @@
 
 #include <gtest/gtest.h>
 
-#include "pawprint/core/config_node.hpp"
-#include "pawprint/runtime/registry.hpp"
+#include "configured_plugin.hpp"
 
 namespace pawprint::harness {
 
 std::unique_ptr<Detector> make_detector(const std::string& name, const std::string& params_yaml) {
-  const PluginInfo* info = Registry::instance().find(Detector::kStage, name);
-  if (info == nullptr) {
-    ADD_FAILURE() << "no detection plugin '" << name << "'";
-    return nullptr;
-  }
-  Diagnostics diagnostics;
-  const YAML::Node node = params_yaml.empty() ? YAML::Node() : YAML::Load(params_yaml);
-  const ParamSet params = validate_params(ConfigNode::detached(node, "params", diagnostics),
-                                          info->schema(), "detection plugin '" + name + "'");
-  if (diagnostics.has_errors()) {
-    ADD_FAILURE() << diagnostics.to_string();
-    return nullptr;
-  }
-  std::unique_ptr<Detector> detector = Registry::instance().create<Detector>(name);
-  PluginContext context;
-  context.instance = "pipeline.detection";
-  context.plugin = name;
-  detector->configure(params, context);
-  detector->activate();
-  return detector;
+  return test::configured_plugin<Detector>(name, params_yaml);
 }
 
 Outcome score(const scenes::Scene& scene, const std::vector<Detection>& detections,

@@ -8,9 +8,9 @@
 #include <filesystem>
 #include <random>
 
+#include "configured_plugin.hpp"
 #include "mujoco_sim.hpp"
 #include "pawprint/core/clock.hpp"
-#include "pawprint/core/config_node.hpp"
 #include "pawprint/core/detector.hpp"
 #include "pawprint/core/errors.hpp"
 #include "pawprint/kinematics/robot_model.hpp"
@@ -381,17 +381,8 @@ TEST(Camera, HoughShapeFindsAMarkThePawPartlyHides) {
   EXPECT_LT(static_cast<double>(n_red), 0.93 * area) << "the paw hides too little of the mark";
   EXPECT_GT(static_cast<double>(n_red), 0.6 * area);
 
-  const PluginInfo* info = Registry::instance().find(Detector::kStage, "hough_shape");
-  ASSERT_NE(info, nullptr);
-  Diagnostics d;
-  const ParamSet params =
-      validate_params(ConfigNode::detached(YAML::Node(), "params", d), info->schema(), "hough");
-  auto hough = Registry::instance().create<Detector>("hough_shape");
-  PluginContext context;
-  context.instance = "pipeline.detection";
-  context.plugin = "hough_shape";
-  hough->configure(params, context);
-  hough->activate();
+  auto hough = test::configured_plugin<Detector>("hough_shape");
+  ASSERT_NE(hough, nullptr);
   CameraFrame frame;
   frame.image = img;
   const std::vector<Detection> marks = hough->detect(frame, nullptr);

@@ -36,9 +36,15 @@ find_package(fmt REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
+include(GNUInstallDirs)
 include(cmake/PawprintPlugin.cmake)
+# Installed binaries find the installed libraries next to them.
+set(CMAKE_INSTALL_RPATH "$ORIGIN;$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
+# Layers, lowest first (docs/architecture.md): core < lib < runtime < support < sim < plugin < app.
 add_subdirectory(framework)
+add_subdirectory(libs/kinematics)
+add_subdirectory(libs/vision)
 
 # Plugins and behaviours are discovered: a new folder with a CMakeLists.txt is all it takes.
 file(GLOB pawprint_plugin_lists CONFIGURE_DEPENDS
@@ -50,6 +56,8 @@ foreach(list_file IN LISTS pawprint_plugin_lists)
 endforeach()
 
 add_subdirectory(tools/pawprint)
+pawprint_check_layers()
+include(cmake/PawprintInstall.cmake)
 
 if(PAWPRINT_BUILD_TESTS)
   enable_testing()

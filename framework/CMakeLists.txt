@@ -1,15 +1,19 @@
-# The framework core: interfaces, registry, configuration, scheduler, events and the kinematics
-# library. A shared library, so that external plugins and the executable share one registry.
-file(GLOB_RECURSE framework_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-add_library(pawprint_framework SHARED ${framework_sources})
-target_include_directories(pawprint_framework PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(pawprint_framework
-  PUBLIC Eigen3::Eigen yaml-cpp Boost::headers fmt::fmt nlohmann_json::nlohmann_json
-  PRIVATE spdlog::spdlog ${CMAKE_DL_LIBS})
-target_compile_definitions(pawprint_framework PUBLIC PAWPRINT_VERSION="${PROJECT_VERSION}")
+# The framework: two shared libraries (shared, so that the tool and external plugins share one
+# registry and one set of statics).
+#   pawprint_core     core/     stage interfaces, value types, config nodes, parameters,
+#                               diagnostics, events. Depends on no other pawprint library.
+#   pawprint_framework runtime/ registry, external plugin libraries, pipeline loading, the
+#                               scheduler, generated docs. Loads robot descriptions, so it links
+#                               pawprint_kinematics.
+# The layer rule (docs/architecture.md) is checked by pawprint_check_layers() at configure time.
+file(GLOB core_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/src/*.cpp)
+pawprint_add_library(core LAYER core SOURCES ${core_sources}
+  INCLUDE ${CMAKE_CURRENT_SOURCE_DIR}/core/include
+  PUBLIC_LIBRARIES Eigen3::Eigen yaml-cpp Boost::headers fmt::fmt nlohmann_json::nlohmann_json)
+target_compile_definitions(pawprint_core PUBLIC PAWPRINT_VERSION="${PROJECT_VERSION}")
 
-# Image helpers that need OpenCV (colour model, frame files, PNG I/O, overlays) live apart so the
-# core does not depend on OpenCV.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/vision/CMakeLists.txt)
-  add_subdirectory(vision)
-endif()
+file(GLOB runtime_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/runtime/src/*.cpp)
+pawprint_add_library(framework LAYER runtime SOURCES ${runtime_sources}
+  INCLUDE ${CMAKE_CURRENT_SOURCE_DIR}/runtime/include
+  PUBLIC_LIBRARIES pawprint_core pawprint_kinematics
+  PRIVATE_LIBRARIES spdlog::spdlog ${CMAKE_DL_LIBS})

@@ -1,18 +1,37 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds, and runs every test (ctest prints the summary).
-#   scripts/test.sh             normal build in build/
-#   scripts/test.sh --sanitize  ASan+UBSan build in build-asan/ (benchmarks not built)
+#   scripts/test.sh               normal build in build/ (with the simulator)
+#   scripts/test.sh --sanitize    ASan+UBSan build in build-asan/ (benchmarks not built)
+#   scripts/test.sh --no-mujoco   build-nomujoco/: PAWPRINT_WITH_MUJOCO=OFF, proves that the
+#                                 framework, the other plugins, the tool and the tests that need
+#                                 no simulator build and pass without MuJoCo and OSMesa
+# Compiles go through ccache when it is installed (scripts/debian-packages.txt lists it): the
+# --no-mujoco build then reuses the normal build's objects, and a rebuild costs little.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 bash scripts/setup.sh
 build=build
 flags=()
-if [[ "${1:-}" == "--sanitize" ]]; then
-  build=build-asan
-  flags=(-DPAWPRINT_SANITIZE=ON -DPAWPRINT_BUILD_BENCH=OFF)
+case "${1:-}" in
+  --sanitize) build=build-asan; flags=(-DPAWPRINT_SANITIZE=ON -DPAWPRINT_BUILD_BENCH=OFF) ;;
+  --no-mujoco) build=build-nomujoco; flags=(-DPAWPRINT_WITH_MUJOCO=OFF -DPAWPRINT_BUILD_BENCH=OFF) ;;
+  "") ;;
+  *) echo "usage: scripts/test.sh [--sanitize | --no-mujoco]" >&2; exit 2 ;;
+esac
+if command -v ccache >/dev/null; then
+  flags+=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+  # Paths relative to the checkout, so that the build folders (and other clones) share objects.
+  export CCACHE_BASEDIR="$PWD"
 fi
 cmake -S . -B "$build" -G Ninja "${flags[@]}"
 cmake --build "$build" -j"$(nproc)"
+if [[ "$build" == build-nomujoco ]]; then
+  # Nothing of the simulator may be linked into what this build made.
+  if ldd "$build/pawprint" | grep -i -E 'mujoco|osmesa'; then
+    echo "test.sh: $build/pawprint links MuJoCo or OSMesa" >&2
+    exit 1
+  fi
+fi
 # Sanitizer reports must fail the run; leak checking stays on.
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}"
 # Mesa's OSMesa keeps a few hundred bytes per context after OSMesaDestroyContext (inside

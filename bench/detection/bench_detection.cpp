@@ -15,7 +15,7 @@
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "hough_shape_core.hpp"
+#include "pawprint/hough_shape/hough_shape_core.hpp"
 #include "pawprint/core/errors.hpp"
 #include "pawprint/runtime/registry.hpp"
 #include "pawprint/vision/color.hpp"

@@ -11,9 +11,9 @@
 #include <map>
 #include <random>
 
-#include "lookup_table.hpp"
+#include "pawprint/lookup_table/table.hpp"
 #include "pawprint/kinematics/robot_model.hpp"
-#include "pawprint/kinematics/stance.hpp"
+#include "pawprint/kinematics/camera_geometry.hpp"
 #include "pawprint/runtime/pipeline.hpp"
 
 namespace {

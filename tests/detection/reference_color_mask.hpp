@@ -6,7 +6,7 @@
 
 #include <vector>
 
-#include "color_mask_core.hpp"
+#include "pawprint/color_mask/color_mask_core.hpp"
 
 namespace pawprint::reference {
 

@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "color_mask_core.hpp"
+#include "pawprint/color_mask/color_mask_core.hpp"
 #include "reference_color_mask.hpp"
 #include "scene.hpp"
 

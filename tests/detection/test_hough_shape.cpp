@@ -3,7 +3,7 @@
 // channel, settings.
 #include <gtest/gtest.h>
 
-#include "hough_shape_core.hpp"
+#include "pawprint/hough_shape/hough_shape_core.hpp"
 #include "scene.hpp"
 
 namespace pawprint {

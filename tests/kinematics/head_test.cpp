@@ -5,7 +5,7 @@
 #include <Eigen/Dense>
 
 #include "kin_test_support.hpp"
-#include "pawprint/kinematics/stance.hpp"
+#include "pawprint/kinematics/camera_geometry.hpp"
 
 namespace pawprint {
 namespace {

@@ -4,6 +4,10 @@
 #include <gtest/gtest.h>
 
 #include "kin_test_support.hpp"
+#include "pawprint/kinematics/balance.hpp"
+#include "pawprint/kinematics/camera_geometry.hpp"
+#include "pawprint/kinematics/paw_choice.hpp"
+#include "pawprint/kinematics/polygon.hpp"
 #include "pawprint/kinematics/stance.hpp"
 
 namespace pawprint {

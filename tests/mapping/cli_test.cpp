@@ -10,9 +10,9 @@
 #include <nlohmann/json.hpp>
 
 #include "floor_survey.hpp"
-#include "lookup_table.hpp"
+#include "pawprint/lookup_table/table.hpp"
 #include "mapping_test_support.hpp"
-#include "pawprint/kinematics/stance.hpp"
+#include "pawprint/kinematics/camera_geometry.hpp"
 #include "pawprint/vision/image_io.hpp"
 #include "tool_run.hpp"
 

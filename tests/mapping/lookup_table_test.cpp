@@ -10,10 +10,10 @@
 #include <map>
 #include <random>
 
-#include "lookup_table.hpp"
+#include "pawprint/lookup_table/table.hpp"
 #include "mapping_test_support.hpp"
 #include "pawprint/core/errors.hpp"
-#include "pawprint/kinematics/stance.hpp"
+#include "pawprint/kinematics/camera_geometry.hpp"
 
 namespace pawprint {
 namespace {

@@ -5,10 +5,10 @@
 #include <gtest/gtest.h>
 
 #include "floor_survey.hpp"
-#include "intrinsics_fit.hpp"
-#include "lookup_table.hpp"
+#include "pawprint/calibration/intrinsics_fit.hpp"
+#include "pawprint/lookup_table/table.hpp"
 #include "mapping_test_support.hpp"
-#include "pawprint/kinematics/stance.hpp"
+#include "pawprint/kinematics/camera_geometry.hpp"
 
 namespace pawprint {
 namespace {

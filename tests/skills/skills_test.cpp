@@ -9,8 +9,11 @@
 #include <map>
 #include <memory>
 
-#include "locate_core.hpp"  // plugins/skills/locate_mark
+#include "pawprint/locate_mark/locate_core.hpp"  // plugins/skills/locate_mark
 #include "pawprint/kinematics/robot_model.hpp"
+#include "pawprint/kinematics/balance.hpp"
+#include "pawprint/kinematics/camera_geometry.hpp"
+#include "pawprint/kinematics/paw_choice.hpp"
 #include "pawprint/kinematics/stance.hpp"
 #include "pawprint/runtime/registry.hpp"
 #include "pawprint/skills/skill_support.hpp"

@@ -11,3 +11,5 @@ target_compile_definitions(pawprint PRIVATE PAWPRINT_SOURCE_DIR="${CMAKE_SOURCE_
 pawprint_link_plugins(pawprint)
 # Put the tool at the top of the build tree: `./build/pawprint ...`.
 set_target_properties(pawprint PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+# The same name the installed package exports (examples/external_plugin's tests run it).
+add_executable(pawprint::pawprint ALIAS pawprint)

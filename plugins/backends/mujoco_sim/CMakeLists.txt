@@ -6,4 +6,4 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pawprint_add_plugin(NAME mujoco_sim STAGE backend
   SOURCES mujoco_sim.cpp simulator.cpp world.cpp snapshot.cpp floor_survey.cpp episode.cpp
           evaluation.cpp
-  LIBRARIES mujoco::mujoco PkgConfig::OSMESA pawprint_vision)  # vision: colour model, PNG
+  LIBRARIES mujoco::mujoco PkgConfig::OSMESA pawprint_vision pawprint_skill_support)

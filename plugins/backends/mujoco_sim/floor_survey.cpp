@@ -9,6 +9,7 @@
 
 #include "pawprint/core/detector.hpp"
 #include "pawprint/kinematics/robot_model.hpp"
+#include "pawprint/kinematics/camera_geometry.hpp"
 #include "pawprint/kinematics/stance.hpp"
 
 namespace pawprint::sim {

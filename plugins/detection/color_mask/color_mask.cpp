@@ -4,7 +4,7 @@
 #include <optional>
 #include <stdexcept>
 
-#include "color_mask_core.hpp"
+#include "pawprint/color_mask/color_mask_core.hpp"
 #include "pawprint/core/errors.hpp"
 #include "pawprint/runtime/registry.hpp"
 

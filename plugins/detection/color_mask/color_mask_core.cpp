@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-#include "color_mask_core.hpp"
+#include "pawprint/color_mask/color_mask_core.hpp"
 
 #include <algorithm>
 #include <cmath>

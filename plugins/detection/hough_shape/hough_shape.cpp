@@ -4,7 +4,7 @@
 #include <optional>
 #include <stdexcept>
 
-#include "hough_shape_core.hpp"
+#include "pawprint/hough_shape/hough_shape_core.hpp"
 #include "pawprint/core/errors.hpp"
 #include "pawprint/runtime/registry.hpp"
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-#include "hough_shape_core.hpp"
+#include "pawprint/hough_shape/hough_shape_core.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -9,7 +9,7 @@
 
 #include "pawprint/core/errors.hpp"
 #include "pawprint/kinematics/robot_model.hpp"
-#include "pawprint/kinematics/stance.hpp"
+#include "pawprint/kinematics/camera_geometry.hpp"
 #include "pawprint/runtime/registry.hpp"
 
 namespace pawprint {

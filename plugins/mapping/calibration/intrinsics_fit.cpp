@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-#include "intrinsics_fit.hpp"
+#include "pawprint/calibration/intrinsics_fit.hpp"
 
 #include <Eigen/Dense>
 #include <algorithm>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-#include "lookup_table.hpp"
+#include "pawprint/lookup_table/table.hpp"
 
 #include <algorithm>
 #include <array>

@@ -10,7 +10,7 @@
 #define PAWPRINT_LUT_AVX2 1  // x86-64 build: an AVX2 batch kernel, used if the CPU has AVX2
 #endif
 
-#include "lookup_table.hpp"
+#include "pawprint/lookup_table/table.hpp"
 #include "pawprint/core/errors.hpp"
 #include "pawprint/runtime/registry.hpp"
 

@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: Apache-2.0
-#include "locate_core.hpp"
+#include "pawprint/locate_mark/locate_core.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include <Eigen/LU>
 
-#include "pawprint/kinematics/stance.hpp"
+#include "pawprint/kinematics/paw_choice.hpp"
 #include "pawprint/skills/reach_path.hpp"
 
 namespace pawprint::skills {

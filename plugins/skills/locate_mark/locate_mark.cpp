@@ -12,9 +12,9 @@
 #include <cstdio>
 #include <vector>
 
-#include "locate_core.hpp"
+#include "pawprint/locate_mark/locate_core.hpp"
 #include "pawprint/core/errors.hpp"
-#include "pawprint/kinematics/stance.hpp"
+#include "pawprint/kinematics/camera_geometry.hpp"
 #include "pawprint/runtime/registry.hpp"
 #include "pawprint/skills/skill_support.hpp"
 

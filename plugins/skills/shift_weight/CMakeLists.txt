@@ -1,1 +1,1 @@
-pawprint_add_plugin(NAME shift_weight STAGE skill SOURCES shift_weight.cpp)
+pawprint_add_plugin(NAME shift_weight STAGE skill SOURCES shift_weight.cpp LIBRARIES pawprint_skill_support)

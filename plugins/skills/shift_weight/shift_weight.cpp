@@ -8,7 +8,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "pawprint/kinematics/stance.hpp"
+#include "pawprint/kinematics/balance.hpp"
 #include "pawprint/runtime/registry.hpp"
 #include "pawprint/skills/skill_support.hpp"
 

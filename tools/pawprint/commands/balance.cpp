@@ -10,7 +10,8 @@
 
 #include "command.hpp"
 #include "pawprint/kinematics/robot_model.hpp"
-#include "pawprint/kinematics/stance.hpp"
+#include "pawprint/kinematics/balance.hpp"
+#include "pawprint/kinematics/paw_choice.hpp"
 
 namespace {
 

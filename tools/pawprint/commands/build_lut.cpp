@@ -12,7 +12,7 @@
 
 #include "command.hpp"
 #include "floor_survey.hpp"
-#include "lookup_table.hpp"
+#include "pawprint/lookup_table/table.hpp"
 #include "pawprint/kinematics/robot_model.hpp"
 #include "progress_bar.hpp"
 

@@ -14,9 +14,9 @@
 
 #include "command.hpp"
 #include "floor_survey.hpp"
-#include "intrinsics_fit.hpp"
+#include "pawprint/calibration/intrinsics_fit.hpp"
 #include "pawprint/kinematics/robot_model.hpp"
-#include "pawprint/kinematics/stance.hpp"
+#include "pawprint/kinematics/camera_geometry.hpp"
 #include "progress_bar.hpp"
 
 namespace {

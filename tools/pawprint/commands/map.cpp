@@ -14,7 +14,7 @@
 #include "command.hpp"
 #include "pawprint/core/clock.hpp"
 #include "pawprint/core/errors.hpp"
-#include "pawprint/kinematics/stance.hpp"
+#include "pawprint/kinematics/camera_geometry.hpp"
 #include "pawprint/runtime/pipeline.hpp"
 #include "pawprint/vision/image_io.hpp"
 

@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "pawprint/core/errors.hpp"
-#include "pawprint/kinematics/stance.hpp"
+#include "pawprint/kinematics/camera_geometry.hpp"
 
 namespace pawprint {
 

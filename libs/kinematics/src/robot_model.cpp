@@ -257,6 +257,16 @@ std::filesystem::path default_robot_description_path(const std::filesystem::path
   if (const char* env = std::getenv("PAWPRINT_SOURCE_DIR"); env != nullptr && *env != '\0') {
     return fs::path(env) / relative;
   }
+#if defined(__linux__)
+  // An installed tool: <prefix>/bin/pawprint next to <prefix>/share/pawprint/robots/.
+  {
+    std::error_code ec;
+    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+    const fs::path installed = exe.parent_path().parent_path() / "share" / "pawprint" / "robots" /
+                               relative.filename();
+    if (!ec && fs::exists(installed, ec)) return installed;
+  }
+#endif
   if (std::error_code ec; !hint.empty() && fs::exists(hint / relative, ec)) return hint / relative;
   auto search_up = [&](fs::path dir) -> std::optional<fs::path> {
     std::error_code ec;

@@ -20,7 +20,7 @@
 #include <Eigen/Core>
 
 #include "pawprint/core/diagnostics.hpp"
-#include "pawprint/core/floor_mapper.hpp"
+#include "pawprint/core/geometry.hpp"
 #include "pawprint/core/leg_solver.hpp"
 #include "pawprint/core/types.hpp"
 
@@ -67,22 +67,6 @@ struct HeadSpec {
   Eigen::Vector3d camera_position_m = Eigen::Vector3d::Zero();  ///< zero pose
   /// Columns image-right, image-down, optical axis at the zero pose (orthonormal, right-handed).
   Eigen::Matrix3d camera_axes = Eigen::Matrix3d::Identity();
-};
-
-/// Pinhole intrinsics. Pixel coordinates as in core/image.hpp: u right, v down, pixel centres at
-/// integer coordinates (the top-left pixel's centre is (0, 0)), so a W×H image's centre is
-/// ((W−1)/2, (H−1)/2).
-/// A camera-frame direction (x right, y down, z optical) projects to
-///   u = cx + fx·x/z,  v = cy + fy·y/z.
-struct PinholeIntrinsics {
-  int width_px = 0;
-  int height_px = 0;
-  double fx_px = 0.0;
-  double fy_px = 0.0;
-  double cx_px = 0.0;
-  double cy_px = 0.0;
-  /// Bouguet/OpenCV order k1, k2, p1, p2, k3. Stored for reference; this model does not apply it.
-  std::array<double, 5> distortion{};
 };
 
 struct CameraSpec {
@@ -201,7 +185,8 @@ std::shared_ptr<const RobotModel> load_robot_model_text(const std::string& text,
 std::shared_ptr<const RobotModel> load_robot_model_or_throw(const std::filesystem::path& file);
 
 /// Where the repository's configs/robots/ers7.yaml is, first match of:
-/// $PAWPRINT_SOURCE_DIR/configs/robots/ers7.yaml; `source_dir_hint`/configs/robots/ers7.yaml (a
+/// $PAWPRINT_SOURCE_DIR/configs/robots/ers7.yaml; an installed tool's
+/// <prefix>/share/pawprint/robots/ers7.yaml; `source_dir_hint`/configs/robots/ers7.yaml (a
 /// compile-time PAWPRINT_SOURCE_DIR, say); configs/robots/ers7.yaml found walking up from the
 /// running executable; the same walking up from the current directory. Returns a path even if
 /// none exists (the loader then reports it).

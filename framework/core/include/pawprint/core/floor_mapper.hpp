@@ -8,30 +8,11 @@
 
 #include <Eigen/Core>
 
+#include "pawprint/core/geometry.hpp"
 #include "pawprint/core/plugin.hpp"
 #include "pawprint/core/types.hpp"
 
 namespace pawprint {
-
-/// The camera's pose in the body frame.
-struct CameraPose {
-  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
-  /// Columns: image-right (x), image-down (y) and optical axis (z) directions, in the body frame.
-  Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();
-};
-
-/// The floor plane in the body frame: points p with normal · p = offset_m; normal points up.
-struct FloorPlane {
-  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
-  double offset_m = 0.0;
-};
-
-/// Everything a mapper may use about the current view.
-struct ViewGeometry {
-  HeadAngles head;    ///< head joint angles at capture
-  CameraPose camera;  ///< from the head-chain kinematics
-  FloorPlane floor;   ///< from the stance (leg kinematics of the current joint angles)
-};
 
 enum class MappingStatus {
   ok,

@@ -1,4 +1,5 @@
-# reach_mark: find the red mark on the floor and put the nearest front paw on it (issue 7).
+# reach_mark: find the red mark on the floor and put the nearest front paw on it (the reach
+# mission, docs/background.md §10).
 # Run by the state_machine behaviour plugin; the skills are plugins/skills/*; see docs/reach_mark.md.
 schema_version: 1
 description: stand, search with the head, locate the mark, shift the weight, put the nearest front paw on it
@@ -46,7 +47,7 @@ states:
       - { on: succeeded, to: relocate }
       - { on: unbalanced, finish: unreachable }
       - { on: timeout, finish: timed_out }
-  - name: relocate                  # re-detect from the shifted stance (the issue's "re-detect before lowering")
+  - name: relocate                  # re-detect from the shifted stance ("re-detect before lowering", docs/background.md §10)
     skill: locate_mark
     params:
       frames: 5

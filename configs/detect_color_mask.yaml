@@ -1,4 +1,4 @@
-# Mark detection with the colour mask (the seed report's "virtual mask"), for
+# Mark detection with the colour mask (the origin report's "virtual mask", docs/background.md §8), for
 #   pawprint detect --config configs/detect_color_mask.yaml IMAGE... [--overlay OUT.png] [--mask OUT.png]
 # The defaults suit a red mark from dim to bright light; every key is listed by
 # `pawprint schema color_mask`. Tune the thresholds by looking at --mask.

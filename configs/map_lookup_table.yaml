@@ -1,4 +1,5 @@
-# Pixel → floor with the seed report's lookup table (the `lookup_table` mapper) and the
+# Pixel → floor with the origin report's lookup table (docs/background.md §8; the `lookup_table`
+# mapper) and the
 # colour-mask detector. The table was built at head (-1.0, 0, 0) rad in the default posture by
 #   pawprint build-lut --world configs/worlds/grey_floor_red_mark.yaml --head=-1.0,0,0 \
 #     --out configs/tables/ers7_head_-1.0_0_0.lut

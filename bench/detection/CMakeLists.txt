@@ -1,4 +1,5 @@
-# Google Benchmark for the detection plugins; prints the ratios the issue sets as targets.
+# Google Benchmark for the detection plugins; prints the ratios against the project's targets
+# (docs/background.md §10).
 # Run: build/bench/detection/bench_detection [--benchmark_repetitions=5]
 set(detection_tests ${CMAKE_CURRENT_SOURCE_DIR}/../../tests/detection)
 add_executable(bench_detection

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // Detection speed on 208×160 frames, every figure from this one binary and run, and the ratios the
-// issue sets (printed at the end):
+// project's targets set (docs/background.md §10), printed at the end:
 //   color_mask RGB   <= 5× (aim 3×) the time to read every byte of the frame
 //   color_mask RGB   >= 5× faster than OpenCV inRange + moments
 //   color_mask RGB   >= 50× faster than the straightforward sliding window, k = 9

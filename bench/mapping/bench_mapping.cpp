@@ -2,7 +2,8 @@
 // Mapping speed: one pixel → floor point, amortised over a batch of 4096 pixels spread over the
 // part of the image that sees the floor. calibration and lookup_table (the committed table, at its
 // pose) in the same run, each through FloorMapper::to_floor_batch (one call per batch: the figure
-// issue 6's targets, ≤ 20 ns and ≤ 5 ns per pixel, are about) and through to_floor (one virtual
+// mapping targets, ≤ 20 ns and ≤ 5 ns per pixel, docs/background.md §10, are about) and through
+// to_floor (one virtual
 // call and a FloorPoint with its reason string per pixel, as the pipeline maps one detection),
 // against a baseline that only reads the batch, and their ratios.
 #include <benchmark/benchmark.h>
@@ -35,7 +36,7 @@ struct Setup {
     const std::string dir = std::string(PAWPRINT_SOURCE_DIR) + "/configs/";
     calibration = load_pipeline(dir + "map_calibration.yaml", clock);
     table = load_pipeline(dir + "map_lookup_table.yaml", clock);
-    // The same table with `interpolation: nearest` (the seed report's per-pixel matrices).
+    // The same table with `interpolation: nearest` (the origin report's per-pixel matrices).
     table_nearest = load_pipeline_text("schema_version: 1\nrobot: {description: " + dir +
                                            "robots/ers7.yaml}\npipeline:\n  detection: "
                                            "{plugin: color_mask}\n  mapping:\n    plugin: "

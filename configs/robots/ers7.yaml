@@ -1,13 +1,13 @@
 # Sony AIBO ERS-7 robot description: the one source of every ERS-7 number in Pawprint.
 # Read by pawprint::load_robot_model (framework/src/kinematics/robot_loader.cpp); see
-# docs/kinematics.md. Facts and their derivations: ../shared/docs/ers7_facts.md.
+# docs/kinematics.md. Facts and their derivations: docs/background.md.
 #
-# Frame (ers7_facts.md §1): the body frame, origin at the centre of the four J1 anchors, x forward,
+# Frame (docs/background.md §1): the body frame, origin at the centre of the four J1 anchors, x forward,
 # y left, z up. Every point and axis is given at the zero pose (all joints 0: legs straight down,
 # head looking forward). Units are in the key names (_mm, _deg, _rad, _kg, _rad_s, _px); the
 # loader converts to metres and radians.
 #
-# Source tags (versions in ers7_facts.md §0):
+# Source tags (repositories and versions in docs/background.md §11):
 #   KIN    Tekkotsu project/ms/config/ERS-7.kin (kinematic tree)
 #   INFO   Tekkotsu Shared/ERS7Info.h (outputRanges, MaxOutputSpeed, camera, ball of foot)
 #   WB     Webots projects/robots/sony/aibo/protos/AiboErs7.proto (R2022a, FLU axes)

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// Head chain → camera pose against ers7_facts.md §2.5, and the pinhole intrinsics.
+// Head chain → camera pose against docs/background.md §4, and the pinhole intrinsics.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -54,7 +54,7 @@ TEST(CameraIntrinsics, FromFieldOfViewAndCalibration) {
   EXPECT_NEAR(cam.horizontal_fov_rad, 56.9 * kDeg, 1e-12);
   const PinholeIntrinsics& k = cam.intrinsics();
   EXPECT_FALSE(cam.use_calibrated);
-  EXPECT_NEAR(k.fx_px, 191.9, 0.05);  // ers7_facts.md §2.5: 104 / tan(28.45°)
+  EXPECT_NEAR(k.fx_px, 191.9, 0.05);  // docs/background.md §4: 104 / tan(28.45°)
   EXPECT_NEAR(k.fy_px, 80.0 / std::tan(22.6 * kDeg), 1e-9);
   EXPECT_DOUBLE_EQ(k.cx_px, 103.5);  // (208 − 1) / 2: pixel centres at integers
   EXPECT_DOUBLE_EQ(k.cy_px, 79.5);

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// The shipped ERS-7 description against the independent numbers of ers7_facts.md, and the sign
-// conventions of its §1.
+// The shipped ERS-7 description against the independent numbers of docs/background.md §2, and
+// the sign conventions of its §1.
 #include <gtest/gtest.h>
 
 #include "kin_test_support.hpp"
@@ -14,7 +14,7 @@ using test::kDeg;
 using test::kMm;
 using test::mm;
 
-// ers7_facts.md §2.2 gives these to 0.01 mm.
+// docs/background.md §2 gives these to 0.01 mm.
 constexpr double kFactsTol = 0.006 * kMm;
 
 void expect_near(const Eigen::Vector3d& got, const Eigen::Vector3d& want, double tol,
@@ -39,10 +39,10 @@ TEST(RobotModel, ZeroPoseBallCentresMatchFacts) {
 TEST(RobotModel, ZeroPoseKneesAndContactsMatchFacts) {
   const auto m = ers7();
   const LegAngles zero = LegAngles::Zero();
-  // Knee axis point = shoulder (±65, ±62.5, 0) + (±9, ±4.7, −69.5) (§2.1).
+  // Knee axis point = shoulder (±65, ±62.5, 0) + (±9, ±4.7, −69.5) (background.md §2).
   expect_near(m->leg_points(Leg::LF, zero).knee_m, mm(74, 67.2, -69.5), 1e-12, "LF knee");
   expect_near(m->leg_points(Leg::RH, zero).knee_m, mm(-74, -67.2, -69.5), 1e-12, "RH knee");
-  // Contact z = ball centre − 11.72 mm: front −146.46, hind −147.50 (§2.2).
+  // Contact z = ball centre − 11.72 mm: front −146.46, hind −147.50 (background.md §2).
   EXPECT_NEAR(m->leg_points(Leg::RF, zero).contact_m.z(), -146.46 * kMm, kFactsTol);
   EXPECT_NEAR(m->leg_points(Leg::LH, zero).contact_m.z(), -147.50 * kMm, kFactsTol);
   EXPECT_NEAR(m->ball_radius_m(), 23.433 / 2 * kMm, 1e-12);
@@ -63,7 +63,7 @@ TEST(RobotModel, LeftAndRightAreMirrorImages) {
   }
 }
 
-// ers7_facts.md §1: rotator + swings the paw away from the body (forward on the front legs,
+// docs/background.md §1: rotator + swings the paw away from the body (forward on the front legs,
 // backward on the hind legs); elevator + lifts it outward; knee + bends the knee.
 TEST(RobotModel, JointSignConventions) {
   const auto m = ers7();
@@ -80,7 +80,7 @@ TEST(RobotModel, JointSignConventions) {
     EXPECT_GT(p2.z(), p0.z()) << leg_name(leg) << " j2 lifts";
     EXPECT_GT(away * (p3.x() - p0.x()), 0.0) << leg_name(leg) << " j3";
     // Bending: the shank leans toward the body at 0, so the leg is longest at a small positive
-    // knee angle (ers7_facts.md §4: 11.8° front, 18.9° hind); beyond it + folds the leg up.
+    // knee angle (docs/background.md §6: 11.8° front, 18.9° hind); beyond it + folds the leg up.
     const Eigen::Vector3d s = m->leg_ik(leg).intersection_m();
     const Eigen::Vector3d b30 = m->leg_points(leg, LegAngles(0, 0, 30 * kDeg)).ball_centre_m;
     const Eigen::Vector3d b40 = m->leg_points(leg, LegAngles(0, 0, 40 * kDeg)).ball_centre_m;
@@ -124,7 +124,7 @@ TEST(RobotModel, LimitsAndSpeedsAreInfoOutputRanges) {
 
 TEST(RobotModel, MassesAndCentreOfMass) {
   const auto m = ers7();
-  EXPECT_NEAR(m->total_mass_kg(), 1.628, 1e-9);  // ers7_facts.md §2.8
+  EXPECT_NEAR(m->total_mass_kg(), 1.628, 1e-9);  // docs/background.md §5
   // By hand from the description's masses at the zero pose (x: only the head chain and the tail
   // break the fore–aft symmetry; z: trunk −20, head chain up to 114, legs down to −109.5 mm):
   //   x = (−0.006·102 + 0.015·67.5 + 0.01·67.5 + 0.19·107.5 + 0.01·56.5) / 1.628 = 13.5537 mm

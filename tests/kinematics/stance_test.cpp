@@ -25,7 +25,7 @@ TEST(Polygon, HullAndMargin) {
   EXPECT_NEAR(polygon_margin(tri, {0.5, 0.5}), 0.5, 1e-15);
 }
 
-// ers7_facts.md §2.2 ball centres at the zero pose: front (68.97, ±67.20, −134.74), hind
+// docs/background.md §2 ball centres at the zero pose: front (68.97, ±67.20, −134.74), hind
 // (−60.47, ±67.20, −135.78) mm. The four are coplanar (left/right symmetric), so the floor is the
 // plane through them, 11.7165 mm lower.
 TEST(Stance, ZeroPoseFloorFromFacts) {
@@ -97,12 +97,12 @@ TEST(Balance, NeutralStandIsStableOnFourFeet) {
   const Balance b = compute_balance(*m, m->default_posture());
   EXPECT_EQ(b.support_polygon_m.size(), 4u);
   EXPECT_GT(b.margin_m, 0.05);
-  // The head puts the COM ahead of the body origin (ers7_facts.md §2.8 masses, head forward).
+  // The head puts the COM ahead of the body origin (docs/background.md §5 masses, head forward).
   EXPECT_GT(b.com_m.x(), 0.01);
 }
 
 // From the neutral stand the COM is outside the triangle of the three other feet when a front
-// paw lifts (mujoco_notes.md §4: 7.5 mm outside on a similar model; it tipped over). After the
+// paw lifts (docs/background.md §9: 7.5 mm outside on a similar model; it tipped over). After the
 // shift it is at least the margin inside, checked again from scratch on the new joint angles.
 TEST(Balance, LiftingAFrontPawNeedsAndGetsAShift) {
   const auto m = ers7();

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // The calibration mapper against independent expectations: points on the floor projected into the
 // image with the pinhole model written out here must map back to themselves, and at the zero head
-// pose the floor distance follows from the camera height of ers7_facts.md §2.5 by trigonometry.
+// pose the floor distance follows from the camera height of docs/background.md §4 by trigonometry.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -34,7 +34,7 @@ TEST(CalibrationMapper, ZeroHeadPoseMatchesTrigonometryFromTheFacts) {
   for (double v : {100.0, 130.0, 159.0}) {
     const FloorPoint f = mapper->to_floor({k.cx_px, v}, view);
     ASSERT_TRUE(f.ok()) << f.reason;
-    // ers7_facts.md §2.5: camera at (148.56, 0, 84.90) mm looking along +x at the zero pose.
+    // docs/background.md §4: camera at (148.56, 0, 84.90) mm looking along +x at the zero pose.
     const double depression = std::atan((v - k.cy_px) / k.fy_px);
     const double expected_x = 0.14856 + (0.08490 + h) / std::tan(depression);
     EXPECT_NEAR(f.point_m.x(), expected_x, 2e-5) << "v=" << v;

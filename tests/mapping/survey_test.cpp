@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // Both mappers in the simulator against the supervisor's ground truth (sim::FloorSurvey): the
-// accuracy bounds of issue 6 on a small sample, a lookup table built by the survey the way
+// mapping bounds (docs/background.md §10) on a sample, a lookup table built by the survey the way
 // `pawprint build-lut` builds it, and the intrinsics the survey's observations imply.
 #include <gtest/gtest.h>
 
@@ -76,7 +76,8 @@ std::unique_ptr<FloorMapper> built_table_mapper(sim::FloorSurvey& survey, const 
   return test::make_mapper("lookup_table", "{ tables: [" + file.string() + "] }");
 }
 
-// Issue 6's bounds on a small sample: median ≤ 2 mm, p95 ≤ 5 mm within 25 cm of the shoulders
+// The mapping targets (docs/background.md §10) on a small sample: median ≤ 2 mm, p95 ≤ 5 mm
+// within 25 cm of the shoulders
 // with the true pixel, for both mappers at the table's pose.
 TEST(MappingAccuracy, BothMappersMeetTheBoundsWithTheTruePixel) {
   sim::FloorSurvey survey = make_survey(kHead);
@@ -106,7 +107,7 @@ TEST(MappingAccuracy, BothMappersMeetTheBoundsWithTheTruePixel) {
 }
 
 // pawprint calibrate's fit from survey observations at three head poses recovers the intrinsics
-// the simulator renders with (issue 6: within 1%).
+// the simulator renders with (the mapping targets, docs/background.md §10: within 1%).
 TEST(IntrinsicsFit, RecoversTheRenderedCameraFromTheSurvey) {
   std::vector<IntrinsicsObservation> obs;
   PinholeIntrinsics truth;

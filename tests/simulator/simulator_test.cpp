@@ -237,7 +237,7 @@ TEST(Camera, MarkAppearsAtPinholePredictedPixel) {
   ASSERT_GT(n_red, 50);
   const Eigen::Vector2d c_red = sum_red / n_red, c_exp = sum_exp / n_exp;
   RecordProperty("centroid_error_px", std::to_string((c_red - c_exp).norm()));
-  // The issue asks for < 1 px; measured ≈ 0.04 px, so hold it to 0.25 px: a half-pixel
+  // Target < 1 px (docs/background.md §10); measured ≈ 0.04 px, so hold it to 0.25 px: a half-pixel
   // convention slip (corner vs centre origin) would show as 0.5 px.
   EXPECT_LT((c_red - c_exp).norm(), 0.25)
       << "rendered " << c_red.transpose() << " predicted " << c_exp.transpose();

@@ -111,8 +111,8 @@ namespace pawprint::sim {
 namespace {
 
 // The shipped main job (configs/reach_mark.yaml: state_machine running behaviors/reach_mark.yaml),
-// one deterministic episode through every state (the CI sample of issue 7 is
-// reach_sample_test.cpp).
+// one deterministic episode through every state (the reach mission's CI sample of
+// docs/background.md §10 is reach_sample_test.cpp).
 TEST(ReachMarkConfig, DefaultEpisodePutsThePawOnTheMark) {
   EpisodeOptions o;
   o.max_time_s = 40.0;

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
-// Issue 7's CI sample: a small deterministic batch of the shipped main job
+// The reach mission's CI sample (docs/background.md §10): a deterministic batch of the main job
 // (configs/reach_mark.yaml) on the simulator, judged by the simulator's ground truth, against the
-// issue's bounds: every reachable mark within 10 mm (≥ 98 % of 10 is all 10), median ≤ 4 mm,
+// mission's bounds: every reachable mark within 10 mm (≥ 98 % of 10 is all 10), median ≤ 4 mm,
 // p95 ≤ 8 mm, no falls, every out-of-reach mark ends `unreachable`.
 //
 // The episodes are `pawprint eval`'s (evaluation.hpp: the same region file, draw per (seed,

@@ -3,7 +3,7 @@
 // configs/eval/*.yaml), the episode spec drawn from (seed, index, region) — where the mark goes,
 // whether it is reachable, and the world variation (floor, lighting, distractors) — the world
 // variant built from it, and the report (JSON summaries broken down by configuration and by
-// variation, the issue-7 targets, Markdown).
+// variation, the reach mission's targets of docs/background.md §10, Markdown).
 //
 // Every draw depends only on (seed, index): shards, reruns and every configuration of one run
 // see the same episodes. Marks and variations use separate random streams, so turning a
@@ -117,7 +117,7 @@ nlohmann::json variation_json(const EpisodeSpec& spec);
 nlohmann::json episode_record(const EpisodeSpec& spec, const std::string& config,
                               const EpisodeResult& result);
 
-/// The issue-7 targets per configuration.
+/// The reach mission's targets per configuration (docs/background.md §10).
 struct Targets {
   double min_success_rate = 0.98;  ///< on reachable marks
   double max_median_mm = 4.0;

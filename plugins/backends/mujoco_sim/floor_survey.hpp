@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// The supervisor's floor survey (the seed report's way of building correspondence matrices): the
+// The supervisor's floor survey (the origin report's way of building correspondence matrices,
+// docs/background.md §8): the
 // robot stands still at one posture and head pose while the supervisor moves a small mark over
 // the floor; each rendered frame tells which pixel sees it. Used by `pawprint build-lut` (tables),
 // `pawprint calibrate` (intrinsics) and `pawprint map-accuracy` (ground truth).

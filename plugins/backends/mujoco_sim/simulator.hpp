@@ -3,7 +3,8 @@
 // robot description (RobotModel), so every geometric number comes from configs/robots/*.yaml.
 // Physics steps at a fixed period; the head camera renders offscreen on the CPU through OSMesa.
 //
-// This class is also the supervisor (the report's Webots supervisor): ground truth, placing and
+// This class is also the supervisor (the origin report's Webots supervisor,
+// docs/background.md §8): ground truth, placing and
 // moving marks, teleporting the robot, reset. The mujoco_sim backend plugin wraps it.
 //
 // World frame: origin on the floor, z up. The robot's body frame is the trunk body's frame.

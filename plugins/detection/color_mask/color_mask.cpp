@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// The `color_mask` detection plugin: the seed report's "virtual mask" (see color_mask_core.hpp and
+// The `color_mask` detection plugin: the origin report's "virtual mask" (see color_mask_core.hpp,
 // README.md).
 #include <optional>
 #include <stdexcept>

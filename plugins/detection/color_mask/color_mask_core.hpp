@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // The colour-mask detector without the plugin shell (so it can be tested and benchmarked on its
-// own). The algorithm, from the seed report's "virtual mask" (§2.2):
+// own). The algorithm, from the origin report's "virtual mask" (its §2.2; docs/background.md §8):
 //
 //  1. Every pixel is tested against the mark colour (vision/mark_color.hpp), in the frame's own
 //     colour space unless told otherwise.

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// The shape detector without the plugin shell: the seed report's "shape recognition" (§1.2.2).
+// The shape detector without the plugin shell: the origin report's "shape recognition"
+// (its §1.2.2; docs/background.md §8).
 //
 //  0. The mark colour test over the frame. With the colour gate on (the default), a shape must be
 //     mostly mark-coloured, so the search below runs only in the box around the mark-coloured
@@ -12,7 +13,7 @@
 //     encloses a region) and the edges are dilated by one pixel to close small gaps.
 //  3. Shape evidence for every region the edges enclose (a hole contour of the edge image):
 //     - square: the polygon approximation has four corners, is convex and fills the region. A
-//       square seen in perspective is a trapezoid: still four convex corners (the seed report
+//       square seen in perspective is a trapezoid: still four convex corners (the origin report
 //       feared perspective would break shape recognition; it does not). A square partly hidden
 //       by something in front of it (the robot's paw) is not convex: its convex hull stands in
 //       for it (occluded_square_residual);

@@ -3,7 +3,8 @@
 // optional radial distortion) placed at the camera pose of the current head angles; the floor
 // point is where that ray meets the floor plane of the current stance. Because both come from the
 // live kinematics (ViewGeometry), it works for any head pose, not only the one it was calibrated
-// in. (The seed report's §3 treats (M·T)^-1 as mapping a pixel to a point; it maps it to a ray.)
+// in. (The origin report's §3 treats (M·T)^-1 as mapping a pixel to a point; it maps it to a ray:
+// docs/background.md §8.)
 #include <cmath>
 #include <optional>
 

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// Intrinsic calibration (the seed report's §3.2): pinhole fx, fy, cx, cy from observations of
+// Intrinsic calibration (the origin report's §3.2, docs/background.md §8): pinhole fx, fy, cx, cy
+// from observations of
 // floor points at known body-frame positions, with the camera pose known from the head-chain
 // kinematics. For a known pose the projection u = cx + fx·x/z, v = cy + fy·y/z is linear in
 // (fx, cx) and in (fy, cy), so linear least squares gives the exact minimiser of the squared

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// The lookup-table file of the `lookup_table` mapper (the seed report's correspondence matrices):
+// The lookup-table file of the `lookup_table` mapper (the origin report's correspondence matrices,
+// docs/background.md §8):
 // for every pixel of the image, the floor point it sees at one head pose and stance, or "none".
 // Format (docs/mapping.md): a YAML text header ending with the line `end_header`, then the body,
 // width × height cells, row-major from the top-left pixel, each two little-endian float32: the
@@ -82,7 +83,8 @@ class LookupTable {
   /// or out_of_range at the rim of the valid region): no extrapolation. Pixels outside
   /// [-0.5, W-0.5] × [-0.5, H-0.5] are outside_image; between the outermost pixel centres and the
   /// image edge the edge cells are used. Always inlined: it is the whole per-pixel cost of the
-  /// mapper (issue 6: ≤ 5 ns), and a call returning the struct through memory doubles it.
+  /// mapper (docs/background.md §10: ≤ 5 ns), and a call returning the struct through memory
+  /// doubles it.
 #if defined(__GNUC__)
   __attribute__((always_inline))
 #endif
@@ -111,7 +113,7 @@ class LookupTable {
     return out;
   }
 
-  /// The cell of the pixel that contains (u, v), with no interpolation: the seed report's
+  /// The cell of the pixel that contains (u, v), with no interpolation: the origin report's
   /// correspondence matrices exactly. Up to half a pixel coarser than lookup() and about half
   /// its cost. Statuses as lookup().
 #if defined(__GNUC__)

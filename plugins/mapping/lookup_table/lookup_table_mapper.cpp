@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// lookup_table: the seed report's correspondence matrices. Each table (lookup_table.hpp) holds the
+// lookup_table: the origin report's correspondence matrices (docs/background.md §8). Each table
+// (lookup_table.hpp) holds the
 // floor point of every pixel at one head pose and stance; the mapper uses the table whose pose
 // matches the current one, and reports pose_not_calibrated when none does. Build tables with
 // `pawprint build-lut` (docs/mapping.md).
@@ -177,7 +178,8 @@ class LookupTableMapper final : public FloorMapper {
   }
 
 #ifdef PAWPRINT_LUT_AVX2
-  // map_pixel<false> for four pixels at a time (issue 6: <= 5 ns per pixel, which the scalar
+  // map_pixel<false> for four pixels at a time (docs/background.md §10: <= 5 ns per pixel, which
+  // the scalar
   // lookup does not reach). The same operations in the same order and precision as
   // LookupTable::lookup and map_pixel, so each point is bit-for-bit what to_floor gives (a test
   // checks it). A group of four in which any pixel is not ok (outside the image, no floor point,

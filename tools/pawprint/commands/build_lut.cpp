@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // `pawprint build-lut --world W --head TILT,PAN,NOD --out FILE [--robot R] [--step-px S]`:
-// builds a lookup table for the `lookup_table` mapper in the simulator, the seed report's way: the
+// builds a lookup table for the `lookup_table` mapper in the simulator, the origin report's way
+// (docs/background.md §8): the
 // supervisor moves a small disc over the floor in front of the camera (one position per pixel of
 // a grid every S pixels), each rendered frame gives the pixel that sees it, and the table is
 // filled from those samples (lut::fill_from_samples). Progress on stderr. Exit 2 for bad input,

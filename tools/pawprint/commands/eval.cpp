@@ -5,8 +5,9 @@
 // mark placed from (seed, index) in the region file's reachable band or, for a share
 // (--unreachable-share), out of reach, where the right outcome is `unreachable`; the world varies
 // per episode (floor, lighting, distractors) when asked. Every config sees the same marks and
-// worlds. Writes DIR/eval.json and DIR/eval.md: per configuration the summary, the issue-7
-// targets with pass/fail, and the breakdown by floor, lighting and distractors.
+// worlds. Writes DIR/eval.json and DIR/eval.md: per configuration the summary, the reach
+// mission's targets (docs/background.md §10) with pass/fail, and the breakdown by floor,
+// lighting and distractors.
 // `pawprint eval merge A.json B.json... [--out DIR]` joins shard reports into one.
 // Exit 0 when every target passes, 1 when one fails, 2 for bad options, config or reports.
 // Sampling, variations and the report live in plugins/backends/mujoco_sim/evaluation.hpp.

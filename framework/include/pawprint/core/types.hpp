@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // Value types shared by every stage. SI units: metres, radians, seconds.
-// Frames: "body" is the ERS-7 body frame of ers7_facts.md §1 (origin at the centre of the four
+// Frames: "body" is the ERS-7 body frame of docs/background.md §1 (origin at the centre of the four
 // J1 anchors, x forward, y left, z up).
 #pragma once
 

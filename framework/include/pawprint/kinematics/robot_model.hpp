@@ -3,7 +3,7 @@
 // forward kinematics of the legs and the head chain, the exact leg IK, joint limits and masses.
 //
 // Every geometric quantity is given at the zero pose (all joint angles 0) in the body frame of
-// ers7_facts.md §1 (origin at the centre of the four J1 anchors, x forward, y left, z up). A joint
+// docs/background.md §1 (origin at the centre of the J1 anchors, x forward, y left, z up). A joint
 // is a revolute axis through a point; at joint angles q the chain is the product of exponentials
 //   x(q) = T1(q1) T2(q2) T3(q3) x0,   Ti(q) x = point_i + Rot(axis_i, q) (x − point_i),
 // so the code is driven by the description and holds no ERS-7 number of its own.

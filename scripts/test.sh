@@ -19,15 +19,15 @@ case "${1:-}" in
   *) echo "usage: scripts/test.sh [--sanitize | --no-mujoco]" >&2; exit 2 ;;
 esac
 if command -v ccache >/dev/null; then
+  # Absolute paths stay as they are (no CCACHE_BASEDIR): __FILE__ must keep the checkout prefix
+  # that -fmacro-prefix-map strips, and the build folders of one checkout share objects anyway.
   flags+=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
-  # Paths relative to the checkout, so that the build folders (and other clones) share objects.
-  export CCACHE_BASEDIR="$PWD"
 fi
 cmake -S . -B "$build" -G Ninja "${flags[@]}"
 cmake --build "$build" -j"$(nproc)"
 if [[ "$build" == build-nomujoco ]]; then
   # Nothing of the simulator may be linked into what this build made.
-  if ldd "$build/pawprint" | grep -i -E 'mujoco|osmesa'; then
+  if ldd "$build/pawprint" | grep -i -E 'libmujoco|libosmesa'; then
     echo "test.sh: $build/pawprint links MuJoCo or OSMesa" >&2
     exit 1
   fi

@@ -5,6 +5,7 @@
 
 #include "pawprint/core/behavior.hpp"
 #include "pawprint/core/clock.hpp"
+#include "pawprint/core/enum_names.hpp"
 #include "pawprint/core/errors.hpp"
 #include "pawprint/core/image.hpp"
 #include "pawprint/core/joint_command.hpp"
@@ -18,6 +19,22 @@ constexpr std::array<std::string_view, kJointCount> kJointNames{
     "head_tilt", "head_pan", "head_nod", "lf_j1",     "lf_j2",    "lf_j3",
     "rf_j1",     "rf_j2",    "rf_j3",    "lh_j1",     "lh_j2",    "lh_j3",
     "rh_j1",     "rh_j2",    "rh_j3",    "tail_tilt", "tail_pan", "mouth"};
+constexpr EnumName<MappingStatus> kMappingStatusNames[] = {
+    {MappingStatus::ok, "ok"},
+    {MappingStatus::above_horizon, "above_horizon"},
+    {MappingStatus::out_of_range, "out_of_range"},
+    {MappingStatus::outside_image, "outside_image"},
+    {MappingStatus::pose_not_calibrated, "pose_not_calibrated"}};
+constexpr EnumName<IkStatus> kIkStatusNames[] = {{IkStatus::ok, "ok"},
+                                                 {IkStatus::out_of_reach, "out_of_reach"},
+                                                 {IkStatus::joint_limit, "joint_limit"}};
+constexpr EnumName<BehaviorStatus> kBehaviorStatusNames[] = {
+    {BehaviorStatus::running, "running"},
+    {BehaviorStatus::succeeded, "succeeded"},
+    {BehaviorStatus::failed, "failed"}};
+constexpr EnumName<PixelFormat> kPixelFormatNames[] = {{PixelFormat::rgb8, "rgb8"},
+                                                       {PixelFormat::ycbcr_ers7, "ycbcr_ers7"},
+                                                       {PixelFormat::mono8, "mono8"}};
 }  // namespace
 
 std::string_view leg_name(Leg leg) { return kLegNames[static_cast<std::size_t>(leg)]; }
@@ -45,46 +62,20 @@ JointId leg_joint(Leg leg, int index) {
 }
 
 std::string_view mapping_status_name(MappingStatus status) {
-  switch (status) {
-    case MappingStatus::ok:
-      return "ok";
-    case MappingStatus::above_horizon:
-      return "above_horizon";
-    case MappingStatus::out_of_range:
-      return "out_of_range";
-    case MappingStatus::outside_image:
-      return "outside_image";
-    case MappingStatus::pose_not_calibrated:
-      return "pose_not_calibrated";
-  }
-  return "?";
+  return enum_name(kMappingStatusNames, status);
 }
 
-std::string_view ik_status_name(IkStatus status) {
-  switch (status) {
-    case IkStatus::ok:
-      return "ok";
-    case IkStatus::out_of_reach:
-      return "out_of_reach";
-    case IkStatus::joint_limit:
-      return "joint_limit";
-  }
-  return "?";
-}
+std::string_view ik_status_name(IkStatus status) { return enum_name(kIkStatusNames, status); }
 
 std::string_view behavior_status_name(BehaviorStatus status) {
-  switch (status) {
-    case BehaviorStatus::running:
-      return "running";
-    case BehaviorStatus::succeeded:
-      return "succeeded";
-    case BehaviorStatus::failed:
-      return "failed";
-  }
-  return "?";
+  return enum_name(kBehaviorStatusNames, status);
 }
 
 // --- images -----------------------------------------------------------------------------------
+
+std::string_view pixel_format_name(PixelFormat format) {
+  return enum_name(kPixelFormatNames, format);
+}
 
 int row_bytes(PixelFormat format, int width) {
   switch (format) {

@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 
 #include "length_text.hpp"
+#include "pawprint/core/enum_names.hpp"
 #include "pawprint/kinematics/polygon.hpp"
 
 namespace pawprint {
@@ -21,18 +22,15 @@ std::vector<Eigen::Vector2d> triangle_of(const FloorFrame& f, const Stance& s, L
   return convex_hull(pts);
 }
 
+constexpr EnumName<ShiftStatus> kShiftStatusNames[] = {
+    {ShiftStatus::ok, "ok"},
+    {ShiftStatus::margin_too_large, "margin_too_large"},
+    {ShiftStatus::joint_limit, "joint_limit"}};
+
 }  // namespace
 
 std::string_view shift_status_name(ShiftStatus status) {
-  switch (status) {
-    case ShiftStatus::ok:
-      return "ok";
-    case ShiftStatus::margin_too_large:
-      return "margin_too_large";
-    case ShiftStatus::joint_limit:
-      return "joint_limit";
-  }
-  return "?";
+  return enum_name(kShiftStatusNames, status);
 }
 
 Balance compute_balance(const RobotModel& model, const JointVector& joints,

@@ -31,18 +31,6 @@ struct Options {
   int overlay_scale = 3;
 };
 
-const char* format_name(pawprint::PixelFormat f) {
-  switch (f) {
-    case pawprint::PixelFormat::rgb8:
-      return "rgb8";
-    case pawprint::PixelFormat::ycbcr_ers7:
-      return "ycbcr_ers7";
-    case pawprint::PixelFormat::mono8:
-      return "mono8";
-  }
-  return "?";
-}
-
 // OUT.png for one image; OUT_<file name of the image, '.' → '_'>.png for several.
 fs::path output_for(const std::string& out, const std::string& image, bool several) {
   if (!several) return out;
@@ -122,13 +110,13 @@ void run(const Options& o) {
       out.push_back({{"image", path},
                      {"width", frame.image.width},
                      {"height", frame.image.height},
-                     {"format", format_name(frame.image.format)},
+                     {"format", std::string(pawprint::pixel_format_name(frame.image.format))},
                      {"detector", plugin},
                      {"detections", list}});
       continue;
     }
     std::cout << fmt::format("{} ({}x{} {}, {}): ", path, frame.image.width, frame.image.height,
-                             format_name(frame.image.format), plugin);
+                             std::string(pawprint::pixel_format_name(frame.image.format)), plugin);
     if (found.empty()) {
       std::cout << "no mark\n";
       continue;

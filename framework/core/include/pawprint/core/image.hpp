@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string_view>
 #include <vector>
 
 #include "pawprint/core/types.hpp"
@@ -21,6 +22,9 @@ enum class PixelFormat : std::uint8_t {
   /// 1 byte per pixel (masks, grey images); stride >= width.
   mono8,
 };
+
+/// "rgb8", "ycbcr_ers7", "mono8" (the words configs and JSON use).
+std::string_view pixel_format_name(PixelFormat format);
 
 /// Bytes in one image row of `format` (without padding).
 int row_bytes(PixelFormat format, int width);

@@ -8,6 +8,11 @@
 
 namespace pawprint {
 
+/// The z component of the cross product of two floor vectors (> 0: b is counter-clockwise of a).
+inline double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
+
 /// Convex hull, counter-clockwise, of floor points (duplicates and collinear points removed).
 std::vector<Eigen::Vector2d> convex_hull(std::vector<Eigen::Vector2d> points);
 /// Signed distance of `p` to a convex counter-clockwise polygon: > 0 inside (distance to the

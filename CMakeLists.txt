@@ -12,6 +12,9 @@ endif()
 option(PAWPRINT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(PAWPRINT_BUILD_TESTS "Build the tests" ON)
 option(PAWPRINT_BUILD_BENCH "Build the Google Benchmark binaries in bench/" ON)
+# OFF: no MuJoCo or OSMesa; no sim/ library, mujoco_sim backend, simulator tests or
+# bench/simulator. The pawprint tool's simulator commands then exit 2 saying so.
+option(PAWPRINT_WITH_MUJOCO "Build the MuJoCo simulator (sim/, the mujoco_sim backend)" ON)
 
 add_compile_options(-Wall -Wextra -Werror)
 # __FILE__ relative to the repo, so plugin sources read the same in every checkout.
@@ -39,6 +42,9 @@ find_package(nlohmann_json 3 REQUIRED)
 include(cmake/PawprintPlugin.cmake)
 
 add_subdirectory(framework)
+if(PAWPRINT_WITH_MUJOCO)
+  add_subdirectory(sim)
+endif()
 
 # Plugins and behaviours are discovered: a new folder with a CMakeLists.txt is all it takes.
 file(GLOB pawprint_plugin_lists CONFIGURE_DEPENDS

@@ -1,12 +1,22 @@
 # One gtest executable per test folder; each folder has its own CMakeLists.txt using
 # pawprint_add_test(). Folders are discovered. tests/support/ holds headers shared by them.
+# SIMULATOR: the executable needs the simulator (pawprint_sim, the mujoco_sim plugin); with
+# PAWPRINT_WITH_MUJOCO=OFF it is not built (and its tests do not exist).
 set(PAWPRINT_TEST_SUPPORT_DIR ${CMAKE_CURRENT_SOURCE_DIR}/support)
 function(pawprint_add_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBRARIES" ${ARGN})
+  cmake_parse_arguments(T "SIMULATOR" "" "SOURCES;LIBRARIES" ${ARGN})
+  if(T_SIMULATOR AND NOT PAWPRINT_WITH_MUJOCO)
+    return()
+  endif()
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE pawprint_framework GTest::gtest GTest::gtest_main GTest::gmock
                         ${T_LIBRARIES})
-  pawprint_link_plugins(${name})
+  if(T_SIMULATOR)
+    target_link_libraries(${name} PRIVATE pawprint_sim)
+    pawprint_link_plugins(${name} SIMULATOR)
+  else()
+    pawprint_link_plugins(${name})
+  endif()
   target_include_directories(${name} PRIVATE ${PAWPRINT_TEST_SUPPORT_DIR})
   target_compile_definitions(${name} PRIVATE
     PAWPRINT_SOURCE_DIR="${CMAKE_SOURCE_DIR}" PAWPRINT_BINARY_DIR="${CMAKE_BINARY_DIR}")

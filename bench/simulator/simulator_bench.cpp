@@ -14,7 +14,7 @@
 
 #include "pawprint/kinematics/robot_model.hpp"
 #include "pawprint/runtime/registry.hpp"
-#include "simulator.hpp"
+#include "pawprint/sim/simulator.hpp"
 
 namespace {
 

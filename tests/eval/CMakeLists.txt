@@ -1,1 +1,2 @@
-pawprint_add_test(test_eval SOURCES eval_test.cpp)
+# pawprint eval's parts (pawprint_sim): only with PAWPRINT_WITH_MUJOCO=ON.
+pawprint_add_test(test_eval SIMULATOR SOURCES eval_test.cpp LIBRARIES pawprint_reach_report)

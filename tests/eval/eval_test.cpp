@@ -8,8 +8,11 @@
 #include <algorithm>
 #include <set>
 
-#include "episode.hpp"
-#include "evaluation.hpp"
+#include "pawprint/sim/episode.hpp"
+#include "pawprint/sim/eval/report.hpp"
+#include "pawprint/sim/eval/sampling.hpp"
+#include "pawprint/sim/eval/statistics.hpp"
+#include "pawprint/skills/reach_report.hpp"
 
 namespace pawprint::sim {
 namespace {
@@ -311,6 +314,7 @@ Eigen::Vector3d bottom_mean(const Image& image) {
 TEST(EvalEpisode, FloorVariationChangesWhatTheHeadSees) {
   const std::string config = kSource + "/configs/reach_mark.yaml";
   EpisodeOptions o;
+  o.probe = skills::reach_report();
   o.max_time_s = 0.1;
   o.snapshots = true;
   o.third_width_px = 32;

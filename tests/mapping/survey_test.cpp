@@ -4,11 +4,11 @@
 // `pawprint build-lut` builds it, and the intrinsics the survey's observations imply.
 #include <gtest/gtest.h>
 
-#include "floor_survey.hpp"
 #include "intrinsics_fit.hpp"
 #include "lookup_table.hpp"
 #include "mapping_test_support.hpp"
 #include "pawprint/kinematics/stance.hpp"
+#include "pawprint/sim/floor_survey.hpp"
 
 namespace pawprint {
 namespace {

@@ -18,8 +18,8 @@
 #include "pawprint/runtime/pipeline.hpp"
 #include "pawprint/runtime/registry.hpp"
 #include "pawprint/runtime/scheduler.hpp"
+#include "pawprint/sim/simulator.hpp"
 #include "pawprint/vision/color.hpp"
-#include "simulator.hpp"
 
 namespace pawprint::sim {
 namespace {

@@ -1,4 +1,8 @@
-pawprint_add_test(test_skills SOURCES skills_test.cpp skill_sequence.cpp reach_episode_test.cpp)
+pawprint_add_test(test_skills SOURCES skills_test.cpp)
+# The skills end to end in the simulator (only with PAWPRINT_WITH_MUJOCO=ON).
+pawprint_add_test(test_reach_episode SIMULATOR
+  SOURCES skill_sequence.cpp reach_episode_test.cpp LIBRARIES pawprint_reach_report)
 # Issue 7's CI sample (10 simulated episodes of configs/reach_mark.yaml, ~45 s): its own binary so
 # `ctest -R Issue7CiSample` runs (or skips) it alone.
-pawprint_add_test(test_reach_sample SOURCES reach_sample_test.cpp)
+pawprint_add_test(test_reach_sample SIMULATOR SOURCES reach_sample_test.cpp
+  LIBRARIES pawprint_reach_report)

@@ -6,8 +6,9 @@
 #include <algorithm>
 #include <fstream>
 
-#include "episode.hpp"
 #include "pawprint/kinematics/robot_model.hpp"
+#include "pawprint/sim/episode.hpp"
+#include "pawprint/skills/reach_report.hpp"
 
 namespace pawprint::sim {
 namespace {
@@ -54,6 +55,7 @@ class ReachEpisode : public ::testing::TestWithParam<Case> {};
 TEST_P(ReachEpisode, PawLandsOnTheMarkWithoutFalling) {
   const Case c = GetParam();
   EpisodeOptions o;
+  o.probe = skills::reach_report();
   o.mark_position_m = Eigen::Vector2d(c.x, c.y);
   o.max_time_s = 40.0;
   const EpisodeResult r = run_episode(write_config("skills_sequence.yaml", kSequence), o);
@@ -80,6 +82,7 @@ INSTANTIATE_TEST_SUITE_P(Marks, ReachEpisode,
 
 TEST(ReachEpisodeUnreachable, FarMarkEndsUnreachableStanding) {
   EpisodeOptions o;
+  o.probe = skills::reach_report();
   o.mark_position_m = Eigen::Vector2d(0.40, 0.0);
   o.max_time_s = 40.0;
   const EpisodeResult r = run_episode(write_config("skills_sequence_far.yaml", kSequence), o);
@@ -93,6 +96,7 @@ TEST(ReachEpisodeUnreachable, FarMarkEndsUnreachableStanding) {
 // checks the whole path, so the episode ends `unreachable` before the weight shift, standing.
 TEST(ReachEpisodeUnreachable, MarkInsideThePawLineIsRejectedBeforeTheShift) {
   EpisodeOptions o;
+  o.probe = skills::reach_report();
   o.mark_position_m = Eigen::Vector2d(0.109, 0.039);
   o.max_time_s = 40.0;
   const EpisodeResult r = run_episode(write_config("skills_sequence_inside.yaml", kSequence), o);
@@ -115,6 +119,7 @@ namespace {
 // reach_sample_test.cpp).
 TEST(ReachMarkConfig, DefaultEpisodePutsThePawOnTheMark) {
   EpisodeOptions o;
+  o.probe = skills::reach_report();
   o.max_time_s = 40.0;
   const EpisodeResult r =
       run_episode(std::filesystem::path(PAWPRINT_SOURCE_DIR) / "configs/reach_mark.yaml", o);

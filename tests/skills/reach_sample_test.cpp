@@ -11,8 +11,11 @@
 
 #include <cstdio>
 
-#include "episode.hpp"
-#include "evaluation.hpp"
+#include "pawprint/sim/episode.hpp"
+#include "pawprint/sim/eval/report.hpp"
+#include "pawprint/sim/eval/sampling.hpp"
+#include "pawprint/sim/eval/statistics.hpp"
+#include "pawprint/skills/reach_report.hpp"
 
 namespace pawprint::sim {
 namespace {
@@ -33,6 +36,7 @@ TEST(Issue7CiSample, TenEpisodesOfTheMainJobMeetTheIssueBounds) {
     const EpisodeSpec spec =
         sample_episode(seed, i, *region, 0.2, WorldVariations{}, start.feet_m, start.mark_size_m);
     EpisodeOptions o;
+    o.probe = skills::reach_report();
     o.max_time_s = 40.0;
     o.mark_position_m = spec.mark_m;
     o.mark_yaw_rad = spec.mark_yaw_rad;

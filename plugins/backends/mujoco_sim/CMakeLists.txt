@@ -1,9 +1,8 @@
-# mujoco_sim: the ERS-7 in MuJoCo (Debian libmujoco-dev 2.2.2), rendered offscreen by OSMesa.
-# mujoco's CMake target needs libqhull-dev installed (its include dir is listed in the target).
-find_package(mujoco REQUIRED)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-pawprint_add_plugin(NAME mujoco_sim STAGE backend
-  SOURCES mujoco_sim.cpp simulator.cpp world.cpp snapshot.cpp floor_survey.cpp episode.cpp
-          evaluation.cpp
-  LIBRARIES mujoco::mujoco PkgConfig::OSMESA pawprint_vision)  # vision: colour model, PNG
+# mujoco_sim: the backend plugin over the sim library (sim/: simulator, worlds, renderer, ...).
+# Only with PAWPRINT_WITH_MUJOCO=ON; linked where pawprint_link_plugins(... SIMULATOR) asks.
+if(NOT PAWPRINT_WITH_MUJOCO)
+  return()
+endif()
+pawprint_add_plugin(NAME mujoco_sim STAGE backend SIMULATOR
+  SOURCES mujoco_sim.cpp
+  LIBRARIES pawprint_sim)

@@ -1,15 +1,17 @@
 // SPDX-License-Identifier: Apache-2.0
-// The mujoco_sim backend plugin: the ERS-7 simulated in MuJoCo (see simulator.hpp, README.md).
+// The mujoco_sim backend plugin: the ERS-7 simulated in MuJoCo (the sim library,
+// pawprint/sim/simulator.hpp; README.md). It implements SimulatedBackend, through which the
+// library reaches the simulator behind a pipeline (simulator_of) without knowing this class.
 #pragma once
 
 #include <memory>
 
 #include "pawprint/core/robot_backend.hpp"
-#include "simulator.hpp"
+#include "pawprint/sim/simulated_backend.hpp"
 
 namespace pawprint::sim {
 
-class MujocoSim final : public RobotBackend {
+class MujocoSim final : public RobotBackend, public SimulatedBackend {
  public:
   static ParamSchema schema();
   static const char* description();
@@ -20,11 +22,11 @@ class MujocoSim final : public RobotBackend {
   void advance_to(double t_s) override;
 
   /// The supervisor: ground truth, marks, reset. Valid after configure().
-  Simulator& simulator() { return *sim_; }
+  Simulator& simulator() override { return *sim_; }
   /// Replaces the simulator by one built in `world` (same robot, same options; time 0). For
   /// evaluation's world variants (episode.hpp); call it before the pipeline is activated, since
   /// it invalidates any Simulator reference taken before.
-  void rebuild_world(World world);
+  void rebuild_world(World world) override;
 
  protected:
   void on_configure(const ParamSet& params) override;

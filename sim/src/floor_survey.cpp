@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-#include "floor_survey.hpp"
+#include "pawprint/sim/floor_survey.hpp"
 
 #include <algorithm>
 #include <array>

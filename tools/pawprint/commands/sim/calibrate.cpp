@@ -13,10 +13,10 @@
 #include <fmt/format.h>
 
 #include "command.hpp"
-#include "floor_survey.hpp"
 #include "intrinsics_fit.hpp"
 #include "pawprint/kinematics/robot_model.hpp"
 #include "pawprint/kinematics/stance.hpp"
+#include "pawprint/sim/floor_survey.hpp"
 #include "progress_bar.hpp"
 
 namespace {

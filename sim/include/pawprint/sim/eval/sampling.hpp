@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
-// The pieces of `pawprint eval` that tests reuse: the sampling region (a small validated YAML,
-// configs/eval/*.yaml), the episode spec drawn from (seed, index, region) — where the mark goes,
-// whether it is reachable, and the world variation (floor, lighting, distractors) — the world
-// variant built from it, and the report (JSON summaries broken down by configuration and by
-// variation, the issue-7 targets, Markdown).
+// `pawprint eval`'s sampling: the sampling region (a small validated YAML, configs/eval/*.yaml),
+// the episode spec drawn from (seed, index, region) — where the mark goes, whether it is
+// reachable, and the world variation (floor, lighting, distractors) — and the world variant built
+// from it. The report is statistics.hpp (summaries broken down by configuration and by variation,
+// the issue-7 targets, merge) and report.hpp (episode records, Markdown).
 //
 // Every draw depends only on (seed, index): shards, reruns and every configuration of one run
 // see the same episodes. Marks and variations use separate random streams, so turning a
@@ -20,9 +20,8 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
-#include "episode.hpp"
 #include "pawprint/core/diagnostics.hpp"
-#include "world.hpp"
+#include "pawprint/sim/world.hpp"
 
 namespace pawprint::sim {
 
@@ -110,36 +109,5 @@ World world_variant(const World& base, const EpisodeSpec& spec);
 /// The spec's variation as recorded in the report ({floor, lighting, light_direction,
 /// distractors: [{name, kind, colour, size_m, position_m}]}).
 nlohmann::json variation_json(const EpisodeSpec& spec);
-
-// --- Report --------------------------------------------------------------------------------
-/// One episode's record in a report: the spec (index, expected outcome, mark, variation), the
-/// config, and the result (outcome, reason, paw, errors, fall, clamps, times, state visits).
-nlohmann::json episode_record(const EpisodeSpec& spec, const std::string& config,
-                              const EpisodeResult& result);
-
-/// The issue-7 targets per configuration.
-struct Targets {
-  double min_success_rate = 0.98;  ///< on reachable marks
-  double max_median_mm = 4.0;
-  double max_p95_mm = 8.0;
-  int max_falls = 0;
-  double min_unreachable_correct_rate = 1.0;
-  std::uint64_t max_clamped_targets = 0;  ///< the backend's clamp report
-  int min_episodes = 200;                 ///< below: the run is too small to claim the targets
-};
-
-/// Summary of a set of episode records (the JSON objects of a report's "episodes").
-nlohmann::json summarise(const std::vector<nlohmann::json>& episodes, double success_mm);
-/// Checks a summary against the targets: [{name, value, bound, pass|null (n/a)}].
-nlohmann::json check_targets(const nlohmann::json& summary, const Targets& targets);
-
-/// Recomputes a report's "by_config" (summary, targets, breakdown by floor / lighting /
-/// distractors) and "targets_passed" from its "episodes".
-void complete_report(nlohmann::json& report, const Targets& targets = {});
-/// Joins shard reports of one run (same configs, seed, episodes, variations, region); throws
-/// std::invalid_argument naming the mismatch or a duplicate episode.
-nlohmann::json merge_reports(const std::vector<nlohmann::json>& reports,
-                             const std::vector<std::string>& labels);
-std::string report_markdown(const nlohmann::json& report);
 
 }  // namespace pawprint::sim

@@ -9,10 +9,10 @@
 #include <fmt/format.h>
 
 #include "command.hpp"
-#include "floor_survey.hpp"
 #include "pawprint/core/clock.hpp"
 #include "pawprint/core/errors.hpp"
 #include "pawprint/runtime/pipeline.hpp"
+#include "pawprint/sim/floor_survey.hpp"
 
 namespace {
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-#include "snapshot.hpp"
+#include "pawprint/sim/snapshot.hpp"
 
 #include <algorithm>
 #include <cstring>

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // The MuJoCo simulation of the ERS-7 in a World: the model is generated as MJCF text from the
-// robot description (RobotModel), so every geometric number comes from configs/robots/*.yaml.
-// Physics steps at a fixed period; the head camera renders offscreen on the CPU through OSMesa.
+// robot description (mjcf.hpp), so every geometric number comes from configs/robots/*.yaml.
+// Physics steps at a fixed period; the head camera renders offscreen on the CPU through OSMesa
+// (renderer.hpp).
 //
 // This class is also the supervisor (the report's Webots supervisor): ground truth, placing and
 // moving marks, teleporting the robot, reset. The mujoco_sim backend plugin wraps it.
@@ -25,7 +26,8 @@
 #include "pawprint/core/joint_command.hpp"
 #include "pawprint/core/robot_backend.hpp"
 #include "pawprint/core/types.hpp"
-#include "world.hpp"
+#include "pawprint/sim/options.hpp"
+#include "pawprint/sim/world.hpp"
 
 struct mjModel_;
 struct mjData_;
@@ -36,29 +38,7 @@ class RobotModel;
 
 namespace pawprint::sim {
 
-struct SimOptions {
-  double timestep_s = 0.002;         ///< physics step
-  double kp_nm_per_rad = 10.0;       ///< position-servo stiffness
-  double damping_nms_per_rad = 0.1;  ///< joint damping (MuJoCo 2.2.2 has no actuator kv)
-  double armature_kgm2 = 0.002;      ///< reflected gearbox inertia; keeps the small links stable
-  double max_torque_nm = 5.4542;     ///< servo torque limit (Webots ERS-7 maxTorque)
-  double friction = 1.0;             ///< paw–floor sliding friction coefficient
-  double inertia_radius_m = 0.01;    ///< each point mass is a solid sphere of this radius
-  double camera_rate_hz = 30.0;      ///< head frames per second (0: no head camera)
-  /// Format of the head frames: rgb8, or the ERS-7 layout ycbcr_ers7, converted from the rendered
-  /// RGB with pawprint_vision's colour model (BT.601 full range).
-  PixelFormat frame_format = PixelFormat::rgb8;
-  bool shadows = false;  ///< shadow maps: the largest rendering cost on the CPU
-  bool sky = true;       ///< a gradient above the horizon (else black)
-  int msaa_samples = 0;  ///< offscreen multisampling (0 = off)
-  /// Largest third-person view. It fixes the offscreen buffer (2.2.2 cannot resize it); 0 keeps
-  /// the buffer at the head camera's size, which is cheapest to clear every frame.
-  int third_width_px = 0;
-  int third_height_px = 0;
-  double joint_noise_rad = 0.0;  ///< Gaussian noise on the measured joint angles
-  std::uint64_t seed = 1;        ///< seeds the noise; same seed, same run
-  double fall_tilt_rad = 1.0;    ///< trunk tilt beyond which the robot counts as fallen
-};
+class Renderer;
 
 /// Rigid pose in the world.
 struct Pose {
@@ -150,7 +130,6 @@ class Simulator {
   mjData_* mj_data() { return d_; }
 
  private:
-  struct Renderer;
   void update_marks();
   Image render(int camera_id, int width, int height, double azimuth, double elevation,
                double distance);

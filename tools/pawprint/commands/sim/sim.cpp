@@ -7,8 +7,8 @@
 #include "command.hpp"
 #include "pawprint/core/errors.hpp"
 #include "pawprint/kinematics/robot_model.hpp"
-#include "simulator.hpp"
-#include "snapshot.hpp"
+#include "pawprint/sim/simulator.hpp"
+#include "pawprint/sim/snapshot.hpp"
 
 namespace {
 

@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,13 +18,22 @@
 #include "pawprint/core/behavior.hpp"
 #include "pawprint/core/image.hpp"
 #include "pawprint/runtime/pipeline.hpp"
-#include "simulator.hpp"
+#include "pawprint/sim/simulated_backend.hpp"
 
 namespace pawprint::sim {
 
-/// The Simulator behind a pipeline whose backend is mujoco_sim, or null for any other backend.
-/// (The one place that knows the backend's concrete type; the supervisor API is simulator.hpp.)
-Simulator* simulator_of(const Pipeline& pipeline);
+/// What an episode reports about the behaviour beyond its status and outcome: the paw it chose
+/// and the target it located. The runner knows no behaviour's blackboard keys; the behaviour side
+/// implements this (the reach skills: pawprint/skills/reach_report.hpp) and the caller passes it in
+/// EpisodeOptions::probe.
+class EpisodeProbe {
+ public:
+  virtual ~EpisodeProbe() = default;
+  /// The paw the behaviour chose, if any (asked once, at the end of the episode).
+  virtual std::optional<Leg> chosen_leg(const Behavior& behavior) const = 0;
+  /// The target it located (body frame), if any (asked each time a state is left, until given).
+  virtual std::optional<Eigen::Vector3d> located_target(const Behavior& behavior) const = 0;
+};
 
 struct EpisodeProgress {
   std::string state;  ///< current state of a state machine ("" for other behaviours)
@@ -36,7 +46,7 @@ struct EpisodeOptions {
   double max_time_s = 60.0;  ///< simulated seconds before the episode is cut (outcome time_limit)
   /// Set: the episode runs in the world this returns instead of the config's (it is given the
   /// simulator built from the config, whose world() it may start from). The simulator is rebuilt
-  /// in it before anything else (MujocoSim::rebuild_world).
+  /// in it before anything else (SimulatedBackend::rebuild_world).
   std::function<World(const Simulator& config_simulator)> world_variant;
   /// Place the world's first mark here (world frame) before the first tick.
   std::optional<Eigen::Vector2d> mark_position_m;
@@ -49,6 +59,9 @@ struct EpisodeOptions {
   int third_height_px = 240;
   /// Called after every tick (progress lines).
   std::function<void(const EpisodeProgress&)> on_tick;
+  /// Reads the chosen paw and the located target; null: the result has neither (nor the paw's
+  /// distance to the mark or the locate error).
+  std::shared_ptr<const EpisodeProbe> probe;
 };
 
 struct StateVisit {
@@ -70,11 +83,11 @@ struct EpisodeResult {
   BehaviorStatus status = BehaviorStatus::running;
   std::string outcome;  ///< the behaviour's outcome word, or "time_limit", "fault"
   std::string reason;
-  std::optional<Leg> leg;                            ///< chosen paw (blackboard reach.leg), if any
+  std::optional<Leg> leg;                            ///< chosen paw (EpisodeOptions::probe), if any
   Eigen::Vector2d mark_m = Eigen::Vector2d::Zero();  ///< ground truth, world
   /// Horizontal distance from the chosen paw's contact point (ground truth) to the mark centre.
   std::optional<double> paw_to_mark_m;
-  /// Located target (blackboard mark.target_m) to the true mark centre, both in the body frame
+  /// Located target (EpisodeOptions::probe) to the true mark centre, both in the body frame
   /// when the located state was left: the perception error alone.
   std::optional<double> locate_error_m;
   bool paw_in_contact = false;  ///< the chosen paw touches the floor at the end

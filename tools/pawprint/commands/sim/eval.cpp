@@ -15,11 +15,13 @@
 #include <iostream>
 
 #include "command.hpp"
-#include "episode.hpp"
-#include "evaluation.hpp"
-#include "mujoco_sim.hpp"
 #include "pawprint/core/clock.hpp"
 #include "pawprint/core/errors.hpp"
+#include "pawprint/sim/episode.hpp"
+#include "pawprint/sim/eval/report.hpp"
+#include "pawprint/sim/eval/sampling.hpp"
+#include "pawprint/sim/eval/statistics.hpp"
+#include "pawprint/skills/reach_report.hpp"
 #include "progress_bar.hpp"
 
 namespace {
@@ -103,6 +105,7 @@ void run_eval(const Options& o) {
                                                       variations, start.feet_m, start.mark_size_m);
     for (const std::string& config : o.configs) {
       sim::EpisodeOptions e;
+      e.probe = pawprint::skills::reach_report();
       e.max_time_s = o.max_time_s;
       e.mark_position_m = spec.mark_m;
       e.mark_yaw_rad = spec.mark_yaw_rad;

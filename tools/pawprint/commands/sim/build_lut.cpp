@@ -11,9 +11,9 @@
 #include <fmt/format.h>
 
 #include "command.hpp"
-#include "floor_survey.hpp"
 #include "lookup_table.hpp"
 #include "pawprint/kinematics/robot_model.hpp"
+#include "pawprint/sim/floor_survey.hpp"
 #include "progress_bar.hpp"
 
 namespace {

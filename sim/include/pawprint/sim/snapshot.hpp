@@ -5,7 +5,7 @@
 #include <filesystem>
 
 #include "pawprint/core/image.hpp"
-#include "simulator.hpp"
+#include "pawprint/sim/simulator.hpp"
 
 namespace pawprint::sim {
 

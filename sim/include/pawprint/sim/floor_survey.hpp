@@ -23,8 +23,8 @@
 #include "pawprint/core/image.hpp"
 #include "pawprint/core/types.hpp"
 #include "pawprint/kinematics/robot_model.hpp"
-#include "simulator.hpp"
-#include "world.hpp"
+#include "pawprint/sim/simulator.hpp"
+#include "pawprint/sim/world.hpp"
 
 namespace pawprint::sim {
 

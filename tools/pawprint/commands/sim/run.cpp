@@ -12,8 +12,9 @@
 #include <opencv2/imgproc.hpp>
 
 #include "command.hpp"
-#include "episode.hpp"
 #include "pawprint/core/errors.hpp"
+#include "pawprint/sim/episode.hpp"
+#include "pawprint/skills/reach_report.hpp"
 #include "pawprint/vision/cv_view.hpp"
 #include "pawprint/vision/image_io.hpp"
 
@@ -83,6 +84,7 @@ nlohmann::json to_json(const EpisodeResult& r) {
 
 void run(const Options& o) {
   pawprint::sim::EpisodeOptions e;
+  e.probe = pawprint::skills::reach_report();
   e.max_time_s = o.max_time_s;
   e.snapshots = !o.out.empty();
   if (!o.mark_m.empty()) {

@@ -1,25 +1,18 @@
 // SPDX-License-Identifier: Apache-2.0
-#include "episode.hpp"
+#include "pawprint/sim/episode.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
 
-#include "mujoco_sim.hpp"
 #include "pawprint/core/events.hpp"
 #include "pawprint/core/skill.hpp"
 #include "pawprint/kinematics/robot_model.hpp"
 #include "pawprint/runtime/scheduler.hpp"
-#include "pawprint/skills/skill_support.hpp"
 #include "pawprint/vision/overlay.hpp"
 
 namespace pawprint::sim {
-
-Simulator* simulator_of(const Pipeline& pipeline) {
-  auto* backend = dynamic_cast<MujocoSim*>(pipeline.backend());
-  return backend == nullptr ? nullptr : &backend->simulator();
-}
 
 namespace {
 
@@ -58,7 +51,7 @@ EpisodeResult run_episode(const std::filesystem::path& config_file, const Episod
         ": the episode needs the simulator: backend: { plugin: mujoco_sim }");
   }
   if (o.world_variant) {
-    auto* backend = dynamic_cast<MujocoSim*>(pipeline->backend());
+    SimulatedBackend* backend = simulated_backend_of(*pipeline);
     backend->rebuild_world(o.world_variant(*sim));
     sim = &backend->simulator();
   }
@@ -87,9 +80,8 @@ EpisodeResult run_episode(const std::filesystem::path& config_file, const Episod
             break;
           }
         }
-        const Blackboard* bb = pipeline->behavior()->blackboard();
-        if (!r.locate_error_m && bb != nullptr) {
-          if (const auto* target = bb->find<Eigen::Vector3d>(skills::key::kTarget)) {
+        if (!r.locate_error_m && o.probe) {
+          if (const auto target = o.probe->located_target(*pipeline->behavior())) {
             const Pose body = sim->body_pose();
             const MarkTruth mark = sim->mark(marks.front());
             const Eigen::Vector3d truth =
@@ -134,9 +126,7 @@ EpisodeResult run_episode(const std::filesystem::path& config_file, const Episod
   } else if (r.outcome.empty()) {
     r.outcome = std::string(behavior_status_name(r.status));
   }
-  if (const Blackboard* bb = behavior.blackboard()) {
-    if (const Leg* leg = bb->find<Leg>(skills::key::kLeg)) r.leg = *leg;
-  }
+  if (o.probe) r.leg = o.probe->chosen_leg(behavior);
   r.mark_m = sim->mark(marks.front()).position_m;
   if (r.leg) {
     const PawTruth paw = sim->paw_truth()[static_cast<std::size_t>(*r.leg)];

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-#include "world.hpp"
+#include "pawprint/sim/world.hpp"
 
 #include <cmath>
 #include <set>

@@ -1,0 +1,313 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "pawprint/sim/eval/sampling.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <iterator>
+#include <map>
+#include <random>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "pawprint/core/clock.hpp"
+#include "pawprint/core/config_node.hpp"
+#include "pawprint/runtime/pipeline.hpp"
+#include "pawprint/sim/simulated_backend.hpp"
+
+namespace pawprint::sim {
+
+using nlohmann::json;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+/// A paw ball's footprint radius (ball radius plus a little slip), kept clear of distractors.
+constexpr double kFootRadiusM = 0.015;
+
+// --- Region file ---------------------------------------------------------------------------
+
+void read_interval(const ConfigNode& n, double lo_limit, double hi_limit, double scale,
+                   Interval& out) {
+  if (!n.present()) return;
+  const auto v = n.as_numbers(2);
+  if (!v) return;
+  const double lo = (*v)[0], hi = (*v)[1];
+  if (!(lo >= lo_limit && hi <= hi_limit && lo <= hi)) {
+    std::ostringstream msg;
+    msg << "must be [lo, hi] with " << lo_limit << " <= lo <= hi <= " << hi_limit;
+    n.error(msg.str());
+    return;
+  }
+  out = {lo * scale, hi * scale};
+}
+
+void read_band(const ConfigNode& n, Interval& x, Interval& abs_y,
+               const std::vector<std::string>& extra_keys = {}) {
+  if (!n.expect_map()) return;
+  std::vector<std::string> keys{"x_m", "abs_y_m"};
+  keys.insert(keys.end(), extra_keys.begin(), extra_keys.end());
+  n.check_keys(keys);
+  if (n.require("x_m")) read_interval(n["x_m"], -2.0, 2.0, 1.0, x);
+  if (n.require("abs_y_m")) read_interval(n["abs_y_m"], 0.0, 2.0, 1.0, abs_y);
+}
+
+std::optional<SamplingRegion> read_region(const ConfigNode& root) {
+  Diagnostics& diagnostics = root.diagnostics();
+  const std::size_t errors_before = diagnostics.error_count();
+  SamplingRegion r;
+  r.source = root.file();
+  if (!root.expect_map()) return std::nullopt;
+  root.check_keys({"schema_version", "reachable", "out_of_reach", "mark_yaw_deg", "distractors"});
+  if (root.require("schema_version")) {
+    if (auto v = root["schema_version"].as_int(); v && *v != 1)
+      root["schema_version"].error("unsupported schema_version " + std::to_string(*v) +
+                                   " (this build reads 1)");
+  }
+  if (root.require("reachable")) read_band(root["reachable"], r.reach_x_m, r.reach_abs_y_m);
+  if (root.require("out_of_reach")) read_band(root["out_of_reach"], r.far_x_m, r.far_abs_y_m);
+  read_interval(root["mark_yaw_deg"], -360.0, 360.0, kPi / 180.0, r.mark_yaw_rad);
+  const ConfigNode d = root["distractors"];
+  if (d.present()) {
+    read_band(d, r.distractor_x_m, r.distractor_abs_y_m, {"clearance_m"});
+    if (d.is_map() && d["clearance_m"].present()) {
+      if (auto v = d["clearance_m"].as_number()) {
+        if (*v >= 0.0 && *v <= 0.5)
+          r.distractor_clearance_m = *v;
+        else
+          d["clearance_m"].error("must be a number in [0, 0.5]");
+      }
+    }
+  }
+  if (diagnostics.error_count() > errors_before) return std::nullopt;
+  return r;
+}
+
+// --- Variations ----------------------------------------------------------------------------
+
+Floor make_floor(FloorKind kind, Rgb c1, Rgb c2, double tile_m) {
+  Floor f;
+  f.kind = kind;
+  for (int i = 0; i < 3; ++i) {
+    f.colour[i] = c1[i] / 255.0;
+    f.colour2[i] = c2[i] / 255.0;
+  }
+  f.tile_m = tile_m;
+  return f;
+}
+
+struct DistractorTemplate {
+  const char* name;
+  DistractorKind kind;
+  Rgb colour;  // 0..255
+  Interval size_m;
+};
+// The colours a red-mark detector can confuse: a bright light-coloured blob (glare), orange and
+// pink objects (the colours of configs/worlds/green_carpet_disc.yaml).
+const DistractorTemplate kDistractors[] = {
+    {"glare", DistractorKind::blob, {255, 250, 235}, {0.05, 0.09}},
+    {"orange_ball", DistractorKind::ball, {255, 130, 0}, {0.035, 0.05}},
+    {"pink_box", DistractorKind::box, {255, 120, 180}, {0.03, 0.045}},
+};
+
+}  // namespace
+
+std::optional<SamplingRegion> load_sampling_region(const std::filesystem::path& file,
+                                                   Diagnostics& diagnostics) {
+  const auto root = load_yaml_file(file, diagnostics);
+  if (!root) return std::nullopt;
+  return read_region(*root);
+}
+
+std::optional<SamplingRegion> load_sampling_region_text(const std::string& text,
+                                                        const std::string& file_label,
+                                                        Diagnostics& diagnostics) {
+  const auto root = load_yaml_text(text, file_label, diagnostics);
+  if (!root) return std::nullopt;
+  return read_region(*root);
+}
+
+std::filesystem::path default_sampling_region_path() {
+  namespace fs = std::filesystem;
+  const fs::path relative = fs::path("configs") / "eval" / "reach_mark.yaml";
+  if (const char* env = std::getenv("PAWPRINT_SOURCE_DIR"); env != nullptr && *env != '\0')
+    return fs::path(env) / relative;
+  std::error_code ec;
+  for (fs::path dir = fs::read_symlink("/proc/self/exe", ec).parent_path(); !ec && !dir.empty();
+       dir = dir.parent_path()) {
+    if (fs::exists(dir / relative, ec)) return dir / relative;
+    if (dir == dir.parent_path()) break;
+  }
+  return relative;  // relative to the working directory
+}
+
+std::string WorldVariations::to_string() const {
+  std::vector<std::string> parts;
+  if (floor) parts.emplace_back("floor");
+  if (lighting) parts.emplace_back("lighting");
+  if (distractors) parts.emplace_back("distractors");
+  return parts.empty() ? "none" : join(parts, ",");
+}
+
+WorldVariations parse_world_variations(const std::string& list) {
+  WorldVariations v;
+  std::stringstream in(list);
+  std::string word;
+  while (std::getline(in, word, ',')) {
+    if (word == "floor")
+      v.floor = true;
+    else if (word == "lighting")
+      v.lighting = true;
+    else if (word == "distractors")
+      v.distractors = true;
+    else if (word == "all")
+      v.floor = v.lighting = v.distractors = true;
+    else if (word != "none" && !word.empty())
+      throw std::invalid_argument("--world-variations: '" + word +
+                                  "' is not one of floor, lighting, distractors, all, none");
+  }
+  return v;
+}
+
+const std::vector<std::pair<std::string, Floor>>& variation_floors() {
+  // The floors of configs/worlds/*.yaml.
+  static const std::vector<std::pair<std::string, Floor>> floors{
+      {"grey", make_floor(FloorKind::plain, {128, 128, 128}, {128, 128, 128}, 0.1)},
+      {"green_carpet", make_floor(FloorKind::carpet, {40, 110, 45}, {25, 80, 30}, 0.004)},
+      {"wood", make_floor(FloorKind::wood, {170, 120, 70}, {150, 100, 55}, 0.05)},
+      {"checker", make_floor(FloorKind::checker, {150, 150, 150}, {90, 90, 90}, 0.1)},
+  };
+  return floors;
+}
+
+const std::vector<std::pair<std::string, Lighting>>& variation_lightings() {
+  // The world files' presets (world.cpp, lighting.preset); the direction is drawn per episode.
+  static const std::vector<std::pair<std::string, Lighting>> lightings{
+      {"dim", Lighting{{0.3, 0.2, -1.0}, 0.35, 0.12}},
+      {"bright", Lighting{{0.3, 0.2, -1.0}, 0.9, 0.35}},
+  };
+  return lightings;
+}
+
+EpisodeSpec sample_episode(std::uint64_t seed, int index, const SamplingRegion& region,
+                           double unreachable_share, const WorldVariations& variations,
+                           const std::vector<Eigen::Vector2d>& feet_m, double mark_size_m) {
+  EpisodeSpec s;
+  s.index = index;
+  s.sim_seed = seed + static_cast<std::uint64_t>(index);
+  {
+    // The mark stream (the same draws as the first pawprint eval, so old seeds reproduce).
+    std::mt19937_64 rng(seed * 1000003ULL + static_cast<std::uint64_t>(index));
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    s.reachable = !(u(rng) < unreachable_share);
+    const double side = u(rng) < 0.5 ? 1.0 : -1.0;
+    if (s.reachable) {
+      s.mark_m.x() = region.reach_x_m.draw(u(rng));
+      s.mark_m.y() = side * region.reach_abs_y_m.draw(u(rng));
+    } else {
+      s.mark_m.x() = region.far_x_m.draw(u(rng));
+      s.mark_m.y() = side * region.far_abs_y_m.draw(u(rng));
+    }
+    s.mark_yaw_rad = region.mark_yaw_rad.draw(u(rng));
+  }
+  // The variation stream: always drawn in full, so each part is the same whichever are on.
+  std::seed_seq seq{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32),
+                    static_cast<std::uint32_t>(index), 0x7a1d5u};
+  std::mt19937_64 rng(seq);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  auto pick = [&](std::size_t n) {
+    return std::min(n - 1, static_cast<std::size_t>(u(rng) * static_cast<double>(n)));
+  };
+  const std::size_t floor = pick(variation_floors().size());
+  const std::size_t lighting = pick(variation_lightings().size());
+  const double azimuth = u(rng) * 2.0 * kPi;
+  const double tilt = u(rng) * 40.0 * kPi / 180.0;  // from the vertical
+  if (variations.floor) s.floor = variation_floors()[floor].first;
+  if (variations.lighting) {
+    s.lighting = variation_lightings()[lighting].first;
+    s.light_direction_m = {std::sin(tilt) * std::cos(azimuth), std::sin(tilt) * std::sin(azimuth),
+                           -std::cos(tilt)};
+  }
+  const std::size_t count = 1 + pick(3);
+  for (std::size_t k = 0; k < count; ++k) {
+    const DistractorTemplate& t = kDistractors[pick(std::size(kDistractors))];
+    const double size = t.size_m.draw(u(rng));
+    // Rejection sampling: clear of the mark (its half diagonal) and of every foot.
+    for (int attempt = 0; attempt < 100; ++attempt) {
+      const double side = u(rng) < 0.5 ? 1.0 : -1.0;
+      const Eigen::Vector2d p(region.distractor_x_m.draw(u(rng)),
+                              side * region.distractor_abs_y_m.draw(u(rng)));
+      const double gap = 0.5 * size + region.distractor_clearance_m;
+      bool clear = (p - s.mark_m).norm() > gap + mark_size_m * std::sqrt(0.5);
+      for (const Eigen::Vector2d& foot : feet_m)
+        clear = clear && (p - foot).norm() > gap + kFootRadiusM;
+      if (!clear) continue;
+      if (variations.distractors) {
+        Distractor d;
+        d.name = "eval_" + std::string(t.name) + "_" + std::to_string(k);
+        d.kind = t.kind;
+        for (int i = 0; i < 3; ++i) d.colour[i] = t.colour[i] / 255.0;
+        d.size_m = size;
+        d.position_m = p;
+        s.distractors.push_back(d);
+      }
+      break;
+    }
+  }
+  return s;
+}
+
+bool in_shard(int index, int shard, int shards) { return index % shards == shard; }
+
+World world_variant(const World& base, const EpisodeSpec& spec) {
+  World w = base;
+  for (const auto& [name, floor] : variation_floors())
+    if (name == spec.floor) w.floor = floor;
+  for (const auto& [name, lighting] : variation_lightings()) {
+    if (name == spec.lighting) {
+      w.lighting = lighting;
+      w.lighting.direction = spec.light_direction_m;
+    }
+  }
+  w.distractors.insert(w.distractors.end(), spec.distractors.begin(), spec.distractors.end());
+  if (!spec.floor.empty() || !spec.lighting.empty() || !spec.distractors.empty())
+    w.name = base.name + "+variant" + std::to_string(spec.index);
+  return w;
+}
+
+json variation_json(const EpisodeSpec& spec) {
+  json v;
+  v["floor"] = spec.floor.empty() ? json() : json(spec.floor);
+  v["lighting"] = spec.lighting.empty() ? json() : json(spec.lighting);
+  v["light_direction"] = spec.lighting.empty()
+                             ? json()
+                             : json{spec.light_direction_m.x(), spec.light_direction_m.y(),
+                                    spec.light_direction_m.z()};
+  v["distractors"] = json::array();
+  for (const Distractor& d : spec.distractors) {
+    v["distractors"].push_back(
+        {{"name", d.name},
+         {"kind", distractor_kind_name(d.kind)},
+         {"colour", {d.colour[0] * 255, d.colour[1] * 255, d.colour[2] * 255}},
+         {"size_m", d.size_m},
+         {"position_m", {d.position_m.x(), d.position_m.y()}}});
+  }
+  return v;
+}
+
+StartGeometry start_geometry(const std::filesystem::path& config) {
+  SimClock clock;
+  auto pipeline = load_pipeline(config, clock);
+  Simulator* s = simulator_of(*pipeline);
+  if (s == nullptr)
+    throw std::invalid_argument(config.string() + ": eval needs backend: { plugin: mujoco_sim }");
+  if (s->world().marks.empty())
+    throw std::invalid_argument(config.string() + ": the simulator world has no mark");
+  StartGeometry g;
+  for (const PawTruth& paw : s->paw_truth()) g.feet_m.push_back(paw.ball_centre_m.head<2>());
+  g.mark_size_m = s->world().marks.front().size_m;
+  return g;
+}
+
+}  // namespace pawprint::sim

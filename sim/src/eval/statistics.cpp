@@ -1,0 +1,219 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "pawprint/sim/eval/statistics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <set>
+#include <stdexcept>
+
+namespace pawprint::sim {
+
+using nlohmann::json;
+
+namespace {
+
+json percentile(std::vector<double> v, double p) {
+  if (v.empty()) return json();  // null: no data
+  std::sort(v.begin(), v.end());
+  const double k = p * static_cast<double>(v.size() - 1);
+  const auto i = static_cast<std::size_t>(std::floor(k));
+  const std::size_t j = std::min(i + 1, v.size() - 1);
+  return v[i] + (k - static_cast<double>(i)) * (v[j] - v[i]);
+}
+
+/// j[key], or null when absent.
+json field(const json& j, const char* key) { return j.contains(key) ? j[key] : json(); }
+
+/// Breakdown keys of an episode: the floor, the lighting and the number of added distractors.
+std::string floor_key(const json& e) {
+  const json w = field(e, "world");
+  return w.is_object() && w.contains("floor") && w["floor"].is_string()
+             ? w["floor"].get<std::string>()
+             : "config's";
+}
+std::string lighting_key(const json& e) {
+  const json w = field(e, "world");
+  return w.is_object() && w.contains("lighting") && w["lighting"].is_string()
+             ? w["lighting"].get<std::string>()
+             : "config's";
+}
+std::string distractors_key(const json& e) {
+  const json w = field(e, "world");
+  return std::to_string(w.is_object() && w.contains("distractors") ? w["distractors"].size() : 0);
+}
+
+json breakdown(const std::vector<json>& episodes, double success_mm,
+               std::string (*key)(const json&)) {
+  std::map<std::string, std::vector<json>> groups;
+  for (const json& e : episodes) groups[key(e)].push_back(e);
+  json out = json::object();
+  for (const auto& [k, group] : groups) out[k] = summarise(group, success_mm);
+  return out;
+}
+
+}  // namespace
+
+std::string format_number(const char* format, double v) {
+  if (std::isnan(v)) return "–";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, v);
+  return buf;
+}
+
+json summarise(const std::vector<json>& episodes, double success_mm) {
+  int reachable = 0, successes = 0, far = 0, far_correct = 0, falls = 0;
+  std::uint64_t clamped = 0;
+  std::vector<double> errors_mm, wall_s, sim_s;
+  for (const auto& e : episodes) {
+    const bool fell = e["fell"].get<bool>();
+    if (fell) ++falls;
+    clamped += e.value("clamped_targets", std::uint64_t{0});
+    wall_s.push_back(e["wall_time_s"].get<double>());
+    sim_s.push_back(e["sim_time_s"].get<double>());
+    if (e["expected"] == "succeeded") {
+      ++reachable;
+      const json& d = e["paw_to_mark_m"];
+      if (e["outcome"] == "succeeded" && d.is_number() && d.get<double>() * 1e3 <= success_mm &&
+          !fell)
+        ++successes;
+      if (d.is_number()) errors_mm.push_back(d.get<double>() * 1e3);
+    } else {
+      ++far;
+      if (e["outcome"] == "unreachable") ++far_correct;
+    }
+  }
+  json s;
+  s["episodes"] = episodes.size();
+  s["reachable_episodes"] = reachable;
+  s["successes"] = successes;
+  s["success_rate"] = reachable ? json(static_cast<double>(successes) / reachable) : json();
+  s["success_mm"] = success_mm;
+  s["error_mm"] = {{"median", percentile(errors_mm, 0.5)},
+                   {"p95", percentile(errors_mm, 0.95)},
+                   {"max", percentile(errors_mm, 1.0)}};
+  s["unreachable_episodes"] = far;
+  s["unreachable_correct"] = far_correct;
+  s["unreachable_correct_rate"] = far ? json(static_cast<double>(far_correct) / far) : json();
+  s["falls"] = falls;
+  s["clamped_targets"] = clamped;
+  s["sim_time_s"] = {{"median", percentile(sim_s, 0.5)}, {"max", percentile(sim_s, 1.0)}};
+  s["wall_time_s"] = {{"median", percentile(wall_s, 0.5)}, {"max", percentile(wall_s, 1.0)}};
+  return s;
+}
+
+json check_targets(const json& s, const Targets& t) {
+  const bool has_reachable = s["reachable_episodes"].get<int>() > 0;
+  auto at_most = [&](const json& v, double bound) -> json {
+    if (!has_reachable) return json();  // n/a
+    return v.is_number() && v.get<double>() <= bound;
+  };
+  json out = json::array();
+  out.push_back(
+      {{"name", "success on reachable marks"},
+       {"value", s["success_rate"]},
+       {"bound", ">= " + format_number("%.0f %%", 100 * t.min_success_rate)},
+       {"pass", has_reachable ? json(s["success_rate"].get<double>() >= t.min_success_rate - 1e-12)
+                              : json()}});
+  out.push_back({{"name", "error median (mm)"},
+                 {"value", s["error_mm"]["median"]},
+                 {"bound", "<= " + format_number("%.1f mm", t.max_median_mm)},
+                 {"pass", at_most(s["error_mm"]["median"], t.max_median_mm)}});
+  out.push_back({{"name", "error p95 (mm)"},
+                 {"value", s["error_mm"]["p95"]},
+                 {"bound", "<= " + format_number("%.1f mm", t.max_p95_mm)},
+                 {"pass", at_most(s["error_mm"]["p95"], t.max_p95_mm)}});
+  out.push_back({{"name", "falls"},
+                 {"value", s["falls"]},
+                 {"bound", "<= " + std::to_string(t.max_falls)},
+                 {"pass", s["falls"].get<int>() <= t.max_falls}});
+  const bool has_far = s["unreachable_episodes"].get<int>() > 0;
+  out.push_back({{"name", "correct `unreachable`"},
+                 {"value", s["unreachable_correct_rate"]},
+                 {"bound", ">= " + format_number("%.0f %%", 100 * t.min_unreachable_correct_rate)},
+                 {"pass", has_far ? json(s["unreachable_correct_rate"].get<double>() >=
+                                         t.min_unreachable_correct_rate - 1e-12)
+                                  : json()}});
+  out.push_back({{"name", "joint targets clamped by the backend"},
+                 {"value", s["clamped_targets"]},
+                 {"bound", "<= " + std::to_string(t.max_clamped_targets)},
+                 {"pass", s["clamped_targets"].get<std::uint64_t>() <= t.max_clamped_targets}});
+  return out;
+}
+
+void complete_report(json& report, const Targets& targets) {
+  const double success_mm = report["success_mm"].get<double>();
+  json by_config = json::object();
+  bool all_pass = true;
+  for (const auto& config : report["configs"]) {
+    std::vector<json> mine;
+    for (const auto& e : report["episodes"])
+      if (e["config"] == config) mine.push_back(e);
+    json c;
+    c["summary"] = summarise(mine, success_mm);
+    c["targets"] = check_targets(c["summary"], targets);
+    for (const auto& t : c["targets"])
+      if (t["pass"].is_boolean() && !t["pass"].get<bool>()) all_pass = false;
+    c["by_floor"] = breakdown(mine, success_mm, floor_key);
+    c["by_lighting"] = breakdown(mine, success_mm, lighting_key);
+    c["by_distractors"] = breakdown(mine, success_mm, distractors_key);
+    by_config[config.get<std::string>()] = c;
+  }
+  report["by_config"] = by_config;
+  report["targets_passed"] = all_pass;
+  report["min_episodes_for_targets"] = targets.min_episodes;
+}
+
+json merge_reports(const std::vector<json>& reports, const std::vector<std::string>& labels) {
+  if (reports.empty()) throw std::invalid_argument("eval merge: no reports");
+  const json& first = reports.front();
+  const char* same[] = {
+      "configs",          "seed",   "episodes_requested", "success_mm", "unreachable_share",
+      "world_variations", "region", "max_time_s"};
+  json merged = first;
+  merged["episodes"] = json::array();
+  merged["shard"] = "merged";
+  merged["shards"] = json::array();
+  std::set<std::pair<int, std::string>> seen;
+  for (std::size_t r = 0; r < reports.size(); ++r) {
+    const json& rep = reports[r];
+    const std::string& label = labels.at(r);
+    if (!rep.is_object() || !rep.contains("episodes") || !rep.contains("configs"))
+      throw std::invalid_argument(label + ": not a pawprint eval report (no episodes/configs)");
+    for (const char* key : same) {
+      // The region's numbers must agree; its file path may differ between machines.
+      auto comparable = [&](const json& j) {
+        json v = field(j, key);
+        if (v.is_object()) v.erase("file");
+        return v;
+      };
+      if (comparable(rep) != comparable(first))
+        throw std::invalid_argument(label + ": '" + key + "' differs from " + labels.front() +
+                                    " (" + field(rep, key).dump() + " vs " +
+                                    field(first, key).dump() + "): not slices of one run");
+    }
+    merged["shards"].push_back(field(rep, "shard"));
+    for (const json& e : rep["episodes"]) {
+      const auto id = std::make_pair(e["index"].get<int>(), e["config"].get<std::string>());
+      if (!seen.insert(id).second)
+        throw std::invalid_argument(label + ": episode " + std::to_string(id.first) + " of " +
+                                    id.second + " is in two reports (overlapping shards)");
+      merged["episodes"].push_back(e);
+    }
+  }
+  std::vector<json> episodes(merged["episodes"].begin(), merged["episodes"].end());
+  const json configs = first["configs"];
+  auto config_rank = [&](const json& e) {
+    return std::find(configs.begin(), configs.end(), e["config"]) - configs.begin();
+  };
+  std::stable_sort(episodes.begin(), episodes.end(), [&](const json& a, const json& b) {
+    if (a["index"] != b["index"]) return a["index"].get<int>() < b["index"].get<int>();
+    return config_rank(a) < config_rank(b);
+  });
+  merged["episodes"] = episodes;
+  complete_report(merged);
+  return merged;
+}
+
+}  // namespace pawprint::sim

@@ -1,0 +1,295 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "pawprint/sim/mjcf.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+#include "pawprint/kinematics/robot_model.hpp"
+
+namespace pawprint::sim {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// --- MJCF text helpers ------------------------------------------------------------------------
+
+std::string num(double v) {
+  std::ostringstream s;
+  s << std::setprecision(17) << v;
+  return s.str();
+}
+std::string vec(const Eigen::Vector3d& v) {
+  return num(v.x()) + " " + num(v.y()) + " " + num(v.z());
+}
+std::string rgb3(const Rgb& c) { return num(c[0]) + " " + num(c[1]) + " " + num(c[2]); }
+std::string rgba(const Rgb& c, double a = 1.0) {
+  return num(c[0]) + " " + num(c[1]) + " " + num(c[2]) + " " + num(a);
+}
+Eigen::Quaterniond yaw_quat(double yaw) {
+  return Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
+}
+std::string quat(const Eigen::Quaterniond& q) {
+  return num(q.w()) + " " + num(q.x()) + " " + num(q.y()) + " " + num(q.z());
+}
+
+/// Mass, centre of mass and inertia (about the COM) of point masses, each a solid sphere of
+/// radius `r`, with positions relative to `origin`.
+std::string inertial(const std::vector<PointMass>& masses, const Eigen::Vector3d& origin, double r,
+                     const Eigen::Vector3d* box_half = nullptr) {
+  double total = 0.0;
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+  for (const PointMass& m : masses) {
+    total += m.mass_kg;
+    moment += m.mass_kg * (m.com_m - origin);
+  }
+  if (total <= 0.0) {
+    // MuJoCo rejects massless moving bodies; a link without described mass gets a token one.
+    return "<inertial pos=\"0 0 0\" mass=\"1e-5\" diaginertia=\"1e-9 1e-9 1e-9\"/>";
+  }
+  const Eigen::Vector3d com = moment / total;
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
+  for (const PointMass& m : masses) {
+    const Eigen::Vector3d p = m.com_m - origin - com;
+    inertia += m.mass_kg * (p.squaredNorm() * Eigen::Matrix3d::Identity() - p * p.transpose());
+    inertia += (0.4 * m.mass_kg * r * r) * Eigen::Matrix3d::Identity();
+  }
+  if (box_half != nullptr) {
+    // The trunk's mass spread over its box: realistic tipping needs realistic trunk inertia.
+    const Eigen::Vector3d s = 2.0 * *box_half;
+    inertia += Eigen::Vector3d(total / 12.0 * (s.y() * s.y() + s.z() * s.z()),
+                               total / 12.0 * (s.x() * s.x() + s.z() * s.z()),
+                               total / 12.0 * (s.x() * s.x() + s.y() * s.y()))
+                   .asDiagonal();
+  }
+  return "<inertial pos=\"" + vec(com) + "\" mass=\"" + num(total) + "\" fullinertia=\"" +
+         num(inertia(0, 0)) + " " + num(inertia(1, 1)) + " " + num(inertia(2, 2)) + " " +
+         num(inertia(0, 1)) + " " + num(inertia(0, 2)) + " " + num(inertia(1, 2)) + "\"/>";
+}
+
+std::string joint_xml(const JointSpec& j, const SimOptions& o) {
+  return "<joint name=\"" + std::string(joint_name(j.id)) + "\" type=\"hinge\" axis=\"" +
+         vec(j.axis) + "\" range=\"" + num(j.limits.min_rad) + " " + num(j.limits.max_rad) +
+         "\" damping=\"" + num(o.damping_nms_per_rad) + "\" armature=\"" + num(o.armature_kgm2) +
+         "\"/>";
+}
+
+// Robot geoms collide with the world (contype 1) but not with each other.
+constexpr const char* kRobotContact = "contype=\"2\" conaffinity=\"1\"";
+constexpr const char* kVisualOnly = "contype=\"0\" conaffinity=\"0\"";
+constexpr const char* kShellRgba = "0.82 0.82 0.85 1";
+constexpr const char* kJointRgba = "0.25 0.25 0.28 1";
+
+/// The trunk's box (visual and contact). The description has no trunk shape, so it is sized from
+/// the leg anchors: it spans the J1 axes and sits between the J2 axes.
+Eigen::Vector3d trunk_half_size(const RobotModel& model) {
+  double x = 0.0, y = 0.0;
+  for (const LegSpec& leg : model.description().legs) {
+    x = std::max(x, std::fabs(leg.joints[0].point_m.x()));
+    y = std::max(y, std::fabs(leg.joints[1].point_m.y()));
+  }
+  return {1.5 * x, 0.8 * y, 0.55 * y};
+}
+
+}  // namespace
+
+std::string build_mjcf(const RobotModel& model, const World& world, const SimOptions& o,
+                       const Eigen::Vector3d& trunk_pos, const Eigen::Quaterniond& trunk_quat) {
+  const RobotDescription& desc = model.description();
+  const CameraSpec& cam = model.camera();
+  const double r_ball = model.ball_radius_m();
+  std::ostringstream x;
+  x << "<mujoco model=\"" << desc.name << "\">\n";
+  x << "  <compiler angle=\"radian\" autolimits=\"true\"/>\n";
+  x << "  <option timestep=\"" << num(o.timestep_s) << "\" integrator=\"Euler\"/>\n";
+  x << "  <statistic extent=\"1\" center=\"0 0 0.1\"/>\n";
+  x << "  <visual>\n";
+  x << "    <global offwidth=\"" << std::max(o.third_width_px, cam.width_px) << "\" offheight=\""
+    << std::max(o.third_height_px, cam.height_px) << "\"/>\n";
+  x << "    <quality shadowsize=\"" << (o.shadows ? 2048 : 0) << "\" offsamples=\""
+    << o.msaa_samples << "\"/>\n";
+  const double amb = world.lighting.ambient;
+  x << "    <headlight ambient=\"" << num(amb) << " " << num(amb) << " " << num(amb)
+    << "\" diffuse=\"0 0 0\" specular=\"0 0 0\"/>\n";
+  x << "    <map znear=\"0.005\" zfar=\"50\"/>\n";
+  x << "  </visual>\n";
+
+  // Floor texture. texuniform: texrepeat counts repetitions per metre.
+  const Floor& f = world.floor;
+  x << "  <asset>\n";
+  // A dim gradient instead of black above the horizon (walls of a room, seen from far away).
+  x << "    <texture name=\"sky\" type=\"skybox\" builtin=\"gradient\" width=\"64\" "
+       "height=\"64\" rgb1=\"0.55 0.58 0.62\" rgb2=\"0.3 0.3 0.32\"/>\n";
+  switch (f.kind) {
+    case FloorKind::plain:
+      x << "    <texture name=\"floor\" type=\"2d\" builtin=\"flat\" width=\"8\" height=\"8\" "
+           "rgb1=\""
+        << rgb3(f.colour) << "\"/>\n";
+      x << "    <material name=\"floor\" texture=\"floor\" texuniform=\"true\" texrepeat=\"1 "
+           "1\"/>\n";
+      break;
+    case FloorKind::checker:
+    case FloorKind::wood: {
+      // The builtin checker is 2×2 squares per repetition; wood is the same pattern stretched
+      // into staggered planks of two close colours.
+      const std::string c1 = rgb3(f.colour);
+      const std::string c2 = rgb3(f.colour2);
+      x << "    <texture name=\"floor\" type=\"2d\" builtin=\"checker\" width=\"256\" "
+           "height=\"256\" rgb1=\""
+        << c1 << "\" rgb2=\"" << c2 << "\"/>\n";
+      const double rx = 1.0 / (2.0 * f.tile_m);
+      const double ry = f.kind == FloorKind::wood ? rx / 6.0 : rx;
+      x << "    <material name=\"floor\" texture=\"floor\" texuniform=\"true\" texrepeat=\""
+        << num(rx) << " " << num(ry) << "\"/>\n";
+      break;
+    }
+    case FloorKind::carpet: {
+      // Random texels of the second colour: a carpet's grain, one texel per tile_m.
+      const std::string c1 = rgb3(f.colour);
+      const std::string c2 = rgb3(f.colour2);
+      x << "    <texture name=\"floor\" type=\"2d\" builtin=\"flat\" width=\"256\" height=\"256\" "
+           "rgb1=\""
+        << c1 << "\" mark=\"random\" random=\"0.35\" markrgb=\"" << c2 << "\"/>\n";
+      const double rep = 1.0 / (256.0 * f.tile_m);
+      x << "    <material name=\"floor\" texture=\"floor\" texuniform=\"true\" texrepeat=\""
+        << num(rep) << " " << num(rep) << "\"/>\n";
+      break;
+    }
+  }
+  for (const Distractor& d : world.distractors)
+    if (d.kind == DistractorKind::blob)  // a glare spot glows: emission is a material property
+      x << "    <material name=\"glare_" << d.name << "\" emission=\"0.9\" rgba=\""
+        << rgba(d.colour) << "\"/>\n";
+  x << "  </asset>\n";
+
+  x << "  <worldbody>\n";
+  const Lighting& l = world.lighting;
+  const double li = l.intensity;
+  x << "    <light name=\"sun\" directional=\"true\" pos=\"0 0 3\" dir=\"" << vec(l.direction)
+    << "\" diffuse=\"" << num(li) << " " << num(li) << " " << num(li)
+    << "\" specular=\"0.1 0.1 0.1\" castshadow=\"" << (o.shadows ? "true" : "false") << "\"/>\n";
+  x << "    <geom name=\"floor\" type=\"plane\" size=\"20 20 0.1\" material=\"floor\" "
+       "contype=\"1\" conaffinity=\"1\" friction=\""
+    << num(o.friction) << " 0.005 0.0001\"/>\n";
+
+  for (const Mark& m : world.marks) {
+    x << "    <body name=\"mark_" << m.name << "\" mocap=\"true\" pos=\"" << num(m.position_m.x())
+      << " " << num(m.position_m.y()) << " 0\" quat=\"" << quat(yaw_quat(m.yaw_rad)) << "\">\n";
+    const double h = kMarkThickness_m / 2.0;
+    if (m.shape == MarkShape::square)
+      x << "      <geom type=\"box\" size=\"" << num(m.size_m / 2) << " " << num(m.size_m / 2)
+        << " " << num(h) << "\"";
+    else
+      x << "      <geom type=\"cylinder\" size=\"" << num(m.size_m / 2) << " " << num(h) << "\"";
+    x << " pos=\"0 0 " << num(h) << "\" rgba=\"" << rgba(m.colour) << "\" " << kVisualOnly
+      << "/>\n";
+    x << "    </body>\n";
+  }
+  for (const Distractor& d : world.distractors) {
+    const double r = d.size_m / 2;
+    const std::string at = num(d.position_m.x()) + " " + num(d.position_m.y()) + " ";
+    switch (d.kind) {
+      case DistractorKind::blob:  // a glare spot: flat, glowing, not solid
+        x << "    <geom name=\"" << d.name << "\" type=\"ellipsoid\" size=\"" << num(r) << " "
+          << num(0.7 * r) << " 0.001\" pos=\"" << at << "0.0012\" material=\"glare_" << d.name
+          << "\" " << kVisualOnly << "/>\n";
+        break;
+      case DistractorKind::ball:
+        x << "    <geom name=\"" << d.name << "\" type=\"sphere\" size=\"" << num(r) << "\" pos=\""
+          << at << num(r) << "\" rgba=\"" << rgba(d.colour) << "\"/>\n";
+        break;
+      case DistractorKind::box:
+        x << "    <geom name=\"" << d.name << "\" type=\"box\" size=\"" << num(r) << " " << num(r)
+          << " " << num(r) << "\" pos=\"" << at << num(r) << "\" rgba=\"" << rgba(d.colour)
+          << "\"/>\n";
+        break;
+    }
+  }
+
+  // The robot. Every body frame is parallel to the trunk frame at the zero pose and sits on its
+  // joint's axis point, so MuJoCo's nested hinges are exactly the description's product of
+  // exponentials.
+  const Eigen::Vector3d half = trunk_half_size(model);
+  x << "    <body name=\"trunk\" pos=\"" << vec(trunk_pos) << "\" quat=\"" << quat(trunk_quat)
+    << "\">\n";
+  x << "      <freejoint name=\"root\"/>\n";
+  x << "      " << inertial(desc.body_masses, Eigen::Vector3d::Zero(), o.inertia_radius_m, &half)
+    << "\n";
+  x << "      <geom name=\"trunk\" type=\"box\" size=\"" << vec(half) << "\" rgba=\"" << kShellRgba
+    << "\" " << kRobotContact << "/>\n";
+  for (const LegSpec& leg : desc.legs) {
+    const auto& j = leg.joints;
+    const std::string name(leg_name(leg.leg));
+    std::string lower = name;
+    std::transform(lower.begin(), lower.end(), lower.begin(), ::tolower);
+    x << "      <body name=\"" << joint_name(j[0].id) << "\" pos=\"" << vec(j[0].point_m)
+      << "\">\n";
+    x << "        " << joint_xml(j[0], o) << "\n";
+    x << "        " << inertial(j[0].masses, j[0].point_m, o.inertia_radius_m) << "\n";
+    x << "        <geom type=\"sphere\" size=\"" << num(1.2 * r_ball) << "\" rgba=\"" << kJointRgba
+      << "\" " << kVisualOnly << "/>\n";
+    x << "        <body name=\"" << joint_name(j[1].id) << "\" pos=\""
+      << vec(j[1].point_m - j[0].point_m) << "\">\n";
+    x << "          " << joint_xml(j[1], o) << "\n";
+    x << "          " << inertial(j[1].masses, j[1].point_m, o.inertia_radius_m) << "\n";
+    x << "          <geom type=\"capsule\" fromto=\"0 0 0 " << vec(j[2].point_m - j[1].point_m)
+      << "\" size=\"" << num(r_ball) << "\" rgba=\"" << kShellRgba << "\" " << kVisualOnly
+      << "/>\n";
+    x << "          <body name=\"" << joint_name(j[2].id) << "\" pos=\""
+      << vec(j[2].point_m - j[1].point_m) << "\">\n";
+    x << "            " << joint_xml(j[2], o) << "\n";
+    x << "            " << inertial(j[2].masses, j[2].point_m, o.inertia_radius_m) << "\n";
+    const Eigen::Vector3d ball = leg.ball_centre_m - j[2].point_m;
+    x << "            <geom type=\"capsule\" fromto=\"0 0 0 " << vec(ball) << "\" size=\""
+      << num(0.8 * r_ball) << "\" rgba=\"" << kShellRgba << "\" " << kVisualOnly << "/>\n";
+    x << "            <geom name=\"" << lower << "_paw\" type=\"sphere\" pos=\"" << vec(ball)
+      << "\" size=\"" << num(r_ball) << "\" rgba=\"" << kJointRgba << "\" " << kRobotContact
+      << " condim=\"3\" friction=\"" << num(o.friction) << " 0.005 0.0001\"/>\n";
+    x << "          </body>\n        </body>\n      </body>\n";
+  }
+  const auto& h = desc.head.joints;
+  x << "      <body name=\"" << joint_name(h[0].id) << "\" pos=\"" << vec(h[0].point_m) << "\">\n";
+  x << "        " << joint_xml(h[0], o) << "\n";
+  x << "        " << inertial(h[0].masses, h[0].point_m, o.inertia_radius_m) << "\n";
+  x << "        <body name=\"" << joint_name(h[1].id) << "\" pos=\""
+    << vec(h[1].point_m - h[0].point_m) << "\">\n";
+  x << "          " << joint_xml(h[1], o) << "\n";
+  x << "          " << inertial(h[1].masses, h[1].point_m, o.inertia_radius_m) << "\n";
+  x << "          <geom type=\"capsule\" fromto=\"0 0 0 " << vec(h[2].point_m - h[1].point_m)
+    << "\" size=\"" << num(r_ball) << "\" rgba=\"" << kJointRgba << "\" " << kVisualOnly << "/>\n";
+  x << "          <body name=\"" << joint_name(h[2].id) << "\" pos=\""
+    << vec(h[2].point_m - h[1].point_m) << "\">\n";
+  x << "            " << joint_xml(h[2], o) << "\n";
+  x << "            " << inertial(h[2].masses, h[2].point_m, o.inertia_radius_m) << "\n";
+  // Head shell: a box between the nod axis and the camera, ending just behind the lens.
+  const Eigen::Vector3d lens = desc.head.camera_position_m - h[2].point_m;
+  const double len = lens.norm();
+  x << "            <geom name=\"head\" type=\"box\" pos=\"" << vec(0.5 * lens) << "\" size=\""
+    << num(0.45 * len) << " " << num(0.35 * len) << " " << num(0.35 * len) << "\" rgba=\""
+    << kShellRgba << "\" " << kRobotContact << "/>\n";
+  // MuJoCo cameras look along their −z with +y up: x = image right, y = −image down.
+  const Eigen::Matrix3d& axes = desc.head.camera_axes;
+  x << "            <camera name=\"head\" pos=\"" << vec(lens) << "\" xyaxes=\"" << vec(axes.col(0))
+    << " " << vec(-axes.col(1)) << "\" fovy=\"" << num(cam.vertical_fov_rad * 180.0 / kPi)
+    << "\"/>\n";
+  x << "          </body>\n        </body>\n      </body>\n";
+  x << "    </body>\n";
+  x << "  </worldbody>\n";
+
+  x << "  <actuator>\n";
+  auto actuator = [&](const JointSpec& j) {
+    x << "    <position name=\"" << joint_name(j.id) << "\" joint=\"" << joint_name(j.id)
+      << "\" kp=\"" << num(o.kp_nm_per_rad) << "\" ctrlrange=\"" << num(j.limits.min_rad) << " "
+      << num(j.limits.max_rad) << "\" forcerange=\"" << num(-o.max_torque_nm) << " "
+      << num(o.max_torque_nm) << "\"/>\n";
+  };
+  for (const JointSpec& j : h) actuator(j);
+  for (const LegSpec& leg : desc.legs)
+    for (const JointSpec& j : leg.joints) actuator(j);
+  x << "  </actuator>\n";
+  x << "</mujoco>\n";
+  return x.str();
+}
+
+}  // namespace pawprint::sim

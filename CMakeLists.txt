@@ -12,6 +12,9 @@ endif()
 option(PAWPRINT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(PAWPRINT_BUILD_TESTS "Build the tests" ON)
 option(PAWPRINT_BUILD_BENCH "Build the Google Benchmark binaries in bench/" ON)
+# OFF: no MuJoCo or OSMesa; no sim/ library, mujoco_sim backend, simulator tests or
+# bench/simulator. The pawprint tool's simulator commands then exit 2 saying so.
+option(PAWPRINT_WITH_MUJOCO "Build the MuJoCo simulator (sim/, the mujoco_sim backend)" ON)
 
 add_compile_options(-Wall -Wextra -Werror)
 # __FILE__ relative to the repo, so plugin sources read the same in every checkout.
@@ -45,6 +48,9 @@ set(CMAKE_INSTALL_RPATH "$ORIGIN;$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 add_subdirectory(framework)
 add_subdirectory(libs/kinematics)
 add_subdirectory(libs/vision)
+if(PAWPRINT_WITH_MUJOCO)
+  add_subdirectory(sim)
+endif()
 
 # Plugins and behaviours are discovered: a new folder with a CMakeLists.txt is all it takes.
 file(GLOB pawprint_plugin_lists CONFIGURE_DEPENDS

@@ -4,13 +4,16 @@
 #                      [PUBLIC_LIBRARIES <targets...>] [PRIVATE_LIBRARIES <targets...>])
 #   A shared library pawprint_<name> (alias pawprint::<name>, installed and exported under that
 #   name) whose public headers are the ones under INCLUDE (pawprint/<area>/*.hpp).
-# pawprint_add_plugin(NAME <name> STAGE <stage> SOURCES <files...> [LIBRARIES <targets...>])
+# pawprint_add_plugin(NAME <name> STAGE <stage> [SIMULATOR] SOURCES <files...>
+#                     [LIBRARIES <targets...>])
 #   An in-tree plugin as an OBJECT library, so that its registration (a static object in its .cpp)
 #   is always linked: a plain static archive would let the linker drop it. The plugin's folder is
 #   a PRIVATE include path: its headers are its own. A plugin that offers API to the tool or tests
-#   puts it under <folder>/include/pawprint/<plugin>/ (PUBLIC).
-# pawprint_link_plugins(<target>)
-#   Links every in-tree plugin into an executable (the pawprint tool, tests, benchmarks).
+#   puts it under <folder>/include/pawprint/<plugin>/ (PUBLIC). SIMULATOR: the plugin needs the
+#   simulator (pawprint_sim, MuJoCo); it is linked only where asked for.
+# pawprint_link_plugins(<target> [SIMULATOR])
+#   Links every in-tree plugin into an executable (the pawprint tool, tests, benchmarks); with
+#   SIMULATOR also the simulator's (mujoco_sim), which exist with PAWPRINT_WITH_MUJOCO=ON only.
 # pawprint_check_layers()
 #   Fails the configure step if a library or plugin links one of the same or a higher layer
 #   (docs/architecture.md, "What may include what"):
@@ -18,6 +21,9 @@
 #   A plugin links no other plugin; only executables (app) link plugins.
 define_property(GLOBAL PROPERTY PAWPRINT_PLUGINS
   BRIEF_DOCS "in-tree plugin OBJECT libraries" FULL_DOCS "in-tree plugin OBJECT libraries")
+define_property(GLOBAL PROPERTY PAWPRINT_SIM_PLUGINS
+  BRIEF_DOCS "in-tree plugins that need the simulator"
+  FULL_DOCS "in-tree plugin OBJECT libraries that need the simulator")
 define_property(GLOBAL PROPERTY PAWPRINT_LIBRARIES
   BRIEF_DOCS "in-tree pawprint libraries" FULL_DOCS "in-tree pawprint libraries")
 define_property(TARGET PROPERTY PAWPRINT_LAYER
@@ -46,7 +52,7 @@ function(pawprint_add_library name)
 endfunction()
 
 function(pawprint_add_plugin)
-  cmake_parse_arguments(P "" "NAME;STAGE" "SOURCES;LIBRARIES" ${ARGN})
+  cmake_parse_arguments(P "SIMULATOR" "NAME;STAGE" "SOURCES;LIBRARIES" ${ARGN})
   if(NOT P_NAME OR NOT P_STAGE OR NOT P_SOURCES)
     message(FATAL_ERROR "pawprint_add_plugin needs NAME, STAGE and SOURCES")
   endif()
@@ -58,11 +64,20 @@ function(pawprint_add_plugin)
     target_include_directories(${target} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
   endif()
   set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON PAWPRINT_LAYER plugin)
-  set_property(GLOBAL APPEND PROPERTY PAWPRINT_PLUGINS ${target})
+  if(P_SIMULATOR)
+    set_property(GLOBAL APPEND PROPERTY PAWPRINT_SIM_PLUGINS ${target})
+  else()
+    set_property(GLOBAL APPEND PROPERTY PAWPRINT_PLUGINS ${target})
+  endif()
 endfunction()
 
 function(pawprint_link_plugins target)
+  cmake_parse_arguments(L "SIMULATOR" "" "" ${ARGN})
   get_property(plugins GLOBAL PROPERTY PAWPRINT_PLUGINS)
+  if(L_SIMULATOR)
+    get_property(sim_plugins GLOBAL PROPERTY PAWPRINT_SIM_PLUGINS)
+    list(APPEND plugins ${sim_plugins})
+  endif()
   foreach(plugin IN LISTS plugins)
     target_link_libraries(${target} PRIVATE ${plugin})
   endforeach()
@@ -99,6 +114,8 @@ endfunction()
 function(pawprint_check_layers)
   get_property(libraries GLOBAL PROPERTY PAWPRINT_LIBRARIES)
   get_property(plugins GLOBAL PROPERTY PAWPRINT_PLUGINS)
+  get_property(sim_plugins GLOBAL PROPERTY PAWPRINT_SIM_PLUGINS)
+  list(APPEND plugins ${sim_plugins})
   set(problems "")
   foreach(target IN LISTS libraries plugins)
     get_target_property(layer ${target} PAWPRINT_LAYER)

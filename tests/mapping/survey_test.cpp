@@ -4,11 +4,11 @@
 // `pawprint build-lut` builds it, and the intrinsics the survey's observations imply.
 #include <gtest/gtest.h>
 
-#include "floor_survey.hpp"
-#include "pawprint/calibration/intrinsics_fit.hpp"
-#include "pawprint/lookup_table/table.hpp"
 #include "mapping_test_support.hpp"
+#include "pawprint/calibration/intrinsics_fit.hpp"
 #include "pawprint/kinematics/camera_geometry.hpp"
+#include "pawprint/lookup_table/table.hpp"
+#include "pawprint/sim/floor_survey.hpp"
 
 namespace pawprint {
 namespace {

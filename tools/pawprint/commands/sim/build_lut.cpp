@@ -12,9 +12,9 @@
 #include <fmt/format.h>
 
 #include "command.hpp"
-#include "floor_survey.hpp"
 #include "pawprint/lookup_table/table.hpp"
 #include "pawprint/kinematics/robot_model.hpp"
+#include "pawprint/sim/floor_survey.hpp"
 #include "progress_bar.hpp"
 
 namespace {

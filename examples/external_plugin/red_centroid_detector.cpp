@@ -7,18 +7,29 @@
 #include <string>
 
 #include "pawprint/core/errors.hpp"
+#include "pawprint/core/settings_schema.hpp"
 #include "pawprint/runtime/plugin_library.hpp"
 
 namespace example {
 
+// The parameters, with their defaults; settings_schema() binds each to its key.
+struct RedCentroidSettings {
+  int margin = 60;
+  int min_pixels = 10;
+};
+
 class RedCentroid final : public pawprint::Detector {
  public:
-  static pawprint::ParamSchema schema() {
-    pawprint::ParamSchema s;
-    s.integer("margin", 60, "how much R must exceed both G and B").range(0, 255);
-    s.integer("min_pixels", 10, "fewer accepted pixels than this is no mark").range(1, 1 << 20);
+  static pawprint::SettingsSchema<RedCentroidSettings> settings_schema() {
+    pawprint::SettingsSchema<RedCentroidSettings> s;
+    s.integer("margin", &RedCentroidSettings::margin, "how much R must exceed both G and B")
+        .range(0, 255);
+    s.integer("min_pixels", &RedCentroidSettings::min_pixels,
+              "fewer accepted pixels than this is no mark")
+        .range(1, 1 << 20);
     return s;
   }
+  static pawprint::ParamSchema schema() { return settings_schema().schema(); }
   static const char* description() { return "example: centroid of pixels with R > G,B + margin"; }
 
   std::vector<pawprint::Detection> detect(const pawprint::CameraFrame& frame,
@@ -35,7 +46,7 @@ class RedCentroid final : public pawprint::Detector {
     for (int v = 0; v < im.height; ++v) {
       const std::uint8_t* p = im.row(v);
       for (int u = 0; u < im.width; ++u, p += 3) {
-        if (p[0] < p[1] + margin_ || p[0] < p[2] + margin_) continue;
+        if (p[0] < p[1] + settings_.margin || p[0] < p[2] + settings_.margin) continue;
         ++d.pixel_count;
         su += u;
         sv += v;
@@ -44,7 +55,7 @@ class RedCentroid final : public pawprint::Detector {
         if (mask != nullptr) mask->row(v)[u] = 255;
       }
     }
-    if (d.pixel_count < min_pixels_) return {};
+    if (d.pixel_count < settings_.min_pixels) return {};
     d.centre_px = {su / d.pixel_count, sv / d.pixel_count};
     d.score = d.pixel_count;
     d.confidence = 1.0;
@@ -52,14 +63,10 @@ class RedCentroid final : public pawprint::Detector {
   }
 
  protected:
-  void on_configure(const pawprint::ParamSet& p) override {
-    margin_ = static_cast<int>(p.get_int("margin"));
-    min_pixels_ = static_cast<int>(p.get_int("min_pixels"));
-  }
+  void on_configure(const pawprint::ParamSet& p) override { settings_ = settings_schema().fill(p); }
 
  private:
-  int margin_ = 60;
-  int min_pixels_ = 10;
+  RedCentroidSettings settings_;
 };
 
 }  // namespace example

@@ -2,6 +2,7 @@
 #include "test_plugins.hpp"
 
 #include "pawprint/core/errors.hpp"
+#include "pawprint/core/settings_schema.hpp"
 #include "pawprint/runtime/registry.hpp"
 
 namespace pawprint::test {
@@ -31,20 +32,29 @@ CameraFrame synthetic_frame(std::uint64_t tick, bool mark_visible, double time_s
 
 namespace {
 
+struct TestBackendSettings {
+  std::uint64_t frame_every_ticks = 1;
+  std::uint64_t mark_from_tick = 0;
+  std::uint64_t mark_until_tick = 1000000;
+  std::filesystem::path calibration_file;
+};
+
 // Joints follow commands instantly; a frame every `frame_every_ticks` ticks, with the mark
 // visible on ticks in [mark_from_tick, mark_until_tick).
 class TestBackend final : public RobotBackend {
  public:
   TestBackend() { ++live_backends; }
   ~TestBackend() override { --live_backends; }
-  static ParamSchema schema() {
-    ParamSchema s;
-    s.integer("frame_every_ticks", 1, "ticks between frames").range(1, 1000);
-    s.integer("mark_from_tick", 0, "first tick with a visible mark").range(0, 1e9);
-    s.integer("mark_until_tick", 1000000, "first tick without it again").range(0, 1e9);
-    s.path("calibration_file", "", "a relative path, to test path resolution");
+  static SettingsSchema<TestBackendSettings> settings_schema() {
+    using S = TestBackendSettings;
+    SettingsSchema<S> s;
+    s.integer("frame_every_ticks", &S::frame_every_ticks, "ticks between frames").range(1, 1000);
+    s.integer("mark_from_tick", &S::mark_from_tick, "first tick with a visible mark").range(0, 1e9);
+    s.integer("mark_until_tick", &S::mark_until_tick, "first tick without it again").range(0, 1e9);
+    s.path("calibration_file", &S::calibration_file, "a relative path, to test path resolution");
     return s;
   }
+  static ParamSchema schema() { return settings_schema().schema(); }
   static const char* description() { return "test double: kinematic joints, synthetic frames"; }
 
   SensorSnapshot read() override {
@@ -54,8 +64,8 @@ class TestBackend final : public RobotBackend {
     return s;
   }
   std::optional<CameraFrame> grab_frame() override {
-    if (tick_ % frame_every_ != 0) return std::nullopt;
-    const bool visible = tick_ >= mark_from_ && tick_ < mark_until_;
+    if (tick_ % settings_.frame_every_ticks != 0) return std::nullopt;
+    const bool visible = tick_ >= settings_.mark_from_tick && tick_ < settings_.mark_until_tick;
     return synthetic_frame(tick_, visible, time_s_);
   }
   WriteReport write(const JointCommand& command) override {
@@ -70,16 +80,13 @@ class TestBackend final : public RobotBackend {
   }
 
  protected:
-  void on_configure(const ParamSet& p) override {
-    frame_every_ = static_cast<std::uint64_t>(p.get_int("frame_every_ticks"));
-    mark_from_ = static_cast<std::uint64_t>(p.get_int("mark_from_tick"));
-    mark_until_ = static_cast<std::uint64_t>(p.get_int("mark_until_tick"));
-  }
+  void on_configure(const ParamSet& p) override { settings_ = settings_schema().fill(p); }
 
  private:
   JointVector joints_{};
   double time_s_ = 0.0;
-  std::uint64_t tick_ = 0, frame_every_ = 1, mark_from_ = 0, mark_until_ = 1000000;
+  std::uint64_t tick_ = 0;
+  TestBackendSettings settings_;
 };
 
 // Accepts clearly red pixels; one detection at their centroid.
@@ -124,27 +131,33 @@ class ThrowsInDetect final : public Detector {
   void on_configure(const ParamSet&) override {}
 };
 
+struct ScriptedBehaviorSettings {
+  std::uint64_t succeed_after_ticks = 10;
+};
+
 // Commands head_pan = 0.01 * tick and succeeds after `succeed_after_ticks`.
 class ScriptedBehavior final : public Behavior {
  public:
-  static ParamSchema schema() {
-    ParamSchema s;
-    s.integer("succeed_after_ticks", 10, "ticks until succeeded").range(1, 1e9);
+  static SettingsSchema<ScriptedBehaviorSettings> settings_schema() {
+    SettingsSchema<ScriptedBehaviorSettings> s;
+    s.integer("succeed_after_ticks", &ScriptedBehaviorSettings::succeed_after_ticks,
+              "ticks until succeeded")
+        .range(1, 1e9);
     return s;
   }
+  static ParamSchema schema() { return settings_schema().schema(); }
   static const char* description() { return "test double: scripted head pan"; }
   BehaviorStatus tick(TickContext& ctx) override {
     ctx.command.set(JointId::head_pan, 0.01 * static_cast<double>(ctx.tick), "script");
-    return ctx.tick + 1 >= succeed_after_ ? BehaviorStatus::succeeded : BehaviorStatus::running;
+    return ctx.tick + 1 >= settings_.succeed_after_ticks ? BehaviorStatus::succeeded
+                                                         : BehaviorStatus::running;
   }
 
  protected:
-  void on_configure(const ParamSet& p) override {
-    succeed_after_ = static_cast<std::uint64_t>(p.get_int("succeed_after_ticks"));
-  }
+  void on_configure(const ParamSet& p) override { settings_ = settings_schema().fill(p); }
 
  private:
-  std::uint64_t succeed_after_ = 10;
+  ScriptedBehaviorSettings settings_;
 };
 
 class ThrowsInConfigure final : public Behavior {
@@ -157,26 +170,30 @@ class ThrowsInConfigure final : public Behavior {
   void on_configure(const ParamSet&) override { throw PluginError("cannot configure on purpose"); }
 };
 
+struct ThrowsInTickSettings {
+  std::uint64_t throw_at_tick = 3;
+};
+
 class ThrowsInTick final : public Behavior {
  public:
-  static ParamSchema schema() {
-    ParamSchema s;
-    s.integer("throw_at_tick", 3, "tick that throws").range(0, 1e9);
+  static SettingsSchema<ThrowsInTickSettings> settings_schema() {
+    SettingsSchema<ThrowsInTickSettings> s;
+    s.integer("throw_at_tick", &ThrowsInTickSettings::throw_at_tick, "tick that throws")
+        .range(0, 1e9);
     return s;
   }
+  static ParamSchema schema() { return settings_schema().schema(); }
   static const char* description() { return "test double: tick() throws"; }
   BehaviorStatus tick(TickContext& ctx) override {
-    if (ctx.tick == throw_at_) throw std::runtime_error("tick exploded on purpose");
+    if (ctx.tick == settings_.throw_at_tick) throw std::runtime_error("tick exploded on purpose");
     return BehaviorStatus::running;
   }
 
  protected:
-  void on_configure(const ParamSet& p) override {
-    throw_at_ = static_cast<std::uint64_t>(p.get_int("throw_at_tick"));
-  }
+  void on_configure(const ParamSet& p) override { settings_ = settings_schema().fill(p); }
 
  private:
-  std::uint64_t throw_at_ = 3;
+  ThrowsInTickSettings settings_;
 };
 
 // Two producers ("gait" and "reach") both command lf_j1 in one tick.

@@ -391,70 +391,57 @@ Image classify(const Image& image, const MarkColor& color) {
   return mask;
 }
 
-void add_mark_color_params(ParamSchema& schema, const MarkColor& d) {
-  schema.choice("color_space", {"auto", "rgb", "ycbcr"}, color_space_name(d.space),
-                "threshold set: auto = the frame's own space; rgb / ycbcr = always that set "
-                "(frames in the other space are converted pixel by pixel)");
-  schema.integer("r_min", d.rgb.r_min, "RGB: minimum red (8-bit code value)").range(0, 255);
-  schema.integer("g_max", d.rgb.g_max, "RGB: maximum green (8-bit code value)").range(0, 255);
-  schema.integer("b_max", d.rgb.b_max, "RGB: maximum blue (8-bit code value)").range(0, 255);
-  schema
-      .number("max_g_over_r", d.rgb.max_g_over_r,
-              "RGB: maximum green/red ratio (steps of 1/64); below 1, so a light source bright in "
-              "every channel never passes")
-      .range(0.0, 0.9);
-  schema
-      .number(
-          "max_b_over_r", d.rgb.max_b_over_r,
-          "RGB: maximum blue/red ratio (steps of 1/64); below 1, so a light source never passes")
-      .range(0.0, 0.9);
-  schema.integer("y_min", d.ycbcr.y_min, "YCbCr: minimum luma Y (8-bit)").range(0, 255);
-  schema.integer("y_max", d.ycbcr.y_max, "YCbCr: maximum luma Y (8-bit); rejects light sources")
-      .range(0, 255);
-  schema
-      .integer("cr_min", d.ycbcr.cr_min,
-               "YCbCr: minimum Cr (8-bit, 128 = no chroma); above 128, so greys never pass")
-      .range(129, 255);
-  schema
-      .number("min_cr_over_y", d.ycbcr.min_cr_over_y,
-              "YCbCr: minimum saturation (Cr-128)/Y (steps of 1/64); lights, greys, wood and "
-              "orange lie below it")
-      .range(0.0, 1.9);
-  schema
-      .number("min_cb_over_cr", d.ycbcr.min_cb_over_cr,
-              "YCbCr: lower edge of the hue wedge, (Cb-128)/(Cr-128) (steps of 1/64); orange lies "
-              "below it")
-      .range(-2.0, 2.0);
-  schema
-      .number("max_cb_over_cr", d.ycbcr.max_cb_over_cr,
-              "YCbCr: upper edge of the hue wedge, (Cb-128)/(Cr-128) (steps of 1/64); pink lies "
-              "above it")
-      .range(-2.0, 2.0);
-}
-
-MarkColor mark_color_from_params(const ParamSet& p) {
-  MarkColor c;
-  const std::string& space = p.get_string("color_space");
-  c.space = space == "rgb" ? ColorSpace::rgb
-                           : (space == "ycbcr" ? ColorSpace::ycbcr : ColorSpace::automatic);
-  c.rgb.r_min = static_cast<int>(p.get_int("r_min"));
-  c.rgb.g_max = static_cast<int>(p.get_int("g_max"));
-  c.rgb.b_max = static_cast<int>(p.get_int("b_max"));
-  c.rgb.max_g_over_r = p.get_number("max_g_over_r");
-  c.rgb.max_b_over_r = p.get_number("max_b_over_r");
-  c.ycbcr.y_min = static_cast<int>(p.get_int("y_min"));
-  c.ycbcr.y_max = static_cast<int>(p.get_int("y_max"));
-  c.ycbcr.cr_min = static_cast<int>(p.get_int("cr_min"));
-  c.ycbcr.min_cr_over_y = p.get_number("min_cr_over_y");
-  c.ycbcr.min_cb_over_cr = p.get_number("min_cb_over_cr");
-  c.ycbcr.max_cb_over_cr = p.get_number("max_cb_over_cr");
-  if (c.ycbcr.min_cb_over_cr > c.ycbcr.max_cb_over_cr) {
-    throw std::invalid_argument("min_cb_over_cr must not be greater than max_cb_over_cr");
-  }
-  if (c.ycbcr.y_min > c.ycbcr.y_max) {
-    throw std::invalid_argument("y_min must not be greater than y_max");
-  }
-  return c;
+void mark_color_params(SettingsSchema<MarkColor>& s) {
+  s.choice(
+      "color_space", &MarkColor::space,
+      {{"auto", ColorSpace::automatic}, {"rgb", ColorSpace::rgb}, {"ycbcr", ColorSpace::ycbcr}},
+      "threshold set: auto = the frame's own space; rgb / ycbcr = always that set "
+      "(frames in the other space are converted pixel by pixel)");
+  s.nested(&MarkColor::rgb, [](SettingsSchema<RgbThresholds>& rgb) {
+    rgb.integer("r_min", &RgbThresholds::r_min, "RGB: minimum red (8-bit code value)")
+        .range(0, 255);
+    rgb.integer("g_max", &RgbThresholds::g_max, "RGB: maximum green (8-bit code value)")
+        .range(0, 255);
+    rgb.integer("b_max", &RgbThresholds::b_max, "RGB: maximum blue (8-bit code value)")
+        .range(0, 255);
+    rgb.number("max_g_over_r", &RgbThresholds::max_g_over_r,
+               "RGB: maximum green/red ratio (steps of 1/64); below 1, so a light source bright in "
+               "every channel never passes")
+        .range(0.0, 0.9);
+    rgb.number(
+           "max_b_over_r", &RgbThresholds::max_b_over_r,
+           "RGB: maximum blue/red ratio (steps of 1/64); below 1, so a light source never passes")
+        .range(0.0, 0.9);
+  });
+  s.nested(&MarkColor::ycbcr, [](SettingsSchema<YCbCrThresholds>& ycc) {
+    ycc.integer("y_min", &YCbCrThresholds::y_min, "YCbCr: minimum luma Y (8-bit)").range(0, 255);
+    ycc.integer("y_max", &YCbCrThresholds::y_max,
+                "YCbCr: maximum luma Y (8-bit); rejects light sources")
+        .range(0, 255);
+    ycc.integer("cr_min", &YCbCrThresholds::cr_min,
+                "YCbCr: minimum Cr (8-bit, 128 = no chroma); above 128, so greys never pass")
+        .range(129, 255);
+    ycc.number("min_cr_over_y", &YCbCrThresholds::min_cr_over_y,
+               "YCbCr: minimum saturation (Cr-128)/Y (steps of 1/64); lights, greys, wood and "
+               "orange lie below it")
+        .range(0.0, 1.9);
+    ycc.number("min_cb_over_cr", &YCbCrThresholds::min_cb_over_cr,
+               "YCbCr: lower edge of the hue wedge, (Cb-128)/(Cr-128) (steps of 1/64); orange lies "
+               "below it")
+        .range(-2.0, 2.0);
+    ycc.number("max_cb_over_cr", &YCbCrThresholds::max_cb_over_cr,
+               "YCbCr: upper edge of the hue wedge, (Cb-128)/(Cr-128) (steps of 1/64); pink lies "
+               "above it")
+        .range(-2.0, 2.0);
+  });
+  s.check([](const MarkColor& c) {
+    if (c.ycbcr.min_cb_over_cr > c.ycbcr.max_cb_over_cr) {
+      throw std::invalid_argument("min_cb_over_cr must not be greater than max_cb_over_cr");
+    }
+    if (c.ycbcr.y_min > c.ycbcr.y_max) {
+      throw std::invalid_argument("y_min must not be greater than y_max");
+    }
+  });
 }
 
 }  // namespace pawprint::vision

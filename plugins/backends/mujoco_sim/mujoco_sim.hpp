@@ -2,15 +2,31 @@
 // The mujoco_sim backend plugin: the ERS-7 simulated in MuJoCo (see simulator.hpp, README.md).
 #pragma once
 
+#include <filesystem>
 #include <memory>
+#include <optional>
+#include <vector>
 
 #include "pawprint/core/robot_backend.hpp"
+#include "pawprint/core/settings_schema.hpp"
 #include "simulator.hpp"
 
 namespace pawprint::sim {
 
+/// The plugin's parameters: most are SimOptions fields (their defaults are SimOptions'); the
+/// others are in config units, turned into SimOptions by on_configure.
+struct MujocoSimSettings {
+  std::optional<std::filesystem::path> world;
+  std::optional<std::filesystem::path> robot_description;
+  double timestep_ms = 2.0;
+  SimOptions sim;  ///< timestep_s, fall_tilt_rad and the third-person size come from the keys below
+  double fall_tilt_deg = 57.3;
+  std::vector<double> third_person_px{0, 0};
+};
+
 class MujocoSim final : public RobotBackend {
  public:
+  static SettingsSchema<MujocoSimSettings> settings_schema();
   static ParamSchema schema();
   static const char* description();
 

@@ -204,9 +204,10 @@ std::optional<Transition> read_transition(const ConfigNode& node, const State& s
 // The finish words of the machine a nested state runs, read quietly (its own problems are
 // reported by the validator of its `definition` parameter).
 std::vector<std::string> nested_finish_words(const ParamSet& params) {
-  if (!params.has("definition")) return {};
+  const fs::path file = machine_schema().fill(params).definition;
+  if (file.empty()) return {};
   Diagnostics scratch;
-  const auto nested = load_definition(params.get_path("definition"), scratch);
+  const auto nested = load_definition(file, scratch);
   return nested ? nested->finish_words() : std::vector<std::string>{};
 }
 
@@ -405,11 +406,12 @@ std::optional<Definition> load_definition(const fs::path& file, Diagnostics& dia
   return def;
 }
 
-ParamSchema machine_schema() {
-  ParamSchema s;
-  s.required("definition", ParamType::path,
-             "the behaviour definition (states, skills, transitions; docs/behaviors.md), "
-             "relative to the file that names it")
+SettingsSchema<MachineSettings> machine_schema() {
+  SettingsSchema<MachineSettings> s;
+  s.path("definition", &MachineSettings::definition,
+         "the behaviour definition (states, skills, transitions; docs/behaviors.md), "
+         "relative to the file that names it")
+      .require()
       .existing()
       .validate([](const ConfigNode& node) {
         const auto value = node.as_string();

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "pawprint/core/params.hpp"
+#include "pawprint/core/settings_schema.hpp"
 
 namespace pawprint::state_machine {
 
@@ -68,8 +69,12 @@ const std::vector<std::string>& trigger_events();
 std::optional<Definition> load_definition(const std::filesystem::path& file,
                                           Diagnostics& diagnostics);
 
-/// The parameters of the `state_machine` behaviour and skill: `definition`, whose validator
-/// loads and checks the whole file, so `pawprint check` reports the definition's errors too.
-ParamSchema machine_schema();
+/// The parameters of the `state_machine` behaviour and skill.
+struct MachineSettings {
+  std::filesystem::path definition;  ///< required; resolved against the file that names it
+};
+/// Binds them: `definition`, whose validator loads and checks the whole file, so `pawprint check`
+/// reports the definition's errors too.
+SettingsSchema<MachineSettings> machine_schema();
 
 }  // namespace pawprint::state_machine

@@ -16,14 +16,14 @@ namespace {
 std::unique_ptr<Machine> build_machine(const ParamSet& params, const PluginContext& context,
                                        const std::string& prefix) {
   Diagnostics diagnostics;
-  auto definition = load_definition(params.get_path("definition"), diagnostics);
+  auto definition = load_definition(machine_schema().fill(params).definition, diagnostics);
   if (!definition) throw ConfigError(diagnostics);
   return std::make_unique<Machine>(std::move(*definition), context, prefix);
 }
 
 class StateMachineBehavior final : public Behavior {
  public:
-  static ParamSchema schema() { return machine_schema(); }
+  static ParamSchema schema() { return machine_schema().schema(); }
   static const char* description() {
     return "runs the state machine of a behaviour definition (states running skills, "
            "transitions on outcomes, events and timeouts)";
@@ -57,7 +57,7 @@ class StateMachineBehavior final : public Behavior {
 
 class StateMachineSkill final : public Skill, public NestedMachine {
  public:
-  static ParamSchema schema() { return machine_schema(); }
+  static ParamSchema schema() { return machine_schema().schema(); }
   static const char* description() {
     return "a nested state machine (same definition format); finishes with the outcome word of "
            "its `finish:`; shares the parent's blackboard";

@@ -6,16 +6,17 @@
 
 #include "color_mask_core.hpp"
 #include "pawprint/core/errors.hpp"
+#include "pawprint/core/settings_schema.hpp"
 #include "pawprint/runtime/registry.hpp"
 
 namespace pawprint::plugins::detection {
 
 class ColorMaskDetector final : public Detector {
  public:
-  static ParamSchema schema() {
-    const ColorMaskSettings d;
-    ParamSchema s;
-    s.integer("window_px", d.window_px,
+  static SettingsSchema<ColorMaskSettings> settings_schema() {
+    using S = ColorMaskSettings;
+    SettingsSchema<S> s;
+    s.integer("window_px", &S::window_px,
               "side k of the square window slid over the frame (odd); the mark is where the "
               "window holds the most accepted pixels")
         .range(1, 63)
@@ -24,16 +25,17 @@ class ColorMaskDetector final : public Detector {
           if (k && *k % 2 == 0)
             node.error("window_px must be odd (the window is centred on a pixel)");
         });
-    s.number("min_window_fill", d.min_window_fill,
+    s.number("min_window_fill", &S::min_window_fill,
              "minimum fraction of the k×k window's pixels that must be accepted for a mark")
         .range(0.0, 1.0);
-    s.integer("min_area_px", d.min_pixel_count, "smallest mark region kept, in accepted pixels")
+    s.integer("min_area_px", &S::min_pixel_count, "smallest mark region kept, in accepted pixels")
         .range(1, 1 << 24);
-    s.integer("max_marks", d.max_marks, "at most this many marks per frame, best first")
+    s.integer("max_marks", &S::max_marks, "at most this many marks per frame, best first")
         .range(1, 64);
-    vision::add_mark_color_params(s, d.color);
+    s.nested(&S::color, vision::mark_color_params);
     return s;
   }
+  static ParamSchema schema() { return settings_schema().schema(); }
 
   static const char* description() {
     return "colour mask: the k×k window with the most mark-coloured pixels (RGB or ERS-7 YCbCr), "
@@ -51,14 +53,8 @@ class ColorMaskDetector final : public Detector {
 
  protected:
   void on_configure(const ParamSet& params) override {
-    ColorMaskSettings s;
     try {
-      s.window_px = static_cast<int>(params.get_int("window_px"));
-      s.min_window_fill = params.get_number("min_window_fill");
-      s.min_pixel_count = static_cast<int>(params.get_int("min_area_px"));
-      s.max_marks = static_cast<int>(params.get_int("max_marks"));
-      s.color = vision::mark_color_from_params(params);
-      core_.emplace(s);
+      core_.emplace(settings_schema().fill(params));
     } catch (const std::invalid_argument& e) {
       throw PluginError(std::string("color_mask: ") + e.what());
     }

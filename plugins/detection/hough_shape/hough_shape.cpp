@@ -6,54 +6,57 @@
 
 #include "hough_shape_core.hpp"
 #include "pawprint/core/errors.hpp"
+#include "pawprint/core/settings_schema.hpp"
 #include "pawprint/runtime/registry.hpp"
 
 namespace pawprint::plugins::detection {
 
 class HoughShapeDetector final : public Detector {
  public:
-  static ParamSchema schema() {
-    const HoughShapeSettings d;
-    ParamSchema s;
-    s.choice("channel", {"redness", "luma"}, "redness",
+  static SettingsSchema<HoughShapeSettings> settings_schema() {
+    using S = HoughShapeSettings;
+    SettingsSchema<S> s;
+    s.choice("channel", &S::channel,
+             {{"redness", EvidenceChannel::redness}, {"luma", EvidenceChannel::luma}},
              "image the edges are taken from: redness = Cr (only reddish things have edges), "
              "luma = Y (every edge; relies on the colour gate)");
-    s.number("blur_sigma_px", d.blur_sigma_px,
+    s.number("blur_sigma_px", &S::blur_sigma_px,
              "Gaussian blur before edges, 5-tap separable kernel (0: none)")
         .range(0.0, 2.0);
-    s.integer("canny_high", d.canny_high,
+    s.integer("canny_high", &S::canny_high,
               "Canny upper threshold on the 3×3 Sobel gradient (lower = half); also HoughCircles' "
               "param1")
         .range(1, 1000);
-    s.boolean("discs", d.discs, "look for discs (Hough circles)");
-    s.boolean("squares", d.squares, "look for squares (quadrilateral contours)");
-    s.integer("min_radius_px", d.min_radius_px, "smallest disc radius").range(1, 200);
-    s.integer("max_radius_px", d.max_radius_px, "largest disc radius").range(1, 400);
-    s.integer("circle_votes", d.circle_votes,
+    s.boolean("discs", &S::discs, "look for discs (Hough circles)");
+    s.boolean("squares", &S::squares, "look for squares (quadrilateral contours)");
+    s.integer("min_radius_px", &S::min_radius_px, "smallest disc radius").range(1, 200);
+    s.integer("max_radius_px", &S::max_radius_px, "largest disc radius").range(1, 400);
+    s.integer("circle_votes", &S::circle_votes,
               "HoughCircles accumulator threshold (param2): lower finds more, and more false, "
               "circles")
         .range(1, 1000);
-    s.number("min_distance_px", d.min_distance_px, "least distance between two circle centres")
+    s.number("min_distance_px", &S::min_distance_px, "least distance between two circle centres")
         .range(1.0, 1000.0);
-    s.integer("min_area_px", d.min_area_px, "smallest mark, in pixels of the visible shape")
+    s.integer("min_area_px", &S::min_area_px, "smallest mark, in pixels of the visible shape")
         .range(1, 1 << 24);
-    s.integer("max_area_px", d.max_area_px, "largest mark, in pixels").range(1, 1 << 24);
-    s.number("polygon_epsilon", d.polygon_epsilon,
+    s.integer("max_area_px", &S::max_area_px, "largest mark, in pixels").range(1, 1 << 24);
+    s.number("polygon_epsilon", &S::polygon_epsilon,
              "corner-finding tolerance (approxPolyDP), as a fraction of the contour's perimeter")
         .range(0.005, 0.3);
-    s.number("min_edge_support", d.min_edge_support,
+    s.number("min_edge_support", &S::min_edge_support,
              "fraction of a shape's outline that must lie on an edge")
         .range(0.0, 1.0);
-    s.boolean("color_gate", d.color_gate,
+    s.boolean("color_gate", &S::color_gate,
               "keep only shapes whose pixels mostly pass the mark colour test");
-    s.number("gate_min_fraction", d.gate_min_fraction,
+    s.number("gate_min_fraction", &S::gate_min_fraction,
              "with the colour gate: least fraction of the shape's pixels of the mark colour")
         .range(0.0, 1.0);
-    s.integer("max_marks", d.max_marks, "at most this many marks per frame, best first")
+    s.integer("max_marks", &S::max_marks, "at most this many marks per frame, best first")
         .range(1, 64);
-    vision::add_mark_color_params(s, d.color);
+    s.nested(&S::color, vision::mark_color_params);
     return s;
   }
+  static ParamSchema schema() { return settings_schema().schema(); }
 
   static const char* description() {
     return "shape recognition: Canny edges, Hough circles for discs, convex quadrilateral "
@@ -71,27 +74,8 @@ class HoughShapeDetector final : public Detector {
 
  protected:
   void on_configure(const ParamSet& p) override {
-    HoughShapeSettings s;
     try {
-      s.channel =
-          p.get_string("channel") == "luma" ? EvidenceChannel::luma : EvidenceChannel::redness;
-      s.blur_sigma_px = p.get_number("blur_sigma_px");
-      s.canny_high = static_cast<int>(p.get_int("canny_high"));
-      s.discs = p.get_bool("discs");
-      s.squares = p.get_bool("squares");
-      s.min_radius_px = static_cast<int>(p.get_int("min_radius_px"));
-      s.max_radius_px = static_cast<int>(p.get_int("max_radius_px"));
-      s.circle_votes = static_cast<int>(p.get_int("circle_votes"));
-      s.min_distance_px = p.get_number("min_distance_px");
-      s.min_area_px = static_cast<int>(p.get_int("min_area_px"));
-      s.max_area_px = static_cast<int>(p.get_int("max_area_px"));
-      s.polygon_epsilon = p.get_number("polygon_epsilon");
-      s.min_edge_support = p.get_number("min_edge_support");
-      s.color_gate = p.get_bool("color_gate");
-      s.gate_min_fraction = p.get_number("gate_min_fraction");
-      s.max_marks = static_cast<int>(p.get_int("max_marks"));
-      s.color = vision::mark_color_from_params(p);
-      core_.emplace(s);
+      core_.emplace(settings_schema().fill(p));
     } catch (const std::invalid_argument& e) {
       throw PluginError(std::string("hough_shape: ") + e.what());
     }

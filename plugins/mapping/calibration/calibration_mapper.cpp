@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "pawprint/core/errors.hpp"
+#include "pawprint/core/settings_schema.hpp"
 #include "pawprint/kinematics/robot_model.hpp"
 #include "pawprint/kinematics/stance.hpp"
 #include "pawprint/runtime/registry.hpp"
@@ -15,29 +16,49 @@
 namespace pawprint {
 namespace {
 
+enum class IntrinsicsSource { description, params };
+
+struct CalibrationSettings {
+  IntrinsicsSource intrinsics = IntrinsicsSource::description;
+  double fx_px = 0.0;
+  double fy_px = 0.0;
+  double cx_px = 0.0;
+  double cy_px = 0.0;
+  int width_px = 208;
+  int height_px = 160;
+  double k1 = 0.0;
+  double k2 = 0.0;
+  double max_range_m = 1.0;
+  double min_depression_deg = 0.5;
+};
+
 class CalibrationMapper final : public FloorMapper {
  public:
-  static ParamSchema schema() {
-    ParamSchema s;
-    s.choice("intrinsics", {"description", "params"}, "description",
+  static SettingsSchema<CalibrationSettings> settings_schema() {
+    using S = CalibrationSettings;
+    SettingsSchema<S> s;
+    s.choice("intrinsics", &S::intrinsics,
+             {{"description", IntrinsicsSource::description}, {"params", IntrinsicsSource::params}},
              "take fx, fy, cx, cy from the robot description's camera, or from the keys below");
-    s.number("fx_px", 0.0, "focal length along u (intrinsics: params)").range(0.0, 1e5);
-    s.number("fy_px", 0.0, "focal length along v (intrinsics: params)").range(0.0, 1e5);
-    s.number("cx_px", 0.0, "principal point u, pixel-centre convention (intrinsics: params)")
+    s.number("fx_px", &S::fx_px, "focal length along u (intrinsics: params)").range(0.0, 1e5);
+    s.number("fy_px", &S::fy_px, "focal length along v (intrinsics: params)").range(0.0, 1e5);
+    s.number("cx_px", &S::cx_px, "principal point u, pixel-centre convention (intrinsics: params)")
         .range(-1e5, 1e5);
-    s.number("cy_px", 0.0, "principal point v, pixel-centre convention (intrinsics: params)")
+    s.number("cy_px", &S::cy_px, "principal point v, pixel-centre convention (intrinsics: params)")
         .range(-1e5, 1e5);
-    s.integer("width_px", 208, "image width (intrinsics: params)").range(1, 10000);
-    s.integer("height_px", 160, "image height (intrinsics: params)").range(1, 10000);
-    s.number("k1", 0.0, "radial distortion, r² coefficient (0: none)").range(-10.0, 10.0);
-    s.number("k2", 0.0, "radial distortion, r⁴ coefficient").range(-10.0, 10.0);
-    s.number("max_range_m", 1.0, "floor points farther than this from the body are not mapped")
+    s.integer("width_px", &S::width_px, "image width (intrinsics: params)").range(1, 10000);
+    s.integer("height_px", &S::height_px, "image height (intrinsics: params)").range(1, 10000);
+    s.number("k1", &S::k1, "radial distortion, r² coefficient (0: none)").range(-10.0, 10.0);
+    s.number("k2", &S::k2, "radial distortion, r⁴ coefficient").range(-10.0, 10.0);
+    s.number("max_range_m", &S::max_range_m,
+             "floor points farther than this from the body are not mapped")
         .range(0.01, 100.0);
-    s.number("min_depression_deg", 0.5,
+    s.number("min_depression_deg", &S::min_depression_deg,
              "rays less than this far below the horizon count as above it (grazing rays)")
         .range(0.0, 45.0);
     return s;
   }
+  static ParamSchema schema() { return settings_schema().schema(); }
   static const char* description() {
     return "pinhole camera model at the live head pose, ray intersected with the stance's floor";
   }
@@ -71,7 +92,9 @@ class CalibrationMapper final : public FloorMapper {
 
  protected:
   void on_configure(const ParamSet& p) override {
-    if (p.get_string("intrinsics") == "description") {
+    settings_ = settings_schema().fill(p);
+    const CalibrationSettings& s = settings_;
+    if (s.intrinsics == IntrinsicsSource::description) {
       if (!context().robot) {
         throw PluginError(
             "intrinsics: description needs a robot description; add `robot: { description: "
@@ -85,20 +108,17 @@ class CalibrationMapper final : public FloorMapper {
       width_ = k.width_px;
       height_ = k.height_px;
     } else {
-      fx_ = p.get_number("fx_px");
-      fy_ = p.get_number("fy_px");
-      cx_ = p.get_number("cx_px");
-      cy_ = p.get_number("cy_px");
-      width_ = static_cast<int>(p.get_int("width_px"));
-      height_ = static_cast<int>(p.get_int("height_px"));
+      fx_ = s.fx_px;
+      fy_ = s.fy_px;
+      cx_ = s.cx_px;
+      cy_ = s.cy_px;
+      width_ = s.width_px;
+      height_ = s.height_px;
       if (fx_ <= 0.0 || fy_ <= 0.0) {
         throw PluginError("intrinsics: params needs fx_px and fy_px > 0");
       }
     }
-    k1_ = p.get_number("k1");
-    k2_ = p.get_number("k2");
-    max_range_m_ = p.get_number("max_range_m");
-    const double sin_min_depression = std::sin(p.get_number("min_depression_deg") * M_PI / 180.0);
+    const double sin_min_depression = std::sin(s.min_depression_deg * M_PI / 180.0);
     sin2_min_depression_ = sin_min_depression * sin_min_depression;
   }
 
@@ -116,10 +136,11 @@ class CalibrationMapper final : public FloorMapper {
     // mild distortion of a small camera; skipped when k1 = k2 = 0).
     const Eigen::Vector2d distorted((pixel.x() - cx_) / fx_, (pixel.y() - cy_) / fy_);
     Eigen::Vector2d xy = distorted;
-    if (k1_ != 0.0 || k2_ != 0.0) {
+    const double k1 = settings_.k1, k2 = settings_.k2;
+    if (k1 != 0.0 || k2 != 0.0) {
       for (int i = 0; i < 20; ++i) {
         const double r2 = xy.squaredNorm();
-        xy = distorted / (1.0 + k1_ * r2 + k2_ * r2 * r2);
+        xy = distorted / (1.0 + k1 * r2 + k2 * r2 * r2);
       }
     }
     // The ray's direction, not normalised: the tests below compare squares instead.
@@ -134,14 +155,16 @@ class CalibrationMapper final : public FloorMapper {
     if (!hit) return MappingStatus::above_horizon;
     const Eigen::Vector3d& p = *hit;
     const Eigen::Vector3d horizontal = p - n * n.dot(p);
-    if (horizontal.squaredNorm() > max_range_m_ * max_range_m_) return MappingStatus::out_of_range;
+    const double max_range_m = settings_.max_range_m;
+    if (horizontal.squaredNorm() > max_range_m * max_range_m) return MappingStatus::out_of_range;
     point = p;
     return MappingStatus::ok;
   }
 
-  double fx_ = 1.0, fy_ = 1.0, cx_ = 0.0, cy_ = 0.0, k1_ = 0.0, k2_ = 0.0;
+  CalibrationSettings settings_;
+  // The camera in use: the robot description's, or the settings' (intrinsics: params).
+  double fx_ = 1.0, fy_ = 1.0, cx_ = 0.0, cy_ = 0.0;
   int width_ = 208, height_ = 160;
-  double max_range_m_ = 1.0;
   double sin2_min_depression_ = 0.0;
 };
 

@@ -12,31 +12,47 @@
 
 #include "lookup_table.hpp"
 #include "pawprint/core/errors.hpp"
+#include "pawprint/core/settings_schema.hpp"
 #include "pawprint/runtime/registry.hpp"
 
 namespace pawprint {
 namespace {
 
+enum class Interpolation { bilinear, nearest };
+
+struct LookupTableSettings {
+  std::vector<std::string> tables;  ///< required
+  double head_tolerance_rad = 0.01;
+  double body_height_tolerance_m = 0.005;
+  double max_range_m = 1.0;
+  Interpolation interpolation = Interpolation::bilinear;
+};
+
 class LookupTableMapper final : public FloorMapper {
  public:
-  static ParamSchema schema() {
-    ParamSchema s;
-    s.required("tables", ParamType::string_list,
-               "table files (pawprint build-lut), relative to the config file; one per head pose");
-    s.number("head_tolerance_rad", 0.01,
+  static SettingsSchema<LookupTableSettings> settings_schema() {
+    using S = LookupTableSettings;
+    SettingsSchema<S> s;
+    s.strings("tables", &S::tables,
+              "table files (pawprint build-lut), relative to the config file; one per head pose")
+        .require();
+    s.number("head_tolerance_rad", &S::head_tolerance_rad,
              "a table is used when every head angle is within this of the angle it was built at")
         .range(0.0, 1.0);
-    s.number("body_height_tolerance_m", 0.005,
+    s.number("body_height_tolerance_m", &S::body_height_tolerance_m,
              "... and the floor plane's offset is within this of the table's")
         .range(0.0, 1.0);
-    s.number("max_range_m", 1.0, "floor points farther than this from the body are not mapped")
+    s.number("max_range_m", &S::max_range_m,
+             "floor points farther than this from the body are not mapped")
         .range(0.01, 100.0);
-    s.choice("interpolation", {"bilinear", "nearest"}, "bilinear",
+    s.choice("interpolation", &S::interpolation,
+             {{"bilinear", Interpolation::bilinear}, {"nearest", Interpolation::nearest}},
              "bilinear between the four cells around the point (sub-pixel), or the cell of the "
              "pixel that contains it (the seed report's matrices; coarser; per call about twice as "
              "fast)");
     return s;
   }
+  static ParamSchema schema() { return settings_schema().schema(); }
   static const char* description() {
     return "per-pixel floor points from tables built in the simulator, one per head pose";
   }
@@ -99,10 +115,10 @@ class LookupTableMapper final : public FloorMapper {
 
  protected:
   void on_configure(const ParamSet& p) override {
+    settings_ = settings_schema().fill(p);
     tables_.clear();
-    const double max_range_m = p.get_number("max_range_m");
-    max_range2_ = max_range_m * max_range_m;
-    for (const std::string& name : p.get_strings("tables")) {
+    max_range2_ = settings_.max_range_m * settings_.max_range_m;
+    for (const std::string& name : settings_.tables) {
       std::filesystem::path file(name);
       if (file.is_relative()) file = context().config_dir / file;
       lut::LookupTable cells;
@@ -120,9 +136,7 @@ class LookupTableMapper final : public FloorMapper {
     if (tables_.empty()) {
       throw PluginError("tables: give at least one table file (pawprint build-lut --out FILE)");
     }
-    head_tolerance_ = p.get_number("head_tolerance_rad");
-    height_tolerance_ = p.get_number("body_height_tolerance_m");
-    nearest_ = p.get_string("interpolation") == "nearest";
+    nearest_ = settings_.interpolation == Interpolation::nearest;
 #ifdef PAWPRINT_LUT_AVX2
     avx2_ = __builtin_cpu_supports("avx2");
 #endif
@@ -145,10 +159,11 @@ class LookupTableMapper final : public FloorMapper {
   const Table* table_for(const ViewGeometry& view) const {
     for (const Table& t : tables_) {
       const lut::TableHeader& h = t.cells.header();
-      if (std::abs(h.head.tilt_rad - view.head.tilt_rad) <= head_tolerance_ &&
-          std::abs(h.head.pan_rad - view.head.pan_rad) <= head_tolerance_ &&
-          std::abs(h.head.nod_rad - view.head.nod_rad) <= head_tolerance_ &&
-          std::abs(h.floor.offset_m - view.floor.offset_m) <= height_tolerance_) {
+      const double head_tolerance = settings_.head_tolerance_rad;
+      if (std::abs(h.head.tilt_rad - view.head.tilt_rad) <= head_tolerance &&
+          std::abs(h.head.pan_rad - view.head.pan_rad) <= head_tolerance &&
+          std::abs(h.head.nod_rad - view.head.nod_rad) <= head_tolerance &&
+          std::abs(h.floor.offset_m - view.floor.offset_m) <= settings_.body_height_tolerance_m) {
         return &t;
       }
     }
@@ -286,9 +301,8 @@ class LookupTableMapper final : public FloorMapper {
 #endif
 
   std::vector<Table> tables_;
-  double head_tolerance_ = 0.01;
-  double height_tolerance_ = 0.005;
-  double max_range2_ = 1.0;  ///< max_range_m squared
+  LookupTableSettings settings_;
+  double max_range2_ = 1.0;  ///< settings_.max_range_m squared
   bool nearest_ = false;
   bool avx2_ = false;  ///< the CPU has AVX2: bilinear batches use bilinear_batch_avx2
 };

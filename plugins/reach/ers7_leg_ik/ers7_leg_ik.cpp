@@ -5,6 +5,7 @@
 #include <string>
 
 #include "pawprint/core/errors.hpp"
+#include "pawprint/core/settings_schema.hpp"
 #include "pawprint/kinematics/leg_ik.hpp"
 #include "pawprint/kinematics/robot_model.hpp"
 #include "pawprint/runtime/registry.hpp"
@@ -12,15 +13,22 @@
 namespace pawprint {
 namespace {
 
+struct Ers7LegIkSettings {
+  Leg leg = Leg::LF;  ///< required (no default)
+};
+
 class Ers7LegIk final : public LegSolver {
  public:
-  static ParamSchema schema() {
-    ParamSchema s;
+  static SettingsSchema<Ers7LegIkSettings> settings_schema() {
+    SettingsSchema<Ers7LegIkSettings> s;
     // Required: with one instance per leg, a default would silently give four left fronts.
-    s.required("leg", ParamType::choice, "the leg this instance solves for").choices = {"LF", "RF",
-                                                                                        "LH", "RH"};
+    s.choice("leg", &Ers7LegIkSettings::leg,
+             {{"LF", Leg::LF}, {"RF", Leg::RF}, {"LH", Leg::LH}, {"RH", Leg::RH}},
+             "the leg this instance solves for")
+        .require();
     return s;
   }
+  static ParamSchema schema() { return settings_schema().schema(); }
   static const char* description() {
     return "exact closed-form IK of one ERS-7 leg (knee offsets, tilted shank) from the robot "
            "description";
@@ -39,7 +47,7 @@ class Ers7LegIk final : public LegSolver {
 
  protected:
   void on_configure(const ParamSet& params) override {
-    leg_ = *leg_from_name(params.get_string("leg"));  // the schema allows only leg names
+    leg_ = settings_schema().fill(params).leg;
     robot_ = context().robot;
     if (!robot_) {
       throw PluginError("ers7_leg_ik (" + context().instance +

@@ -6,26 +6,39 @@
 // in view); outcome `not_found` after the whole sweep without that.
 #include <vector>
 
+#include "pawprint/core/settings_schema.hpp"
 #include "pawprint/runtime/registry.hpp"
 #include "pawprint/skills/skill_support.hpp"
 
 namespace pawprint {
 namespace {
 
+struct HeadSweepSettings {
+  std::vector<double> tilt_levels_rad{-0.35, -0.75, -1.3};
+  double pan_max_rad = 0.9;
+  double nod_rad = -0.2;
+  double max_speed_rad_s = 0.8;
+  int confirm_frames = 3;
+};
+
 class HeadSweep final : public Skill {
  public:
-  static ParamSchema schema() {
-    ParamSchema s;
-    s.numbers("tilt_levels_rad", {-0.35, -0.75, -1.3}, "head tilts to sweep at, in order")
+  static SettingsSchema<HeadSweepSettings> settings_schema() {
+    using S = HeadSweepSettings;
+    SettingsSchema<S> s;
+    s.numbers("tilt_levels_rad", &S::tilt_levels_rad, "head tilts to sweep at, in order")
         .range(-1.6, 1.6);
-    s.number("pan_max_rad", 0.9, "the sweep pans between -pan_max_rad and +pan_max_rad")
+    s.number("pan_max_rad", &S::pan_max_rad, "the sweep pans between -pan_max_rad and +pan_max_rad")
         .range(0.0, 1.6);
-    s.number("nod_rad", -0.2, "head nod during the sweep").range(-1.6, 1.6);
-    s.number("max_speed_rad_s", 0.8, "fastest head joint speed while sweeping").range(0.01, 10.0);
-    s.integer("confirm_frames", 3, "consecutive frames with a mark that end the search")
+    s.number("nod_rad", &S::nod_rad, "head nod during the sweep").range(-1.6, 1.6);
+    s.number("max_speed_rad_s", &S::max_speed_rad_s, "fastest head joint speed while sweeping")
+        .range(0.01, 10.0);
+    s.integer("confirm_frames", &S::confirm_frames,
+              "consecutive frames with a mark that end the search")
         .range(1, 100);
     return s;
   }
+  static ParamSchema schema() { return settings_schema().schema(); }
   static const char* description() {
     return "search: sweep the head left/right at decreasing tilts until the mark is detected in "
            "N consecutive frames; outcomes: succeeded, not_found. Blackboard: writes mark.pixel, "
@@ -44,41 +57,42 @@ class HeadSweep final : public Skill {
       }
     }
     const JointVector now = skills::commanded_joints(t);
-    if (consecutive_ >= confirm_frames_) {
-      skills::send_joints(t, model, now, head_joints(), max_speed_, context().instance);
+    if (consecutive_ >= settings_.confirm_frames) {
+      skills::send_joints(t, model, now, head_joints(), settings_.max_speed_rad_s,
+                          context().instance);
       return SkillResult::succeeded("mark seen in " + std::to_string(consecutive_) +
                                     " consecutive frames");
     }
     if (!segment_ || segment_->done(t.time_in_state_s - segment_start_s_)) {
       if (next_ >= waypoints_.size()) {
-        return SkillResult::failed("not_found", "no mark in a full head sweep (" +
-                                                    std::to_string(tilts_.size()) + " tilts, ±" +
-                                                    std::to_string(pan_max_) + " rad pan)");
+        return SkillResult::failed(
+            "not_found", "no mark in a full head sweep (" +
+                             std::to_string(settings_.tilt_levels_rad.size()) + " tilts, ±" +
+                             std::to_string(settings_.pan_max_rad) + " rad pan)");
       }
       JointVector goal = now;
       set_head_angles(goal, waypoints_[next_++]);
-      segment_ = JointTrajectory(model, now, goal, head_joints(), max_speed_);
+      segment_ = JointTrajectory(model, now, goal, head_joints(), settings_.max_speed_rad_s);
       segment_start_s_ = t.time_in_state_s;
     }
     skills::send_joints(t, model, segment_->at(t.time_in_state_s - segment_start_s_), head_joints(),
-                        max_speed_, context().instance);
+                        settings_.max_speed_rad_s, context().instance);
     return SkillResult::running();
   }
 
  protected:
   void on_configure(const ParamSet& p) override {
-    tilts_ = p.get_numbers("tilt_levels_rad");
-    if (tilts_.empty()) throw PluginError("head_sweep: tilt_levels_rad needs at least one tilt");
-    pan_max_ = p.get_number("pan_max_rad");
-    const double nod = p.get_number("nod_rad");
-    max_speed_ = p.get_number("max_speed_rad_s");
-    confirm_frames_ = static_cast<int>(p.get_int("confirm_frames"));
+    settings_ = settings_schema().fill(p);
+    const std::vector<double>& tilts = settings_.tilt_levels_rad;
+    if (tilts.empty()) throw PluginError("head_sweep: tilt_levels_rad needs at least one tilt");
+    const double pan_max = settings_.pan_max_rad;
+    const double nod = settings_.nod_rad;
     // Centre of the first tilt, then alternate sides: each tilt is swept edge to edge.
     double side = 1.0;  // +pan looks left: left first
-    waypoints_.push_back({tilts_[0], 0.0, nod});
-    for (double tilt : tilts_) {
-      waypoints_.push_back({tilt, side * pan_max_, nod});
-      waypoints_.push_back({tilt, -side * pan_max_, nod});
+    waypoints_.push_back({tilts[0], 0.0, nod});
+    for (double tilt : tilts) {
+      waypoints_.push_back({tilt, side * pan_max, nod});
+      waypoints_.push_back({tilt, -side * pan_max, nod});
       side = -side;
     }
   }
@@ -89,10 +103,7 @@ class HeadSweep final : public Skill {
   }
 
  private:
-  std::vector<double> tilts_;
-  double pan_max_ = 0.9;
-  double max_speed_ = 0.8;
-  int confirm_frames_ = 3;
+  HeadSweepSettings settings_;
   std::vector<HeadAngles> waypoints_;
   std::size_t next_ = 0;
   std::optional<JointTrajectory> segment_;

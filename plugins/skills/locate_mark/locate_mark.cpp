@@ -14,6 +14,7 @@
 
 #include "locate_core.hpp"
 #include "pawprint/core/errors.hpp"
+#include "pawprint/core/settings_schema.hpp"
 #include "pawprint/kinematics/stance.hpp"
 #include "pawprint/runtime/registry.hpp"
 #include "pawprint/skills/skill_support.hpp"
@@ -21,37 +22,55 @@
 namespace pawprint {
 namespace {
 
+struct LocateMarkSettings {
+  int frames = 5;
+  int max_missed_frames = 30;
+  double centre_tolerance_px = 20.0;
+  std::vector<double> locate_poses_rad;  ///< tilt, pan, nod triples
+  int max_centring_moves = 4;
+  double settle_s = 0.3;
+  double margin_m = 0.015;
+  bool keep_paw = false;
+  double lift_m = 0.03;
+  double press_m = 0.002;
+};
+
 class LocateMark final : public Skill {
  public:
-  static ParamSchema schema() {
-    ParamSchema s;
-    s.integer("frames", 5, "mapped frames averaged into the target").range(1, 100);
-    s.integer("max_missed_frames", 30, "frames without a mapped mark before outcome lost")
+  static SettingsSchema<LocateMarkSettings> settings_schema() {
+    using S = LocateMarkSettings;
+    SettingsSchema<S> s;
+    s.integer("frames", &S::frames, "mapped frames averaged into the target").range(1, 100);
+    s.integer("max_missed_frames", &S::max_missed_frames,
+              "frames without a mapped mark before outcome lost")
         .range(1, 10000);
-    s.number("centre_tolerance_px", 20.0,
+    s.number("centre_tolerance_px", &S::centre_tolerance_px,
              "first turn the head until the mark is this close to the image centre (a mark at the "
              "edge is partly cut off, which biases its centre); 0: no centring")
         .range(0.0, 1000.0);
-    s.numbers("locate_poses_rad", {},
+    s.numbers("locate_poses_rad", &S::locate_poses_rad,
               "fixed head poses (tilt, pan, nod triples) to locate from when the mapper cannot map "
               "the mark at the current pose (e.g. lookup tables built for these poses only): the "
               "head goes to the nearest one and stays (no centring; none either when the head "
               "already is at one). Empty: none");
-    s.integer("max_centring_moves", 4, "head moves tried to centre the mark").range(0, 100);
-    s.number("settle_s", 0.3, "wait after a head move before using frames").range(0.0, 10.0);
-    s.number("margin_m", 0.015, "centre-of-mass margin the balance shift must give")
+    s.integer("max_centring_moves", &S::max_centring_moves, "head moves tried to centre the mark")
+        .range(0, 100);
+    s.number("settle_s", &S::settle_s, "wait after a head move before using frames")
+        .range(0.0, 10.0);
+    s.number("margin_m", &S::margin_m, "centre-of-mass margin the balance shift must give")
         .range(0.0, 0.1);
-    s.boolean("keep_paw", false,
+    s.boolean("keep_paw", &S::keep_paw,
               "re-locate after the weight shift for the paw already chosen (blackboard "
               "reach.leg): only it is considered, with no further shift; if it cannot reach "
               "the new location the blackboard keeps the first one");
-    s.number("lift_m", 0.03,
+    s.number("lift_m", &S::lift_m,
              "hover height of the reach path that is checked (the reach_paw state's lift_m)")
         .range(0.005, 0.1);
-    s.number("press_m", 0.002, "press depth of the checked reach path (reach_paw's press_m)")
+    s.number("press_m", &S::press_m, "press depth of the checked reach path (reach_paw's press_m)")
         .range(0.0, 0.02);
     return s;
   }
+  static ParamSchema schema() { return settings_schema().schema(); }
   static const char* description() {
     return "map the mark to the floor (averaged), choose the nearest front paw that reaches it "
            "and can be lifted stably; outcomes: succeeded, unreachable, lost. Blackboard: writes "
@@ -64,7 +83,7 @@ class LocateMark final : public Skill {
     const JointVector q = head_move_ ? head_move_->at(head_age) : skills::commanded_joints(t);
     skills::send_joints(t, model, q, head_joints(), 0.0, context().instance);
     if (t.tick.perception.frame == nullptr) return SkillResult::running();
-    const bool settled = !head_move_ || head_age >= head_move_->duration_s() + settle_s_;
+    const bool settled = !head_move_ || head_age >= head_move_->duration_s() + settings_.settle_s;
     if (!settled) return SkillResult::running();
     const bool mapped = t.tick.perception.target && t.tick.perception.target->ok();
     if (!poses_.empty() && !head_move_ && !t.tick.perception.detections.empty()) {
@@ -107,7 +126,7 @@ class LocateMark final : public Skill {
       const Eigen::Vector2d px = t.tick.perception.detections.front().centre_px;
       const PinholeIntrinsics& k = model.camera().intrinsics();
       const double off = (px - Eigen::Vector2d(k.cx_px, k.cy_px)).norm();
-      if (off > centre_tolerance_px_ && moves_ < max_moves_) {
+      if (off > settings_.centre_tolerance_px && moves_ < settings_.max_centring_moves) {
         const JointVector now = skills::commanded_joints(t);
         JointVector goal = now;
         set_head_angles(goal, skills::look_at(model, t.tick.perception.target->point_m,
@@ -126,7 +145,7 @@ class LocateMark final : public Skill {
       missed_ = 0;
       if (!t.tick.perception.detections.empty())
         t.blackboard.set(skills::key::kPixel, t.tick.perception.detections.front().centre_px);
-    } else if (++missed_ >= max_missed_) {
+    } else if (++missed_ >= settings_.max_missed_frames) {
       if (at_fixed_pose_ != nullptr) {
         char why[192];
         std::snprintf(why, sizeof why,
@@ -139,16 +158,16 @@ class LocateMark final : public Skill {
       return SkillResult::failed(
           "lost", "the mark was not mapped in " + std::to_string(missed_) + " frames");
     }
-    if (count_ < frames_) return SkillResult::running();
+    if (count_ < settings_.frames) return SkillResult::running();
 
     const Eigen::Vector3d target = sum_ / count_;
     const JointVector& measured = t.tick.sensors.joint_rad;
-    const skills::PawDecision d =
-        skills::decide_paw(model, t.tick.stages, measured, target, margin_m_, path_,
-                           keep_paw_ ? t.blackboard.find<Leg>(skills::key::kLeg) : nullptr);
+    const skills::PawDecision d = skills::decide_paw(
+        model, t.tick.stages, measured, target, settings_.margin_m, path_,
+        settings_.keep_paw ? t.blackboard.find<Leg>(skills::key::kLeg) : nullptr);
     // Re-locating (keep_paw), a failed decision leaves the first location on the blackboard, so
     // the behaviour may still reach with it.
-    if (!keep_paw_ || d.leg) {
+    if (!settings_.keep_paw || d.leg) {
       t.blackboard.set(skills::key::kTarget, target);
       t.blackboard.set(skills::key::kFeetAtLocate, skills::paw_contacts(model, measured));
       t.blackboard.set(skills::key::kChoiceReason, d.reason);
@@ -164,13 +183,8 @@ class LocateMark final : public Skill {
  protected:
   void on_configure(const ParamSet& p) override {
     (void)skills::robot_of(*this);
-    frames_ = static_cast<int>(p.get_int("frames"));
-    max_missed_ = static_cast<int>(p.get_int("max_missed_frames"));
-    margin_m_ = p.get_number("margin_m");
-    centre_tolerance_px_ = p.get_number("centre_tolerance_px");
-    max_moves_ = static_cast<int>(p.get_int("max_centring_moves"));
-    settle_s_ = p.get_number("settle_s");
-    const auto& poses = p.get_numbers("locate_poses_rad");
+    settings_ = settings_schema().fill(p);
+    const auto& poses = settings_.locate_poses_rad;
     if (poses.size() % 3 != 0) {
       throw PluginError("locate_mark: locate_poses_rad needs tilt, pan, nod triples (" +
                         std::to_string(poses.size()) + " numbers given)");
@@ -178,15 +192,14 @@ class LocateMark final : public Skill {
     poses_.clear();
     for (std::size_t i = 0; i + 2 < poses.size(); i += 3)
       poses_.push_back(HeadAngles{poses[i], poses[i + 1], poses[i + 2]});
-    keep_paw_ = p.get_bool("keep_paw");
-    path_.lift_m = p.get_number("lift_m");
-    path_.press_m = p.get_number("press_m");
+    path_.lift_m = settings_.lift_m;
+    path_.press_m = settings_.press_m;
   }
   void on_activate() override {
     sum_.setZero();
     count_ = 0;
     missed_ = 0;
-    centring_ = centre_tolerance_px_ > 0.0;
+    centring_ = settings_.centre_tolerance_px > 0.0;
     moves_ = 0;
     head_move_.reset();
     head_move_s_ = 0.0;
@@ -202,20 +215,14 @@ class LocateMark final : public Skill {
     return ray_floor_point(v, v.camera.axes * pixel_ray(model.camera().intrinsics(), pixel));
   }
 
+  LocateMarkSettings settings_;
   std::vector<HeadAngles> poses_;
-  double centre_tolerance_px_ = 20.0;
-  int max_moves_ = 4;
-  double settle_s_ = 0.3;
   bool centring_ = true;
   const HeadAngles* at_fixed_pose_ = nullptr;  ///< the locate pose the head is at (or going to)
   int moves_ = 0;
   std::optional<JointTrajectory> head_move_;
   double head_move_s_ = 0.0;
-  int frames_ = 5;
-  int max_missed_ = 30;
-  double margin_m_ = 0.015;
   skills::ReachPathRequest path_;
-  bool keep_paw_ = false;
   Eigen::Vector3d sum_ = Eigen::Vector3d::Zero();
   int count_ = 0;
   int missed_ = 0;

@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "pawprint/core/settings_schema.hpp"
 #include "pawprint/kinematics/stance.hpp"
 #include "pawprint/runtime/registry.hpp"
 #include "pawprint/skills/reach_path.hpp"
@@ -20,26 +21,38 @@
 namespace pawprint {
 namespace {
 
+struct ReachPawSettings {
+  double lift_m = 0.03;
+  double press_m = 0.002;
+  double max_speed_rad_s = 0.8;
+  double track_gain = 0.15;
+  double max_correction_m = 0.006;
+  double hold_s = 0.5;
+};
+
 class ReachPaw final : public Skill {
  public:
-  static ParamSchema schema() {
-    ParamSchema s;
-    s.number("lift_m", 0.03,
+  static SettingsSchema<ReachPawSettings> settings_schema() {
+    using S = ReachPawSettings;
+    SettingsSchema<S> s;
+    s.number("lift_m", &S::lift_m,
              "height of the ball above the floor while it moves over the mark (lowered in 5 mm "
              "steps, to 10 mm, where the leg's limits need it)")
         .range(0.005, 0.1);
-    s.number("press_m", 0.002, "how far below the floor the last target is (firm contact)")
+    s.number("press_m", &S::press_m, "how far below the floor the last target is (firm contact)")
         .range(0.0, 0.02);
-    s.number("max_speed_rad_s", 0.8, "fastest any leg joint moves").range(0.01, 10.0);
-    s.number("track_gain", 0.15,
+    s.number("max_speed_rad_s", &S::max_speed_rad_s, "fastest any leg joint moves")
+        .range(0.01, 10.0);
+    s.number("track_gain", &S::track_gain,
              "on the floor, per-tick gain of the correction that moves the commanded contact "
              "point until the measured one (joint encoders) is on the mark; 0: off")
         .range(0.0, 1.0);
-    s.number("max_correction_m", 0.006, "largest such correction").range(0.0, 0.02);
-    s.number("hold_s", 0.5, "hold the paw on the mark this long before succeeding")
+    s.number("max_correction_m", &S::max_correction_m, "largest such correction").range(0.0, 0.02);
+    s.number("hold_s", &S::hold_s, "hold the paw on the mark this long before succeeding")
         .range(0.0, 60.0);
     return s;
   }
+  static ParamSchema schema() { return settings_schema().schema(); }
   static const char* description() {
     return "lift the chosen paw, move it above the mark and lower its contact point onto it; "
            "outcomes: succeeded, unreachable. Blackboard: reads reach.leg, reach.solver, "
@@ -66,7 +79,8 @@ class ReachPaw final : public Skill {
       }
       JointVector q = sent;
       set_leg_angles(q, leg_, r.angles_rad);
-      sent = skills::send_joints(t, model, q, leg_joints(), max_speed_, context().instance);
+      sent = skills::send_joints(t, model, q, leg_joints(), settings_.max_speed_rad_s,
+                                 context().instance);
       if (s >= 1.0 && (leg_angles(sent, leg_) - r.angles_rad).cwiseAbs().maxCoeff() < 1e-6) {
         ++segment_;
         segment_start_s_ = t.time_in_state_s;
@@ -77,7 +91,7 @@ class ReachPaw final : public Skill {
     // command; move the command (integrally, bounded) until the measured contact point is on
     // the mark re-anchored to the measured standing feet.
     double error_m = 0.0;
-    if (track_gain_ > 0.0) {
+    if (settings_.track_gain > 0.0) {
       const JointVector& measured = t.tick.sensors.joint_rad;
       const Eigen::Vector3d n = skills::standing_floor_normal(model, measured, leg_);
       const Eigen::Vector3d contact =
@@ -86,16 +100,18 @@ class ReachPaw final : public Skill {
       Eigen::Vector3d e = reanchored_target(model, measured) - contact;
       e -= n.dot(e) * n;
       error_m = e.norm();
-      correction_ += track_gain_ * e;
-      if (correction_.norm() > max_correction_m_)
-        correction_ *= max_correction_m_ / correction_.norm();
+      correction_ += settings_.track_gain * e;
+      if (correction_.norm() > settings_.max_correction_m)
+        correction_ *= settings_.max_correction_m / correction_.norm();
       const IkResult r =
           solver_->solve(waypoints_.back() + correction_, FootPoint::ball_centre, current);
       if (r.ok()) set_leg_angles(sent, leg_, r.angles_rad);
     }
-    sent = skills::send_joints(t, model, sent, leg_joints(), max_speed_, context().instance);
+    sent = skills::send_joints(t, model, sent, leg_joints(), settings_.max_speed_rad_s,
+                               context().instance);
     const double held = t.time_in_state_s - segment_start_s_;
-    if (held >= hold_s_ && (error_m < 0.0005 || held >= hold_s_ + kMaxTrackingS)) {
+    if (held >= settings_.hold_s &&
+        (error_m < 0.0005 || held >= settings_.hold_s + kMaxTrackingS)) {
       char buf[64];
       std::snprintf(buf, sizeof buf, "; tracking correction %.1f mm", correction_.norm() * 1e3);
       return SkillResult::succeeded(summary_ + self_check(t, model, sent) + buf);
@@ -106,12 +122,7 @@ class ReachPaw final : public Skill {
  protected:
   void on_configure(const ParamSet& p) override {
     (void)skills::robot_of(*this);
-    lift_m_ = p.get_number("lift_m");
-    press_m_ = p.get_number("press_m");
-    max_speed_ = p.get_number("max_speed_rad_s");
-    hold_s_ = p.get_number("hold_s");
-    track_gain_ = p.get_number("track_gain");
-    max_correction_m_ = p.get_number("max_correction_m");
+    settings_ = settings_schema().fill(p);
   }
   void on_activate() override {
     planned_ = false;
@@ -138,8 +149,8 @@ class ReachPaw final : public Skill {
     request.floor_normal = skills::standing_floor_normal(model, start, leg_);
     request.target_m = target;
     request.ball_radius_m = model.ball_radius_m();
-    request.lift_m = lift_m_;
-    request.press_m = press_m_;
+    request.lift_m = settings_.lift_m;
+    request.press_m = settings_.press_m;
     const skills::ReachPath path = skills::plan_reach_path(*solver_, request);
     if (!path.ok()) return SkillResult::failed("unreachable", path.failure);
     start_ball_ = path.start_ball_m;
@@ -151,7 +162,8 @@ class ReachPaw final : public Skill {
       set_leg_angles(a, leg_, branch);
       set_leg_angles(b, leg_, w);
       // Straight lines in space are not straight in joint space: 1.3× margin for the bend.
-      durations_.push_back(1.3 * motion_duration_s(model, a, b, leg_joints(), max_speed_, 0.3));
+      durations_.push_back(
+          1.3 * motion_duration_s(model, a, b, leg_joints(), settings_.max_speed_rad_s, 0.3));
       branch = w;
     }
     char buf[160];
@@ -198,15 +210,10 @@ class ReachPaw final : public Skill {
 
   /// The tracking correction stops after hold_s plus this even if not within 0.5 mm.
   static constexpr double kMaxTrackingS = 2.0;
-  double track_gain_ = 0.15;
-  double max_correction_m_ = 0.006;
+  ReachPawSettings settings_;
   Eigen::Vector3d correction_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d target_then_ = Eigen::Vector3d::Zero();
   std::array<Eigen::Vector3d, 4> feet_then_;
-  double lift_m_ = 0.03;
-  double press_m_ = 0.002;
-  double max_speed_ = 0.8;
-  double hold_s_ = 0.5;
   bool planned_ = false;
   Leg leg_ = Leg::LF;
   const LegSolver* solver_ = nullptr;

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "pawprint/core/settings_schema.hpp"
 #include "pawprint/kinematics/stance.hpp"
 #include "pawprint/runtime/registry.hpp"
 #include "pawprint/skills/skill_support.hpp"
@@ -15,19 +16,30 @@
 namespace pawprint {
 namespace {
 
+struct ShiftWeightSettings {
+  double margin_m = 0.015;
+  double max_lower_m = 0.04;
+  double max_speed_rad_s = 0.6;
+  double settle_s = 0.4;
+};
+
 class ShiftWeight final : public Skill {
  public:
-  static ParamSchema schema() {
-    ParamSchema s;
-    s.number("margin_m", 0.015, "centre-of-mass margin inside the three-foot triangle")
+  static SettingsSchema<ShiftWeightSettings> settings_schema() {
+    using S = ShiftWeightSettings;
+    SettingsSchema<S> s;
+    s.number("margin_m", &S::margin_m, "centre-of-mass margin inside the three-foot triangle")
         .range(0.0, 0.1);
-    s.number("max_lower_m", 0.04, "how far the body may come down if the legs are too straight")
+    s.number("max_lower_m", &S::max_lower_m,
+             "how far the body may come down if the legs are too straight")
         .range(0.0, 0.1);
-    s.number("max_speed_rad_s", 0.6, "fastest any leg joint moves").range(0.01, 10.0);
-    s.number("settle_s", 0.4, "hold the shifted stance this long before succeeding")
+    s.number("max_speed_rad_s", &S::max_speed_rad_s, "fastest any leg joint moves")
+        .range(0.01, 10.0);
+    s.number("settle_s", &S::settle_s, "hold the shifted stance this long before succeeding")
         .range(0.0, 60.0);
     return s;
   }
+  static ParamSchema schema() { return settings_schema().schema(); }
   static const char* description() {
     return "shift the body over the three feet that stay down so the centre of mass is inside "
            "their triangle with a margin; outcomes: succeeded, unbalanced. Blackboard: reads "
@@ -39,7 +51,8 @@ class ShiftWeight final : public Skill {
     if (!planned_) {
       const Leg leg = t.blackboard.get<Leg>(skills::key::kLeg);
       start_ = skills::commanded_joints(t);
-      const LiftShift plan = shift_for_lift(model, start_, leg, margin_m_, max_lower_m_);
+      const LiftShift plan =
+          shift_for_lift(model, start_, leg, settings_.margin_m, settings_.max_lower_m);
       if (!plan.ok()) {
         return SkillResult::failed(
             "unbalanced", std::string(leg_name(leg)) + " cannot be lifted: " + plan.reason);
@@ -50,7 +63,8 @@ class ShiftWeight final : public Skill {
             model.foot_point(l, leg_angles(start_, l), FootPoint::ball_centre);
       }
       const JointVector goal = pose_at(model, 1.0, start_);
-      duration_s_ = motion_duration_s(model, start_, goal, leg_joints(), max_speed_, 0.3);
+      duration_s_ =
+          motion_duration_s(model, start_, goal, leg_joints(), settings_.max_speed_rad_s, 0.3);
       t.blackboard.set(skills::key::kShift, shift_);
       t.blackboard.set(skills::key::kMargin, plan.margin_after_m);
       char buf[160];
@@ -63,14 +77,14 @@ class ShiftWeight final : public Skill {
     }
     const double s = smoothstep(t.time_in_state_s / duration_s_);
     const JointVector q = pose_at(model, s, skills::commanded_joints(t));
-    const JointVector sent =
-        skills::send_joints(t, model, q, leg_joints(), max_speed_, context().instance);
+    const JointVector sent = skills::send_joints(t, model, q, leg_joints(),
+                                                 settings_.max_speed_rad_s, context().instance);
     const JointVector goal = pose_at(model, 1.0, sent);
     double off = 0.0;
     for (std::size_t i = 0; i < kJointCount; ++i) {
       if (leg_joints()[i]) off = std::max(off, std::fabs(goal[i] - sent[i]));
     }
-    if (t.time_in_state_s >= duration_s_ + settle_s_ && off < 1e-6)
+    if (t.time_in_state_s >= duration_s_ + settings_.settle_s && off < 1e-6)
       return SkillResult::succeeded(summary_);
     return SkillResult::running();
   }
@@ -78,10 +92,7 @@ class ShiftWeight final : public Skill {
  protected:
   void on_configure(const ParamSet& p) override {
     (void)skills::robot_of(*this);
-    margin_m_ = p.get_number("margin_m");
-    max_lower_m_ = p.get_number("max_lower_m");
-    max_speed_ = p.get_number("max_speed_rad_s");
-    settle_s_ = p.get_number("settle_s");
+    settings_ = settings_schema().fill(p);
   }
   void on_activate() override { planned_ = false; }
 
@@ -99,10 +110,7 @@ class ShiftWeight final : public Skill {
     return q;
   }
 
-  double margin_m_ = 0.015;
-  double max_lower_m_ = 0.04;
-  double max_speed_ = 0.6;
-  double settle_s_ = 0.4;
+  ShiftWeightSettings settings_;
   bool planned_ = false;
   JointVector start_{};
   std::array<Eigen::Vector3d, 4> ball_start_;

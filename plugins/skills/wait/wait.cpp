@@ -3,33 +3,40 @@
 // Outcome: succeeded.
 #include <fmt/format.h>
 
+#include "pawprint/core/settings_schema.hpp"
 #include "pawprint/runtime/registry.hpp"
 
 namespace pawprint {
 namespace {
 
+struct WaitSettings {
+  double duration_s = 1.0;
+};
+
 class Wait final : public Skill {
  public:
-  static ParamSchema schema() {
-    ParamSchema s;
-    s.number("duration_s", 1.0, "succeed once the state has lasted this long").range(0.0, 1e6);
+  static SettingsSchema<WaitSettings> settings_schema() {
+    SettingsSchema<WaitSettings> s;
+    s.number("duration_s", &WaitSettings::duration_s, "succeed once the state has lasted this long")
+        .range(0.0, 1e6);
     return s;
   }
+  static ParamSchema schema() { return settings_schema().schema(); }
   static const char* description() {
     return "succeed after duration_s in the state, commanding nothing (outcome: succeeded)";
   }
 
   SkillResult tick(SkillTick& tick) override {
     // Scheduler time is a sum of periods: allow for rounding when duration_s is a multiple.
-    if (tick.time_in_state_s + 1e-9 < duration_s_) return SkillResult::running();
-    return SkillResult::succeeded(fmt::format("waited {} s", duration_s_));
+    if (tick.time_in_state_s + 1e-9 < settings_.duration_s) return SkillResult::running();
+    return SkillResult::succeeded(fmt::format("waited {} s", settings_.duration_s));
   }
 
  protected:
-  void on_configure(const ParamSet& p) override { duration_s_ = p.get_number("duration_s"); }
+  void on_configure(const ParamSet& p) override { settings_ = settings_schema().fill(p); }
 
  private:
-  double duration_s_ = 1.0;
+  WaitSettings settings_;
 };
 
 }  // namespace

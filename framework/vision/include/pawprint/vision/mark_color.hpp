@@ -25,6 +25,7 @@
 
 #include "pawprint/core/image.hpp"
 #include "pawprint/core/params.hpp"
+#include "pawprint/core/settings_schema.hpp"
 
 namespace pawprint::vision {
 
@@ -108,13 +109,12 @@ const char* kernel_name(const CompiledMarkColor& color, PixelFormat format);
 /// The whole accepted-pixel mask as mono8 (255 accepted, 0 not).
 Image classify(const Image& image, const MarkColor& color);
 
-/// Declares the threshold parameters (keys: color_space, r_min, g_max, b_max, max_g_over_r,
-/// max_b_over_r, y_min, y_max, cr_min, min_cr_over_y, min_cb_over_cr, max_cb_over_cr) with the
-/// defaults above.
-/// `defaults` lets a plugin change the defaults.
-void add_mark_color_params(ParamSchema& schema, const MarkColor& defaults = {});
-/// Reads them back. Throws std::invalid_argument (with the key names) when min_cb_over_cr >
-/// max_cb_over_cr or y_min > y_max; a plugin turns that into a PluginError.
-MarkColor mark_color_from_params(const ParamSet& params);
+/// Binds the threshold parameters (keys: color_space, r_min, g_max, b_max, max_g_over_r,
+/// max_b_over_r, y_min, y_max, cr_min, min_cr_over_y, min_cb_over_cr, max_cb_over_cr) to a
+/// MarkColor; for a plugin's settings member: `s.nested(&Settings::color, mark_color_params)`
+/// (defaults: the member's, so a plugin changes them in its struct). Filling throws
+/// std::invalid_argument (with the key names) when min_cb_over_cr > max_cb_over_cr or
+/// y_min > y_max; a plugin turns that into a PluginError.
+void mark_color_params(SettingsSchema<MarkColor>& schema);
 
 }  // namespace pawprint::vision

@@ -28,7 +28,7 @@ states:
       frames: 5
       margin_m: 0.015
       locate_poses_rad: [-1.30, 0.33, -0.2, -1.30, -0.33, -0.2]   # one per front paw's region (the lookup tables' poses)
-      lift_m: 0.03                  # the reach state's path
+      lift_m: 0.03                  # the reach path it checks; reach_paw executes it (blackboard reach.path)
       press_m: 0.002
     timeout_s: 5
     max_visits: 3                   # a mark the sweep sees but locate keeps losing would loop search <-> locate
@@ -63,7 +63,7 @@ states:
       - { on: timeout, to: reach }
   - name: reach
     skill: reach_paw
-    params: { lift_m: 0.03, press_m: 0.002, max_speed_rad_s: 0.8, hold_s: 0.5 }
+    params: { max_speed_rad_s: 0.8, hold_s: 0.5 }   # the path (lift_m, press_m): locate's or relocate's
     timeout_s: 15
     transitions:
       - { on: succeeded, finish: succeeded }

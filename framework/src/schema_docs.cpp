@@ -19,18 +19,50 @@ std::string range_cell(const ParamSpec& spec) {
   return e;
 }
 
+std::string port_use(const SkillPort& p) {
+  return std::string(p.access == PortAccess::read ? (p.required ? "reads" : "may read")
+                                                  : (p.required ? "writes" : "may write"));
+}
+
+// A skill's blackboard ports as a Markdown table ("" for other stages).
+std::string ports_markdown(const PluginInfo& info) {
+  if (info.stage != Skill::kStage) return "";
+  const SkillPorts ports = info.ports();
+  std::string out = "\nBlackboard";
+  if (!ports.note().empty()) out += " (" + cell(ports.note()) + ")";
+  if (ports.empty()) return out + (ports.note().empty() ? ": no keys.\n" : ".\n");
+  out += ":\n\n| key | type | use | description |\n|---|---|---|---|\n";
+  for (const SkillPort& p : ports.list()) {
+    out += "| `" + p.key + "` | `" + cell(p.type) + "` | " + port_use(p) + " | " +
+           cell(p.description) + " |\n";
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string schema_markdown(const PluginInfo& info) {
   std::string out = "### `" + info.name + "` (" + info.stage + ")\n\n" + info.description +
                     "\n\nSource: `" + info.source + "`\n\n";
   const ParamSchema schema = info.schema();
-  if (schema.specs().empty()) return out + "No parameters.\n";
+  if (schema.specs().empty()) return out + "No parameters.\n" + ports_markdown(info);
   out += "| key | type | default | valid values | description |\n|---|---|---|---|---|\n";
   for (const auto& spec : schema.specs()) {
     out += "| `" + spec.key + "` | " + std::string(param_type_name(spec.type)) + " | " +
            cell(spec.default_text()) + " | " + cell(range_cell(spec)) + " | " +
            cell(spec.description) + " |\n";
+  }
+  return out + ports_markdown(info);
+}
+
+nlohmann::json ports_json(const SkillPorts& ports) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const SkillPort& p : ports.list()) {
+    out.push_back({{"key", p.key},
+                   {"type", p.type},
+                   {"access", port_access_name(p.access)},
+                   {"required", p.required},
+                   {"description", p.description}});
   }
   return out;
 }
@@ -89,11 +121,17 @@ nlohmann::json schema_json(const PluginInfo& info) {
     if (!spec.choices.empty()) p["choices"] = spec.choices;
     params.push_back(p);
   }
-  return {{"name", info.name},
-          {"stage", info.stage},
-          {"description", info.description},
-          {"source", info.source},
-          {"parameters", params}};
+  nlohmann::json out{{"name", info.name},
+                     {"stage", info.stage},
+                     {"description", info.description},
+                     {"source", info.source},
+                     {"parameters", params}};
+  if (info.stage == Skill::kStage) {
+    const SkillPorts ports = info.ports();
+    out["ports"] = ports_json(ports);
+    if (!ports.note().empty()) out["ports_note"] = ports.note();
+  }
+  return out;
 }
 
 }  // namespace pawprint

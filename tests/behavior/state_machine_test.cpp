@@ -11,6 +11,7 @@
 
 #include <fmt/format.h>
 
+#include "definition.hpp"  // plugins/behavior/state_machine
 #include "pawprint/core/errors.hpp"
 #include "pawprint/core/events.hpp"
 #include "pawprint/core/skill.hpp"
@@ -25,6 +26,10 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr double kPeriod_s = 0.1;
+
+// The counters the test_outcome states below count into (their visits_key).
+const Key<int> kVisits{"visits"}, kLocateVisits{"locate_visits"}, kRetries{"retries"},
+    kXVisits{"x_visits"};
 
 class StateMachine : public ::testing::Test {
  protected:
@@ -357,7 +362,7 @@ states:
               "exited inner failed", "entered done", "exited done succeeded"}));
   // `prepare` and the nested `x` both counted into the one blackboard.
   ASSERT_NE(behavior().blackboard(), nullptr);
-  EXPECT_EQ(behavior().blackboard()->get<int>("visits"), 2);
+  EXPECT_EQ(behavior().blackboard()->get(kVisits), 2);
 }
 
 TEST_F(StateMachine, BlackboardIsSharedByTheStatesAndClearedOnReactivation) {
@@ -378,16 +383,16 @@ states:
     transitions: [{ on: succeeded, finish: succeeded }]
 )");
   EXPECT_EQ(run(), BehaviorStatus::succeeded);
-  EXPECT_EQ(behavior().blackboard()->get<int>("visits"), 3);
+  EXPECT_EQ(behavior().blackboard()->get(kVisits), 3);
   const Events first = state_events();
   pipeline_->deactivate();
   pipeline_->activate();
-  EXPECT_FALSE(behavior().blackboard()->has("visits"));
+  EXPECT_FALSE(behavior().blackboard()->has(kVisits));
   EXPECT_EQ(behavior().outcome(), "");
   test::trace().clear();
   EXPECT_EQ(run(), BehaviorStatus::succeeded);
   EXPECT_EQ(state_events(), first);  // starts over from the initial state
-  EXPECT_EQ(behavior().blackboard()->get<int>("visits"), 3);
+  EXPECT_EQ(behavior().blackboard()->get(kVisits), 3);
 }
 
 // --- max_visits / after_max_visits --------------------------------------------------------------
@@ -420,7 +425,7 @@ TEST_F(StateMachine, MaxVisitsEndsALoopAfterExactlyThatManyVisits) {
   EXPECT_EQ(tick_, 6u);
   EXPECT_EQ(behavior().outcome(), "lost");
   EXPECT_EQ(behavior().reason(), "state 'locate' entered 3 times (max_visits); last: mark seen");
-  EXPECT_EQ(behavior().blackboard()->get<int>("locate_visits"), 3);
+  EXPECT_EQ(behavior().blackboard()->get(kLocateVisits), 3);
   EXPECT_EQ(state_events(), kLocateLoopEvents);  // locate is not entered a 4th time
 }
 
@@ -433,7 +438,7 @@ TEST_F(StateMachine, VisitCountsStartOverWhenTheBehaviourIsActivatedAgain) {
   EXPECT_EQ(run(), BehaviorStatus::failed);
   EXPECT_EQ(tick_, 12u);
   EXPECT_EQ(behavior().outcome(), "lost");
-  EXPECT_EQ(behavior().blackboard()->get<int>("locate_visits"), 3);
+  EXPECT_EQ(behavior().blackboard()->get(kLocateVisits), 3);
   EXPECT_EQ(state_events(), kLocateLoopEvents);
 }
 
@@ -458,7 +463,7 @@ states:
   EXPECT_EQ(tick_, 3u);
   EXPECT_EQ(behavior().outcome(), "succeeded");
   EXPECT_EQ(behavior().reason(), "fell back");
-  EXPECT_EQ(behavior().blackboard()->get<int>("retries"), 2);
+  EXPECT_EQ(behavior().blackboard()->get(kRetries), 2);
   EXPECT_EQ(state_events(),
             (Events{"entered retry", "exited retry failed", "entered retry", "exited retry failed",
                     "entered fallback", "exited fallback succeeded"}));
@@ -520,7 +525,7 @@ states:
   EXPECT_EQ(behavior().reason(),
             "state 'inner' entered 2 times (max_visits); last: state 'inner/x' entered 2 times "
             "(max_visits); last: state 'inner/x' finished with outcome 'again'");
-  EXPECT_EQ(behavior().blackboard()->get<int>("x_visits"), 4);
+  EXPECT_EQ(behavior().blackboard()->get(kXVisits), 4);
 }
 
 TEST_F(StateMachine, FinishingWithoutATransitionIsAFailureThatSaysSo) {
@@ -968,6 +973,178 @@ states:
                     "DIR/main.yaml:12:5: error: states[3]: missing required key 'skill'",
                     "DIR/main.yaml:13:18: error: states[3].transitions: expected a list of "
                     "transitions, e.g. [{ on: succeeded, to: next }]"}));
+}
+
+// --- blackboard ports ---------------------------------------------------------------------------
+
+TEST_F(StateMachineChecks, AKeyNoStateWritesIsAnErrorAtTheReadingState) {
+  EXPECT_EQ(check(R"(schema_version: 1
+initial: a
+states:
+  - name: a
+    skill: wait
+    transitions: [{ on: succeeded, to: b }]
+  - name: b
+    skill: test_reader
+    transitions: [{ on: succeeded, finish: succeeded }]
+)"),
+            (Events{"DIR/main.yaml:7:5: error: states[1]: state 'b' (skill 'test_reader') reads "
+                    "blackboard key 'test.value' (int) but no state that can run before it "
+                    "writes it; no state of this machine writes it"}));
+}
+
+TEST_F(StateMachineChecks, AWriterThatOnlyRunsAfterTheReaderDoesNotCount) {
+  EXPECT_EQ(check(R"(schema_version: 1
+initial: read
+states:
+  - name: read
+    skill: test_reader
+    transitions: [{ on: succeeded, to: write }]
+  - name: write
+    skill: test_writer
+    transitions: [{ on: succeeded, finish: succeeded }]
+)"),
+            (Events{"DIR/main.yaml:4:5: error: states[0]: state 'read' (skill 'test_reader') "
+                    "reads blackboard key 'test.value' (int) but no state that can run before it "
+                    "writes it; written only by 'write', which cannot run before it"}));
+}
+
+TEST_F(StateMachineChecks, AWriterOnSomePathBeforeTheReaderIsEnough) {
+  // A writer earlier on the way to the reader; then (second definition) a writer that can run
+  // before a later visit of the reader, through a loop: the rule is "some state that can run
+  // before it", not "every path to it".
+  const std::string definition = R"(schema_version: 1
+initial: start
+states:
+  - name: start
+    skill: wait
+    params: { duration_s: 0 }
+    transitions: [{ on: succeeded, to: write }]
+  - name: write
+    skill: test_writer
+    params: { value: 42 }
+    transitions: [{ on: succeeded, to: read }]
+  - name: read
+    skill: test_reader
+    transitions: [{ on: succeeded, finish: succeeded }]
+)";
+  EXPECT_EQ(check(definition), Events{});
+  load(definition);
+  EXPECT_EQ(run(), BehaviorStatus::succeeded);
+  EXPECT_EQ(behavior().reason(), "read 42");
+  EXPECT_EQ(check(R"(schema_version: 1
+initial: read
+states:
+  - name: read
+    skill: test_reader
+    transitions: [{ on: succeeded, finish: succeeded }, { on: failed, to: write }]
+  - name: write
+    skill: test_writer
+    transitions: [{ on: succeeded, to: read }]
+)"),
+            Events{});
+}
+
+TEST_F(StateMachineChecks, OneKeyWithTwoTypesIsAnError) {
+  EXPECT_EQ(check(R"(schema_version: 1
+initial: write
+states:
+  - name: write
+    skill: test_writer
+    transitions: [{ on: succeeded, to: read }]
+  - name: read
+    skill: test_reader_double
+    transitions: [{ on: succeeded, finish: succeeded }]
+)"),
+            (Events{"DIR/main.yaml:7:5: error: states[1]: state 'read' (skill "
+                    "'test_reader_double') reads blackboard key 'test.value' as a double, but "
+                    "state 'write' (skill 'test_writer') writes it as a int"}));
+}
+
+TEST_F(StateMachineChecks, ANestedMachineReadsWhatItsParentWroteBeforeIt) {
+  write("inner.yaml", R"(schema_version: 1
+initial: x
+states:
+  - name: x
+    skill: test_reader
+    transitions: [{ on: succeeded, finish: done }]
+)");
+  // Loaded on its own as a nested machine it is not checked (its parent may write the key).
+  const std::string good = R"(schema_version: 1
+initial: write
+states:
+  - name: write
+    skill: test_writer
+    params: { value: 5 }
+    transitions: [{ on: succeeded, to: inner }]
+  - name: inner
+    skill: state_machine
+    params: { definition: inner.yaml }
+    transitions: [{ on: done, finish: succeeded }]
+)";
+  EXPECT_EQ(check(good), Events{});
+  load(good);
+  EXPECT_EQ(run(), BehaviorStatus::succeeded);
+  // Without the writer, the parent's state that runs the nested machine is the error, naming
+  // the nested state that reads the key.
+  const auto bad = check(R"(schema_version: 1
+initial: inner
+states:
+  - name: inner
+    skill: state_machine
+    params: { definition: inner.yaml }
+    transitions: [{ on: done, finish: succeeded }]
+)");
+  ASSERT_EQ(bad.size(), 1u);
+  EXPECT_TRUE(bad[0].rfind("DIR/main.yaml:4:5: error: states[0]: state 'inner' (skill "
+                           "'state_machine') reads blackboard key 'test.value' (int), read by "
+                           "its state 'x' (skill 'test_reader') of ",
+                           0) == 0)
+      << bad[0];
+  EXPECT_NE(bad[0].find("inner.yaml, but no state that can run before it writes it; no state "
+                        "of this machine writes it"),
+            std::string::npos)
+      << bad[0];
+}
+
+TEST_F(StateMachineChecks, TheNestedMachineSkillForwardsItsStatesPorts) {
+  write("inner.yaml", R"(schema_version: 1
+initial: x
+states:
+  - name: x
+    skill: test_reader
+    transitions: [{ on: succeeded, to: y }]
+  - name: y
+    skill: test_writer
+    transitions: [{ on: succeeded, finish: done }]
+)");
+  Diagnostics d;
+  const auto inner = state_machine::load_definition(dir_ / "inner.yaml", d, false);
+  ASSERT_TRUE(inner) << d.to_string();
+  const SkillPorts ports = inner->ports();
+  ASSERT_EQ(ports.list().size(), 2u);
+  EXPECT_EQ(ports.list()[0].key, "test.value");
+  EXPECT_EQ(ports.list()[0].access, PortAccess::read);
+  EXPECT_TRUE(ports.list()[0].required);
+  EXPECT_EQ(ports.list()[1].key, "test.value");
+  EXPECT_EQ(ports.list()[1].access, PortAccess::write);
+  EXPECT_FALSE(ports.list()[1].required);
+  // As a top-level machine the same file is an error (x reads before y writes).
+  Diagnostics top;
+  EXPECT_FALSE(state_machine::load_definition(dir_ / "inner.yaml", top, true));
+  EXPECT_EQ(top.error_count(), 1u) << top.to_string();
+}
+
+TEST_F(StateMachineChecks, TheShippedReachMarkDefinitionPassesThePortsCheck) {
+  Diagnostics d;
+  const auto def = state_machine::load_definition(
+      fs::path(PAWPRINT_SOURCE_DIR) / "behaviors/reach_mark.yaml", d, true);
+  ASSERT_TRUE(def) << d.to_string();
+  EXPECT_EQ(d.error_count(), 0u) << d.to_string();
+  // reach needs what locate writes: dropping locate and relocate breaks it.
+  const auto& reach = def->states[static_cast<std::size_t>(def->index_of("reach"))];
+  ASSERT_NE(reach.ports.find("reach.path", PortAccess::read), nullptr);
+  EXPECT_TRUE(reach.ports.find("reach.path", PortAccess::read)->required);
 }
 
 TEST_F(StateMachineChecks, ConfiguringDirectlyThrowsTheDiagnostics) {

@@ -37,11 +37,14 @@ class TestOutcome final : public TracedSkill {
     return s;
   }
   static const char* description() { return "test double: finishes with a given outcome"; }
+  // Its counter's key is a parameter (visits_key), which static ports cannot name.
+  static SkillPorts ports() { return SkillPorts().note("visits_key names an int it counts into"); }
   SkillResult tick(SkillTick& t) override {
     trace().push_back("tick " + state_of(*this));
     if (ticks_++ == 0 && !visits_key_.empty()) {
-      const int* visits = t.blackboard.find<int>(visits_key_);
-      t.blackboard.set(visits_key_, visits ? *visits + 1 : 1);
+      const Key<int> visits_key(visits_key_);
+      const int* visits = t.blackboard.find(visits_key);
+      t.blackboard.set(visits_key, visits ? *visits + 1 : 1);
     }
     if (after_ticks_ == 0 || ticks_ < after_ticks_) return SkillResult::running();
     if (outcome_ == "succeeded") return SkillResult::succeeded(reason_);
@@ -69,6 +72,7 @@ class TestListener final : public TracedSkill {
  public:
   static ParamSchema schema() { return {}; }
   static const char* description() { return "test double: counts mark_seen while active"; }
+  static SkillPorts ports() { return {}; }
   SkillResult tick(SkillTick&) override { return SkillResult::running(); }
 
  protected:
@@ -91,6 +95,7 @@ class TestThrows final : public TracedSkill {
     return s;
   }
   static const char* description() { return "test double: throws on purpose"; }
+  static SkillPorts ports() { return {}; }
   SkillResult tick(SkillTick&) override {
     if (in_ == "tick") throw std::runtime_error("tick exploded on purpose");
     return SkillResult::running();
@@ -113,9 +118,62 @@ class TestThrows final : public TracedSkill {
   std::string in_;
 };
 
+// Writes `value` to key::kValue and succeeds.
+class TestWriter final : public Skill {
+ public:
+  static ParamSchema schema() {
+    ParamSchema s;
+    s.integer("value", 7, "what to write").range(-1e9, 1e9);
+    return s;
+  }
+  static const char* description() { return "test double: writes test.value"; }
+  static SkillPorts ports() { return SkillPorts().writes(key::kValue, "the value parameter"); }
+  SkillResult tick(SkillTick& t) override {
+    t.blackboard.set(key::kValue, value_);
+    return SkillResult::succeeded("wrote " + std::to_string(value_));
+  }
+
+ protected:
+  void on_configure(const ParamSet& p) override { value_ = static_cast<int>(p.get_int("value")); }
+
+ private:
+  int value_ = 7;
+};
+
+// Reads key::kValue (required) and succeeds with it as the reason.
+class TestReader final : public Skill {
+ public:
+  static ParamSchema schema() { return {}; }
+  static const char* description() { return "test double: reads test.value"; }
+  static SkillPorts ports() { return SkillPorts().reads(key::kValue, "the value to report"); }
+  SkillResult tick(SkillTick& t) override {
+    return SkillResult::succeeded("read " + std::to_string(t.blackboard.get(key::kValue)));
+  }
+
+ protected:
+  void on_configure(const ParamSet&) override {}
+};
+
+// Declares test.value as a double (a type clash with test_writer's int).
+class TestReaderDouble final : public Skill {
+ public:
+  static ParamSchema schema() { return {}; }
+  static const char* description() { return "test double: reads test.value as a double"; }
+  static SkillPorts ports() {
+    return SkillPorts().may_read(Key<double>(key::kValue.name()), "the wrong type on purpose");
+  }
+  SkillResult tick(SkillTick&) override { return SkillResult::succeeded(); }
+
+ protected:
+  void on_configure(const ParamSet&) override {}
+};
+
 }  // namespace
 }  // namespace pawprint::test
 
 PAWPRINT_REGISTER_PLUGIN(pawprint::Skill, pawprint::test::TestOutcome, "test_outcome");
 PAWPRINT_REGISTER_PLUGIN(pawprint::Skill, pawprint::test::TestListener, "test_listener");
 PAWPRINT_REGISTER_PLUGIN(pawprint::Skill, pawprint::test::TestThrows, "test_throws");
+PAWPRINT_REGISTER_PLUGIN(pawprint::Skill, pawprint::test::TestWriter, "test_writer");
+PAWPRINT_REGISTER_PLUGIN(pawprint::Skill, pawprint::test::TestReader, "test_reader");
+PAWPRINT_REGISTER_PLUGIN(pawprint::Skill, pawprint::test::TestReaderDouble, "test_reader_double");

@@ -6,13 +6,22 @@
 //                  listener_calls
 //   test_throws    throws in tick (default), activate or deactivate (`in`); holds a
 //                  mark_seen connection counting into listener_calls while active
+//   test_writer    writes `value` to key::kValue and succeeds (ports: writes it)
+//   test_reader    succeeds with reason "read N", N from key::kValue (ports: requires it)
+//   test_reader_double  declares key::kValue's name as a double (may read): a type clash
 // Every activate, tick and deactivate is appended to trace() as "activate INSTANCE", ...
 #pragma once
 
 #include <string>
 #include <vector>
 
+#include "pawprint/core/blackboard.hpp"
+
 namespace pawprint::test {
+
+namespace key {
+inline const Key<int> kValue{"test.value"};
+}  // namespace key
 
 std::vector<std::string>& trace();
 extern int listener_calls;

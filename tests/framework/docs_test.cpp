@@ -29,6 +29,32 @@ TEST(Docs, ReferenceDocumentsEveryBuiltInPluginAndNoTestDouble) {
   EXPECT_EQ(md.find("throws_in_configure"), std::string::npos);
 }
 
+// A skill's schema shows its blackboard ports (pawprint schema, --json, the reference).
+TEST(Docs, SkillSchemasShowTheirBlackboardPorts) {
+  const PluginInfo* reach = Registry::instance().find(Skill::kStage, "reach_paw");
+  ASSERT_NE(reach, nullptr);
+  const nlohmann::json j = schema_json(*reach);
+  ASSERT_TRUE(j.contains("ports"));
+  bool path = false;
+  for (const auto& p : j["ports"]) {
+    if (p["key"] == "reach.path") {
+      path = true;
+      EXPECT_EQ(p["type"], "pawprint::skills::ReachPathRequest");
+      EXPECT_EQ(p["access"], "read");
+      EXPECT_EQ(p["required"], true);
+    }
+  }
+  EXPECT_TRUE(path) << j.dump(2);
+  const std::string md = schema_markdown(*reach);
+  EXPECT_NE(md.find("| `reach.path` | `pawprint::skills::ReachPathRequest` | reads | "),
+            std::string::npos)
+      << md;
+  // Other stages have no ports.
+  const PluginInfo* hold = Registry::instance().find("behavior", "hold_posture");
+  ASSERT_NE(hold, nullptr);
+  EXPECT_FALSE(schema_json(*hold).contains("ports"));
+}
+
 }  // namespace
 }  // namespace pawprint
 

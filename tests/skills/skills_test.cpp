@@ -4,6 +4,7 @@
 // kinematics and the balance computation of the kinematics library.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <map>
@@ -186,7 +187,7 @@ TEST(HeadSweep, SucceedsOnTheNthConsecutiveFrameWithAMark) {
     if (h.tick(*skill, i * h.period).status == BehaviorStatus::succeeded) done_tick = i;
   }
   EXPECT_EQ(done_tick, 11);
-  EXPECT_EQ(h.blackboard.get<Eigen::Vector2d>(skills::key::kPixel), Eigen::Vector2d(50, 60));
+  EXPECT_EQ(h.blackboard.get(skills::key::kPixel), Eigen::Vector2d(50, 60));
 }
 
 // A floor point `dx` ahead of and `dy` beside a front paw's contact point in the reach stance.
@@ -254,9 +255,9 @@ TEST(LocateMark, AveragesTheMappedFramesAndWritesTheBlackboard) {
   });
   ASSERT_EQ(r.status, BehaviorStatus::succeeded) << r.reason;
   EXPECT_EQ(h.tick_count, 4u);
-  EXPECT_LT((h.blackboard.get<Eigen::Vector3d>(skills::key::kTarget) - truth).norm(), 1e-12);
-  EXPECT_EQ(h.blackboard.get<Leg>(skills::key::kLeg), Leg::RF);
-  EXPECT_EQ(h.blackboard.get<std::string>(skills::key::kSolver), "right_front");
+  EXPECT_LT((h.blackboard.get(skills::key::kTarget) - truth).norm(), 1e-12);
+  EXPECT_EQ(h.blackboard.get(skills::key::kLeg), Leg::RF);
+  EXPECT_EQ(h.blackboard.get(skills::key::kSolver), "right_front");
 }
 
 TEST(LocateMark, ReportsUnreachableWithTheReason) {
@@ -328,7 +329,7 @@ TEST(ShiftWeight, PutsTheComInsideTheTriangleWithTheMarginWithoutMovingAFoot) {
   // A body translation: every foot moved by the same vector in the body frame (−shift).
   const auto before = skills::paw_contacts(*model(), start);
   const auto after = skills::paw_contacts(*model(), end);
-  const Eigen::Vector3d shift = h.blackboard.get<Eigen::Vector3d>(skills::key::kShift);
+  const Eigen::Vector3d shift = h.blackboard.get(skills::key::kShift);
   for (std::size_t i = 0; i < 4; ++i) {
     EXPECT_LT((after[i] - before[i] + shift).norm(), 1e-6) << "leg " << i;
   }
@@ -336,25 +337,34 @@ TEST(ShiftWeight, PutsTheComInsideTheTriangleWithTheMarginWithoutMovingAFoot) {
   EXPECT_LE(h.worst_speed_ratio(start, 0.6), 1.0 + 1e-9);
 }
 
-// What locate_mark leaves on the blackboard for a reach of LF to `target`, located at `start`.
-void locate_for_lf(Harness& h, const JointVector& start, const Eigen::Vector3d& target) {
-  h.blackboard.set(skills::key::kTarget, target);
-  h.blackboard.set(skills::key::kFeetAtLocate, skills::paw_contacts(*model(), start));
-  h.blackboard.set(skills::key::kLeg, Leg::LF);
-  h.blackboard.set(skills::key::kSolver, std::string("left_front"));
+// What locate_mark leaves on the blackboard for a reach of LF to `target`, located at `start`,
+// with a reach path pressing `press_m` below the floor; all but the key named `skip`.
+void locate_for_lf(Harness& h, const JointVector& start, const Eigen::Vector3d& target,
+                   double press_m = 0.002, const std::string& skip = "") {
+  const auto set = [&](const auto& key, const auto& value) {
+    if (key.name() != skip) h.blackboard.set(key, value);
+  };
+  set(skills::key::kTarget, target);
+  set(skills::key::kFeetAtLocate, skills::paw_contacts(*model(), start));
+  set(skills::key::kLeg, Leg::LF);
+  set(skills::key::kSolver, std::string("left_front"));
+  skills::ReachPathRequest path;
+  path.lift_m = 0.03;
+  path.press_m = press_m;
+  set(skills::key::kPath, path);
 }
 
 TEST(ReachPaw, PutsTheContactPointOnTheMarkAfterTheShift) {
   const JointVector start = reach_stance();
   Harness h(start);
   const Eigen::Vector3d target = near_paw(Leg::LF, 0.015, 0.01);
-  locate_for_lf(h, start, target);
+  locate_for_lf(h, start, target, 0.0);
   auto shift = make_skill("shift_weight");
   ASSERT_EQ(h.run(*shift, 1000).status, BehaviorStatus::succeeded);
   const JointVector shifted = h.sensors.joint_rad;
-  const Eigen::Vector3d shift_m = h.blackboard.get<Eigen::Vector3d>(skills::key::kShift);
+  const Eigen::Vector3d shift_m = h.blackboard.get(skills::key::kShift);
   h.sent.clear();
-  auto reach = make_skill("reach_paw", {{"press_m", 0.0}, {"lift_m", 0.03}});
+  auto reach = make_skill("reach_paw");
   double highest = -1.0;
   const Stance stance = compute_stance(*model(), shifted);
   const SkillResult r = h.run(*reach, 2000, [&](int) {
@@ -386,12 +396,11 @@ TEST(ReachPaw, TrackingCorrectionPutsTheMeasuredContactOnTheMark) {
     const JointVector start = reach_stance();
     Harness h(start);
     const Eigen::Vector3d target = near_paw(Leg::LF, 0.015, 0.01);
-    locate_for_lf(h, start, target);
+    locate_for_lf(h, start, target, 0.0);
     auto shift = make_skill("shift_weight");
     EXPECT_EQ(h.run(*shift, 1000).status, BehaviorStatus::succeeded);
-    const Eigen::Vector3d expected =
-        target - h.blackboard.get<Eigen::Vector3d>(skills::key::kShift);
-    auto reach = make_skill("reach_paw", {{"press_m", 0.0}, {"track_gain", gain}});
+    const Eigen::Vector3d expected = target - h.blackboard.get(skills::key::kShift);
+    auto reach = make_skill("reach_paw", {{"track_gain", gain}});
     const SkillResult r = h.run(*reach, 3000, [&](int) {
       set_leg_angles(h.sensors.joint_rad, Leg::LF, leg_angles(h.sensors.joint_rad, Leg::LF) + sag);
     });
@@ -456,6 +465,181 @@ TEST(LocateMark, AcceptsTheBandAndRejectsJustBeyondIt) {
   const auto beyond = skills::decide_paw(*model(), stages, q, near_paw(Leg::RF, 0.035, 0.0), 0.015);
   EXPECT_FALSE(beyond.leg) << beyond.reason;
   EXPECT_NE(beyond.reason.find("neither front paw"), std::string::npos) << beyond.reason;
+}
+
+// --- the blackboard and the skills' ports -------------------------------------------------------
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const PluginError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(Blackboard, ATypeChangeIsAnErrorThatNamesBothTypesReadably) {
+  Blackboard b;
+  b.set(skills::key::kTarget, Eigen::Vector3d(1, 2, 3));
+  const Key<int> as_int("mark.target_m");
+  EXPECT_EQ(error_of([&] { b.set(as_int, 3); }),
+            "blackboard key 'mark.target_m' holds a Eigen::Vector3d; cannot set it to a int (one "
+            "key, one type)");
+  EXPECT_EQ(error_of([&] { (void)b.get(as_int); }),
+            "blackboard key 'mark.target_m' holds a Eigen::Vector3d, not the int asked for");
+  EXPECT_EQ(error_of([&] { (void)b.has(as_int); }),
+            "blackboard key 'mark.target_m' holds a Eigen::Vector3d, not the int asked for");
+  // The value is untouched, and the type outlives it: erase and clear keep it.
+  EXPECT_EQ(b.get(skills::key::kTarget), Eigen::Vector3d(1, 2, 3));
+  b.erase(skills::key::kTarget);
+  EXPECT_FALSE(b.has(skills::key::kTarget));
+  EXPECT_EQ(error_of([&] { b.set(as_int, 3); }),
+            "blackboard key 'mark.target_m' is a Eigen::Vector3d (set earlier); cannot set it to "
+            "a int (one key, one type)");
+  b.set(skills::key::kLeg, Leg::RF);
+  b.clear();
+  EXPECT_EQ(error_of([&] { b.set(Key<std::string>("reach.leg"), "RF"); }),
+            "blackboard key 'reach.leg' is a pawprint::Leg (set earlier); cannot set it to a "
+            "std::string (one key, one type)");
+  b.set(skills::key::kLeg, Leg::LF);  // the same type again is fine
+  EXPECT_EQ(b.get(skills::key::kLeg), Leg::LF);
+}
+
+TEST(Blackboard, GetOfAMissingKeyNamesItItsTypeAndThePresentKeys) {
+  Blackboard b;
+  EXPECT_EQ(error_of([&] { (void)b.get(skills::key::kLeg); }),
+            "blackboard has no key 'reach.leg' (a pawprint::Leg; present: none)");
+  b.set(skills::key::kSolver, "left_front");
+  b.set(skills::key::kMargin, 0.01);
+  EXPECT_EQ(error_of([&] { (void)b.get(skills::key::kFeetAtLocate); }),
+            "blackboard has no key 'mark.feet_m' (a std::array<Eigen::Vector3d, 4>; present: "
+            "balance.margin_m, reach.solver)");
+  EXPECT_EQ(b.find(skills::key::kLeg), nullptr);
+  EXPECT_EQ(b.keys(), (std::vector<std::string>{"balance.margin_m", "reach.solver"}));
+  EXPECT_EQ(b.type_name("reach.solver"), "std::string");
+}
+
+TEST(Blackboard, KeyTypeNamesAreReadable) {
+  EXPECT_EQ(skills::key::kCommanded.type_name(),
+            "std::array<double, " + std::to_string(kJointCount) + ">");
+  EXPECT_EQ(skills::key::kPixel.type_name(), "Eigen::Vector2d");
+  EXPECT_EQ(skills::key::kPath.type_name(), "pawprint::skills::ReachPathRequest");
+  EXPECT_EQ(Key<std::vector<std::string>>("x").type_name(),
+            "std::vector<std::string, std::allocator<std::string> >");
+}
+
+SkillPorts ports_of(const std::string& skill) {
+  return Registry::instance().find(Skill::kStage, skill)->ports();
+}
+
+// After `skill` ran (and succeeded) on `board`, which held the keys `before` when it started:
+// every key it added is one it declares to write, with the declared type, and every key it
+// declares to write whenever it succeeds is there.
+void expect_writes_match_ports(const std::string& skill, const std::vector<std::string>& before,
+                               const Blackboard& board) {
+  const SkillPorts ports = ports_of(skill);
+  const std::vector<std::string> keys = board.keys();
+  for (const std::string& k : keys) {
+    if (std::find(before.begin(), before.end(), k) != before.end()) continue;
+    const SkillPort* port = ports.find(k, PortAccess::write);
+    ASSERT_NE(port, nullptr) << skill << " wrote '" << k << "', which it does not declare";
+    EXPECT_EQ(port->type, board.type_name(k)) << skill << ": " << k;
+  }
+  for (const SkillPort& p : ports.list()) {
+    if (p.access == PortAccess::write && p.required) {
+      EXPECT_NE(std::find(keys.begin(), keys.end(), p.key), keys.end())
+          << skill << " succeeded without writing '" << p.key << "'";
+    }
+  }
+}
+
+TEST(SkillPorts, EverySkillWritesExactlyTheKeysItDeclares) {
+  {
+    Harness h(crouched());
+    auto skill = make_skill("go_to_posture");
+    ASSERT_EQ(h.run(*skill, 500).status, BehaviorStatus::succeeded);
+    expect_writes_match_ports("go_to_posture", {}, h.blackboard);
+  }
+  {
+    Harness h(model()->default_posture());
+    auto skill = make_skill("head_sweep", {{"confirm_frames", std::int64_t{2}}});
+    CameraFrame frame;
+    Detection d;
+    d.centre_px = {50, 60};
+    const SkillResult r = h.run(*skill, 10, [&](int) {
+      h.perception = Perception{};
+      h.perception.frame = &frame;
+      h.perception.detections = {d};
+    });
+    ASSERT_EQ(r.status, BehaviorStatus::succeeded) << r.reason;
+    expect_writes_match_ports("head_sweep", {}, h.blackboard);
+  }
+  Harness h(reach_stance());
+  {
+    auto skill =
+        make_skill("locate_mark", {{"frames", std::int64_t{2}}, {"centre_tolerance_px", 0.0}});
+    CameraFrame frame;
+    const SkillResult r = h.run(*skill, 10, [&](int) {
+      h.perception = Perception{};
+      h.perception.frame = &frame;
+      FloorPoint p;
+      p.point_m = near_paw(Leg::LF, 0.015, 0.01);
+      h.perception.target = p;
+    });
+    ASSERT_EQ(r.status, BehaviorStatus::succeeded) << r.reason;
+    expect_writes_match_ports("locate_mark", {}, h.blackboard);
+    // What it checked is what reach_paw will execute.
+    EXPECT_EQ(h.blackboard.get(skills::key::kPath).lift_m, 0.03);
+    EXPECT_EQ(h.blackboard.get(skills::key::kPath).press_m, 0.002);
+  }
+  for (const char* name : {"shift_weight", "reach_paw"}) {
+    const std::vector<std::string> before = h.blackboard.keys();
+    auto skill = make_skill(name);
+    h.perception = Perception{};
+    const SkillResult r = h.run(*skill, 3000);
+    ASSERT_EQ(r.status, BehaviorStatus::succeeded) << name << ": " << r.reason;
+    expect_writes_match_ports(name, before, h.blackboard);
+  }
+  {
+    Harness w(reach_stance());
+    auto skill = make_skill("wait", {{"duration_s", 0.0}});
+    ASSERT_EQ(w.run(*skill, 5).status, BehaviorStatus::succeeded);
+    expect_writes_match_ports("wait", {}, w.blackboard);
+    EXPECT_TRUE(w.blackboard.keys().empty());
+  }
+}
+
+// Every key a skill declares as required is one it cannot do without: missing, the skill fails
+// naming it (and nothing else it reads is required).
+TEST(SkillPorts, RequiredReadsAreReallyRequired) {
+  const JointVector start = reach_stance();
+  const Eigen::Vector3d target = near_paw(Leg::LF, 0.015, 0.01);
+  for (const char* name : {"shift_weight", "reach_paw"}) {
+    int required = 0;
+    for (const SkillPort& p : ports_of(name).list()) {
+      if (p.access != PortAccess::read || !p.required) continue;
+      ++required;
+      Harness h(start);
+      locate_for_lf(h, start, target, 0.002, p.key);
+      auto skill = make_skill(name);
+      EXPECT_NE(
+          error_of([&] { h.tick(*skill, 0.0); }).find("blackboard has no key '" + p.key + "'"),
+          std::string::npos)
+          << name << " without " << p.key;
+    }
+    EXPECT_EQ(required, std::string(name) == "shift_weight" ? 1 : 5) << name;
+    // With all of them it does not fail for want of a key.
+    Harness h(start);
+    locate_for_lf(h, start, target);
+    auto skill = make_skill(name);
+    EXPECT_EQ(error_of([&] { h.tick(*skill, 0.0); }), "(no error)") << name;
+  }
+  // The other skills require nothing.
+  for (const char* name : {"go_to_posture", "head_sweep", "locate_mark", "wait"}) {
+    for (const SkillPort& p : ports_of(name).list()) {
+      EXPECT_FALSE(p.access == PortAccess::read && p.required) << name << " requires " << p.key;
+    }
+  }
 }
 
 }  // namespace

@@ -89,7 +89,7 @@ EpisodeResult run_episode(const std::filesystem::path& config_file, const Episod
         }
         const Blackboard* bb = pipeline->behavior()->blackboard();
         if (!r.locate_error_m && bb != nullptr) {
-          if (const auto* target = bb->find<Eigen::Vector3d>(skills::key::kTarget)) {
+          if (const auto* target = bb->find(skills::key::kTarget)) {
             const Pose body = sim->body_pose();
             const MarkTruth mark = sim->mark(marks.front());
             const Eigen::Vector3d truth =
@@ -135,7 +135,7 @@ EpisodeResult run_episode(const std::filesystem::path& config_file, const Episod
     r.outcome = std::string(behavior_status_name(r.status));
   }
   if (const Blackboard* bb = behavior.blackboard()) {
-    if (const Leg* leg = bb->find<Leg>(skills::key::kLeg)) r.leg = *leg;
+    if (const Leg* leg = bb->find(skills::key::kLeg)) r.leg = *leg;
   }
   r.mark_m = sim->mark(marks.front()).position_m;
   if (r.leg) {

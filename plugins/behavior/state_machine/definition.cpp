@@ -201,13 +201,118 @@ std::optional<Transition> read_transition(const ConfigNode& node, const State& s
   return t;
 }
 
-// The finish words of the machine a nested state runs, read quietly (its own problems are
-// reported by the validator of its `definition` parameter).
-std::vector<std::string> nested_finish_words(const ParamSet& params) {
-  if (!params.has("definition")) return {};
+// The machine a nested state runs, read quietly (its own problems are reported by the validator
+// of its `definition` parameter), for its finish words and ports.
+std::optional<Definition> nested_definition(const ParamSet& params) {
+  if (!params.has("definition")) return std::nullopt;
   Diagnostics scratch;
-  const auto nested = load_definition(params.get_path("definition"), scratch);
-  return nested ? nested->finish_words() : std::vector<std::string>{};
+  return load_definition(params.get_path("definition"), scratch, false);
+}
+
+// Per state: whether it is reachable from the initial state, and the states reachable from it in
+// one or more steps (along every `to:` of transitions and after_max_visits).
+struct Reach {
+  std::vector<bool> from_initial;
+  std::vector<std::vector<bool>> from;  // from[w][s]: s can run after w
+};
+
+Reach reachability(const Definition& def) {
+  const std::size_t n = def.states.size();
+  std::vector<std::vector<std::size_t>> next(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    auto add = [&](const Destination& d) {
+      if (!d.to.empty()) next[i].push_back(static_cast<std::size_t>(def.index_of(d.to)));
+    };
+    for (const Transition& t : def.states[i].transitions) add(t.next);
+    add(def.states[i].after_max_visits);
+  }
+  const auto successors = [&](std::size_t start) {
+    std::vector<bool> seen(n, false);
+    std::deque<std::size_t> queue(next[start].begin(), next[start].end());
+    while (!queue.empty()) {
+      const std::size_t s = queue.front();
+      queue.pop_front();
+      if (seen[s]) continue;
+      seen[s] = true;
+      queue.insert(queue.end(), next[s].begin(), next[s].end());
+    }
+    return seen;
+  };
+  Reach r;
+  for (std::size_t i = 0; i < n; ++i) r.from.push_back(successors(i));
+  r.from_initial.assign(n, false);
+  const int initial = def.index_of(def.initial);
+  if (initial >= 0) {
+    r.from_initial = r.from[static_cast<std::size_t>(initial)];
+    r.from_initial[static_cast<std::size_t>(initial)] = true;
+  }
+  return r;
+}
+
+// A key a reachable state reads that no state which can run before it writes.
+struct UnmetRead {
+  std::size_t state;
+  SkillPort port;
+  std::vector<std::string> writers;  // the states that do write it (none of which runs before)
+};
+
+std::vector<UnmetRead> unmet_reads(const Definition& def, const Reach& reach) {
+  std::vector<UnmetRead> out;
+  for (std::size_t s = 0; s < def.states.size(); ++s) {
+    if (!reach.from_initial[s]) continue;  // never runs (a warning of its own)
+    for (const SkillPort& port : def.states[s].ports.list()) {
+      if (port.access != PortAccess::read) continue;
+      bool met = false;
+      std::vector<std::string> writers;
+      for (std::size_t w = 0; w < def.states.size() && !met; ++w) {
+        if (!reach.from_initial[w] || !def.states[w].ports.find(port.key, PortAccess::write))
+          continue;
+        if (reach.from[w][s]) {
+          met = true;
+        } else {
+          writers.push_back("'" + def.states[w].name + "'");
+        }
+      }
+      if (!met) out.push_back({s, port, writers});
+    }
+  }
+  return out;
+}
+
+std::string state_label(const State& s) {
+  return "state '" + s.name + "' (skill '" + s.skill + "')";
+}
+
+// The top-level ports check (load_definition, top_level): unmet required reads and one key with
+// two types, each an error at the state.
+void check_ports(const Definition& def, const std::vector<ConfigNode>& state_nodes) {
+  const Reach reach = reachability(def);
+  for (const UnmetRead& u : unmet_reads(def, reach)) {
+    if (!u.port.required) continue;
+    const State& s = def.states[u.state];
+    std::string message =
+        state_label(s) + " reads blackboard key '" + u.port.key + "' (" + u.port.type + ")";
+    if (s.skill == "state_machine") message += ", " + u.port.description + ",";
+    message += " but no state that can run before it writes it";
+    message += u.writers.empty()
+                   ? "; no state of this machine writes it"
+                   : "; written only by " + join(u.writers) + ", which cannot run before it";
+    state_nodes[u.state].error(message);
+  }
+  // One key, one type: the first state (in file order) that names a key sets its type.
+  std::map<std::string, std::pair<std::size_t, const SkillPort*>> first;
+  for (std::size_t s = 0; s < def.states.size(); ++s) {
+    if (!reach.from_initial[s]) continue;
+    for (const SkillPort& port : def.states[s].ports.list()) {
+      const auto [it, inserted] = first.emplace(port.key, std::make_pair(s, &port));
+      if (inserted || it->second.second->type == port.type) continue;
+      const SkillPort& other = *it->second.second;
+      state_nodes[s].error(state_label(def.states[s]) + " " + port_access_name(port.access) +
+                           "s blackboard key '" + port.key + "' as a " + port.type + ", but " +
+                           state_label(def.states[it->second.first]) + " " +
+                           port_access_name(other.access) + "s it as a " + other.type);
+    }
+  }
 }
 
 }  // namespace
@@ -238,7 +343,31 @@ std::vector<std::string> Definition::finish_words() const {
   return out;
 }
 
-std::optional<Definition> load_definition(const fs::path& file, Diagnostics& diagnostics) {
+SkillPorts Definition::ports() const {
+  SkillPorts out;
+  out.note("a nested machine: the ports of its definition's states (" + file + ")");
+  const Reach reach = reachability(*this);
+  for (const UnmetRead& u : unmet_reads(*this, reach)) {
+    if (out.find(u.port.key, PortAccess::read)) continue;
+    SkillPort p = u.port;
+    p.description = "read by its " + state_label(states[u.state]) + " of " + file;
+    out.add(p);
+  }
+  for (std::size_t s = 0; s < states.size(); ++s) {
+    if (!reach.from_initial[s]) continue;
+    for (const SkillPort& port : states[s].ports.list()) {
+      if (port.access != PortAccess::write || out.find(port.key, PortAccess::write)) continue;
+      SkillPort p = port;
+      p.required = false;
+      p.description = "written by its " + state_label(states[s]) + " of " + file;
+      out.add(p);
+    }
+  }
+  return out;
+}
+
+std::optional<Definition> load_definition(const fs::path& file, Diagnostics& diagnostics,
+                                          bool top_level) {
   const std::size_t errors_before = diagnostics.error_count();
   const auto root_node = load_yaml_file(file, diagnostics);
   if (!root_node) return std::nullopt;
@@ -273,6 +402,7 @@ std::optional<Definition> load_definition(const fs::path& file, Diagnostics& dia
   std::vector<Target> targets;
   std::map<std::string, int> first_line;  // state name → line of its first definition
   std::vector<ConfigNode> name_nodes;     // of the states kept in def.states
+  std::vector<ConfigNode> state_nodes;    // the same states' maps
   if (root.require("states")) {
     const ConfigNode states = root["states"];
     if (!states.is_sequence() || states.size() == 0) {
@@ -338,7 +468,14 @@ std::optional<Definition> load_definition(const fs::path& file, Diagnostics& dia
           state.params =
               validate_params(node["params"], info->schema(), "skill plugin '" + info->name + "'");
           if (diagnostics.error_count() != before) ok = false;
-          if (nested && ok) nested_words = nested_finish_words(state.params);
+          if (nested && ok) {
+            if (const auto machine = nested_definition(state.params)) {
+              nested_words = machine->finish_words();
+              state.ports = machine->ports();
+            }
+          } else if (!nested) {
+            state.ports = info->ports();
+          }
         } else if (const ConfigNode params = node["params"]; params.present()) {
           params.expect_map();
         }
@@ -362,6 +499,7 @@ std::optional<Definition> load_definition(const fs::path& file, Diagnostics& dia
         if (ok) {
           def.states.push_back(std::move(state));
           name_nodes.push_back(name_node);
+          state_nodes.push_back(node);
         }
       }
     }
@@ -402,16 +540,20 @@ std::optional<Definition> load_definition(const fs::path& file, Diagnostics& dia
                             "' is unreachable from the initial state '" + def.initial + "'");
     }
   }
+  if (top_level) {
+    check_ports(def, state_nodes);
+    if (diagnostics.error_count() != errors_before) return std::nullopt;
+  }
   return def;
 }
 
-ParamSchema machine_schema() {
+ParamSchema machine_schema(bool top_level) {
   ParamSchema s;
   s.required("definition", ParamType::path,
              "the behaviour definition (states, skills, transitions; docs/behaviors.md), "
              "relative to the file that names it")
       .existing()
-      .validate([](const ConfigNode& node) {
+      .validate([top_level](const ConfigNode& node) {
         const auto value = node.as_string();
         if (!value) return;
         const fs::path file = node.resolve_path(*value);
@@ -423,7 +565,7 @@ ParamSchema machine_schema() {
           node.error("the definition contains itself: " + join(chain, " -> "));
           return;
         }
-        load_definition(file, node.diagnostics());
+        load_definition(file, node.diagnostics(), top_level);
       });
   return s;
 }

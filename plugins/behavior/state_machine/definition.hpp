@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "pawprint/core/blackboard.hpp"
 #include "pawprint/core/params.hpp"
 
 namespace pawprint::state_machine {
@@ -44,6 +45,9 @@ struct State {
   /// after_max_visits instead (bounds loops such as search <-> locate).
   std::optional<std::int64_t> max_visits;
   Destination after_max_visits;  ///< set iff max_visits is
+  /// The blackboard keys the state's skill reads and writes: the skill's static ports(), or for a
+  /// nested machine its Definition::ports().
+  SkillPorts ports;
 };
 
 struct Definition {
@@ -57,6 +61,11 @@ struct Definition {
   /// Every word a `finish:` of this machine (in a transition or an after_max_visits) can produce
   /// (for checking a parent's `on:`).
   std::vector<std::string> finish_words() const;
+  /// The ports of this machine run as one state of another (it shares the parent's blackboard):
+  /// every key a state reachable from `initial` writes (may_write), and every key such a state
+  /// reads that no state of this machine which can run before it writes (required if that
+  /// state requires it; the description names the state).
+  SkillPorts ports() const;
 };
 
 /// The events a transition can name.
@@ -65,11 +74,18 @@ const std::vector<std::string>& trigger_events();
 /// Reads and checks a definition file. Every problem goes into `diagnostics` with the file's
 /// name, line, column and key path (an unreachable state is a warning); nullopt if there was any
 /// error. A definition that (through nested machines) contains itself is an error.
+/// `top_level` (the machine of a behaviour, not one nested in a state of another): also checks
+/// the blackboard ports: a state whose skill requires a key that no state which can run before
+/// it (a state reachable from `initial` from which this state is reachable) writes, or two states
+/// giving one key different types, is an error at the state. A nested machine is not checked on
+/// its own (its parent's states may write what it reads): its unmet reads become the ports of
+/// its state in the parent (Definition::ports), checked there.
 std::optional<Definition> load_definition(const std::filesystem::path& file,
-                                          Diagnostics& diagnostics);
+                                          Diagnostics& diagnostics, bool top_level = true);
 
-/// The parameters of the `state_machine` behaviour and skill: `definition`, whose validator
-/// loads and checks the whole file, so `pawprint check` reports the definition's errors too.
-ParamSchema machine_schema();
+/// The parameters of the `state_machine` behaviour (`top_level`) and skill: `definition`, whose
+/// validator loads and checks the whole file, so `pawprint check` reports the definition's
+/// errors too.
+ParamSchema machine_schema(bool top_level);
 
 }  // namespace pawprint::state_machine

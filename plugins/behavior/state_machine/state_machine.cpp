@@ -14,16 +14,16 @@ namespace pawprint::state_machine {
 namespace {
 
 std::unique_ptr<Machine> build_machine(const ParamSet& params, const PluginContext& context,
-                                       const std::string& prefix) {
+                                       const std::string& prefix, bool top_level) {
   Diagnostics diagnostics;
-  auto definition = load_definition(params.get_path("definition"), diagnostics);
+  auto definition = load_definition(params.get_path("definition"), diagnostics, top_level);
   if (!definition) throw ConfigError(diagnostics);
   return std::make_unique<Machine>(std::move(*definition), context, prefix);
 }
 
 class StateMachineBehavior final : public Behavior {
  public:
-  static ParamSchema schema() { return machine_schema(); }
+  static ParamSchema schema() { return machine_schema(true); }
   static const char* description() {
     return "runs the state machine of a behaviour definition (states running skills, "
            "transitions on outcomes, events and timeouts)";
@@ -42,7 +42,7 @@ class StateMachineBehavior final : public Behavior {
 
  protected:
   void on_configure(const ParamSet& params) override {
-    machine_ = build_machine(params, context(), "");
+    machine_ = build_machine(params, context(), "", true);
   }
   void on_activate() override {
     blackboard_.clear();  // every run starts from nothing
@@ -57,10 +57,15 @@ class StateMachineBehavior final : public Behavior {
 
 class StateMachineSkill final : public Skill, public NestedMachine {
  public:
-  static ParamSchema schema() { return machine_schema(); }
+  static ParamSchema schema() { return machine_schema(false); }
   static const char* description() {
     return "a nested state machine (same definition format); finishes with the outcome word of "
            "its `finish:`; shares the parent's blackboard";
+  }
+  static SkillPorts ports() {
+    return SkillPorts().note(
+        "those of its definition's states: the keys they write, and the keys they read that no "
+        "earlier state of the nested machine writes (checked when the outermost machine loads)");
   }
 
   SkillResult tick(SkillTick& tick) override { return machine_->tick(tick.tick, tick.blackboard); }
@@ -68,7 +73,7 @@ class StateMachineSkill final : public Skill, public NestedMachine {
 
  protected:
   void on_configure(const ParamSet& params) override {
-    machine_ = build_machine(params, context(), prefix_);
+    machine_ = build_machine(params, context(), prefix_, false);
   }
   void on_activate() override {
     for (auto& connection : machine_->start()) hold(connection);

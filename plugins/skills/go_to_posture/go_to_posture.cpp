@@ -31,7 +31,13 @@ class GoToPosture final : public Skill {
   }
   static const char* description() {
     return "move smoothly (speed-limited) to a posture of the robot description and head angles; "
-           "outcome: succeeded. Blackboard: writes joints.commanded";
+           "outcome: succeeded";
+  }
+  static SkillPorts ports() {
+    return SkillPorts()
+        .may_read(skills::key::kCommanded,
+                  "starts from the joints last commanded (the measured ones if none was)")
+        .writes(skills::key::kCommanded, "the joints it commands, every tick");
   }
 
   SkillResult tick(SkillTick& t) override {

@@ -28,8 +28,14 @@ class HeadSweep final : public Skill {
   }
   static const char* description() {
     return "search: sweep the head left/right at decreasing tilts until the mark is detected in "
-           "N consecutive frames; outcomes: succeeded, not_found. Blackboard: writes mark.pixel, "
-           "joints.commanded";
+           "N consecutive frames; outcomes: succeeded, not_found";
+  }
+  static SkillPorts ports() {
+    return SkillPorts()
+        .writes(skills::key::kPixel, "the mark's pixel in the last frame with a detection")
+        .may_read(skills::key::kCommanded,
+                  "starts from the joints last commanded (the measured ones if none was)")
+        .writes(skills::key::kCommanded, "the joints it commands, every tick");
   }
 
   SkillResult tick(SkillTick& t) override {

@@ -46,16 +46,30 @@ class LocateMark final : public Skill {
               "reach.leg): only it is considered, with no further shift; if it cannot reach "
               "the new location the blackboard keeps the first one");
     s.number("lift_m", 0.03,
-             "hover height of the reach path that is checked (the reach_paw state's lift_m)")
+             "hover height of the reach path that is checked (and executed by reach_paw: "
+             "blackboard reach.path)")
         .range(0.005, 0.1);
-    s.number("press_m", 0.002, "press depth of the checked reach path (reach_paw's press_m)")
+    s.number("press_m", 0.002, "press depth of the checked reach path (blackboard reach.path)")
         .range(0.0, 0.02);
     return s;
   }
   static const char* description() {
     return "map the mark to the floor (averaged), choose the nearest front paw that reaches it "
-           "and can be lifted stably; outcomes: succeeded, unreachable, lost. Blackboard: writes "
-           "mark.target_m, mark.feet_m, mark.pixel, reach.leg, reach.solver, reach.reason";
+           "and can be lifted stably; outcomes: succeeded, unreachable, lost";
+  }
+  static SkillPorts ports() {
+    return SkillPorts()
+        .may_read(skills::key::kLeg, "with keep_paw: the paw already chosen (none: choose again)")
+        .writes(skills::key::kTarget, "the averaged floor target (body frame)")
+        .writes(skills::key::kFeetAtLocate, "the four paw contact points when it was located")
+        .writes(skills::key::kLeg, "the paw that reaches it")
+        .writes(skills::key::kSolver, "the reach instance of that paw")
+        .writes(skills::key::kChoiceReason, "why this paw")
+        .writes(skills::key::kPath, "the reach path it checked (lift_m, press_m), for reach_paw")
+        .may_write(skills::key::kPixel, "the mark's pixel in the last mapped frame")
+        .may_read(skills::key::kCommanded,
+                  "starts from the joints last commanded (the measured ones if none was)")
+        .writes(skills::key::kCommanded, "the joints it commands, every tick");
   }
 
   SkillResult tick(SkillTick& t) override {
@@ -145,7 +159,7 @@ class LocateMark final : public Skill {
     const JointVector& measured = t.tick.sensors.joint_rad;
     const skills::PawDecision d =
         skills::decide_paw(model, t.tick.stages, measured, target, margin_m_, path_,
-                           keep_paw_ ? t.blackboard.find<Leg>(skills::key::kLeg) : nullptr);
+                           keep_paw_ ? t.blackboard.find(skills::key::kLeg) : nullptr);
     // Re-locating (keep_paw), a failed decision leaves the first location on the blackboard, so
     // the behaviour may still reach with it.
     if (!keep_paw_ || d.leg) {
@@ -158,6 +172,7 @@ class LocateMark final : public Skill {
     if (!d.leg) return SkillResult::failed("unreachable", where + d.reason);
     t.blackboard.set(skills::key::kLeg, *d.leg);
     t.blackboard.set(skills::key::kSolver, d.solver);
+    t.blackboard.set(skills::key::kPath, path_);
     return SkillResult::succeeded(where + d.reason);
   }
 

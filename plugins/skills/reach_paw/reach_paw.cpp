@@ -24,12 +24,6 @@ class ReachPaw final : public Skill {
  public:
   static ParamSchema schema() {
     ParamSchema s;
-    s.number("lift_m", 0.03,
-             "height of the ball above the floor while it moves over the mark (lowered in 5 mm "
-             "steps, to 10 mm, where the leg's limits need it)")
-        .range(0.005, 0.1);
-    s.number("press_m", 0.002, "how far below the floor the last target is (firm contact)")
-        .range(0.0, 0.02);
     s.number("max_speed_rad_s", 0.8, "fastest any leg joint moves").range(0.01, 10.0);
     s.number("track_gain", 0.15,
              "on the floor, per-tick gain of the correction that moves the commanded contact "
@@ -42,8 +36,21 @@ class ReachPaw final : public Skill {
   }
   static const char* description() {
     return "lift the chosen paw, move it above the mark and lower its contact point onto it; "
-           "outcomes: succeeded, unreachable. Blackboard: reads reach.leg, reach.solver, "
-           "mark.target_m, mark.feet_m; writes joints.commanded";
+           "outcomes: succeeded, unreachable";
+  }
+  static SkillPorts ports() {
+    return SkillPorts()
+        .reads(skills::key::kLeg, "the paw that reaches")
+        .reads(skills::key::kSolver, "the reach instance that solves for it")
+        .reads(skills::key::kTarget, "the mark's floor point when it was located")
+        .reads(skills::key::kFeetAtLocate, "the paw contact points then (to re-anchor the mark)")
+        .reads(skills::key::kPath,
+               "the reach path locate_mark checked: its lift_m (hover height, lowered in 5 mm "
+               "steps to min_lift_m where the leg's limits need it) and press_m (how far below "
+               "the floor the last target is)")
+        .may_read(skills::key::kCommanded,
+                  "starts from the joints last commanded (the measured ones if none was)")
+        .writes(skills::key::kCommanded, "the joints it commands, every tick");
   }
 
   SkillResult tick(SkillTick& t) override {
@@ -106,8 +113,6 @@ class ReachPaw final : public Skill {
  protected:
   void on_configure(const ParamSet& p) override {
     (void)skills::robot_of(*this);
-    lift_m_ = p.get_number("lift_m");
-    press_m_ = p.get_number("press_m");
     max_speed_ = p.get_number("max_speed_rad_s");
     hold_s_ = p.get_number("hold_s");
     track_gain_ = p.get_number("track_gain");
@@ -122,24 +127,23 @@ class ReachPaw final : public Skill {
 
  private:
   std::optional<SkillResult> plan(SkillTick& t, const RobotModel& model) {
-    leg_ = t.blackboard.get<Leg>(skills::key::kLeg);
-    const auto& solver_name = t.blackboard.get<std::string>(skills::key::kSolver);
+    leg_ = t.blackboard.get(skills::key::kLeg);
+    const std::string& solver_name = t.blackboard.get(skills::key::kSolver);
     solver_ = t.tick.stages.leg_solver(solver_name);
     if (solver_ == nullptr) {
       return SkillResult::failed("failed", "no reach instance '" + solver_name + "'");
     }
-    target_then_ = t.blackboard.get<Eigen::Vector3d>(skills::key::kTarget);
-    feet_then_ = t.blackboard.get<std::array<Eigen::Vector3d, 4>>(skills::key::kFeetAtLocate);
+    target_then_ = t.blackboard.get(skills::key::kTarget);
+    feet_then_ = t.blackboard.get(skills::key::kFeetAtLocate);
     const JointVector start = skills::commanded_joints(t);
     const Eigen::Vector3d target = reanchored_target(model, t.tick.sensors.joint_rad);
     const Eigen::Vector3d moved = target - target_then_;
-    skills::ReachPathRequest request;
+    // The path locate_mark checked (its lift and press), from where the paw is now.
+    skills::ReachPathRequest request = t.blackboard.get(skills::key::kPath);
     request.start_rad = leg_angles(start, leg_);
     request.floor_normal = skills::standing_floor_normal(model, start, leg_);
     request.target_m = target;
     request.ball_radius_m = model.ball_radius_m();
-    request.lift_m = lift_m_;
-    request.press_m = press_m_;
     const skills::ReachPath path = skills::plan_reach_path(*solver_, request);
     if (!path.ok()) return SkillResult::failed("unreachable", path.failure);
     start_ball_ = path.start_ball_m;
@@ -203,8 +207,6 @@ class ReachPaw final : public Skill {
   Eigen::Vector3d correction_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d target_then_ = Eigen::Vector3d::Zero();
   std::array<Eigen::Vector3d, 4> feet_then_;
-  double lift_m_ = 0.03;
-  double press_m_ = 0.002;
   double max_speed_ = 0.8;
   double hold_s_ = 0.5;
   bool planned_ = false;

@@ -30,14 +30,22 @@ class ShiftWeight final : public Skill {
   }
   static const char* description() {
     return "shift the body over the three feet that stay down so the centre of mass is inside "
-           "their triangle with a margin; outcomes: succeeded, unbalanced. Blackboard: reads "
-           "reach.leg; writes balance.shift_m, balance.margin_m, joints.commanded";
+           "their triangle with a margin; outcomes: succeeded, unbalanced";
+  }
+  static SkillPorts ports() {
+    return SkillPorts()
+        .reads(skills::key::kLeg, "the paw to be lifted")
+        .writes(skills::key::kShift, "the planned body shift (body axes)")
+        .writes(skills::key::kMargin, "the planned centre-of-mass margin after the shift")
+        .may_read(skills::key::kCommanded,
+                  "starts from the joints last commanded (the measured ones if none was)")
+        .writes(skills::key::kCommanded, "the joints it commands, every tick");
   }
 
   SkillResult tick(SkillTick& t) override {
     const RobotModel& model = skills::robot_of(*this);
     if (!planned_) {
-      const Leg leg = t.blackboard.get<Leg>(skills::key::kLeg);
+      const Leg leg = t.blackboard.get(skills::key::kLeg);
       start_ = skills::commanded_joints(t);
       const LiftShift plan = shift_for_lift(model, start_, leg, margin_m_, max_lower_m_);
       if (!plan.ok()) {

@@ -18,6 +18,7 @@ class Wait final : public Skill {
   static const char* description() {
     return "succeed after duration_s in the state, commanding nothing (outcome: succeeded)";
   }
+  static SkillPorts ports() { return {}; }
 
   SkillResult tick(SkillTick& tick) override {
     // Scheduler time is a sum of periods: allow for rounding when duration_s is a multiple.

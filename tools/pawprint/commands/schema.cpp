@@ -27,6 +27,17 @@ void print_text(const pawprint::PluginInfo& info) {
                              pawprint::param_type_name(spec.type), spec.default_text(),
                              spec.expectation(), spec.description);
   }
+  if (info.stage != pawprint::Skill::kStage) return;
+  const pawprint::SkillPorts ports = info.ports();
+  std::cout << "  blackboard" << (ports.note().empty() ? "" : " (" + ports.note() + ")")
+            << (ports.empty() ? (ports.note().empty() ? ": no keys\n" : "\n") : ":\n");
+  for (const auto& p : ports.list()) {
+    const bool read = p.access == pawprint::PortAccess::read;
+    std::cout << fmt::format(
+        "  {:<9} {:<24} {}\n    {}\n",
+        read ? (p.required ? "reads" : "may read") : (p.required ? "writes" : "may write"), p.key,
+        p.type, p.description);
+  }
 }
 
 void run(const Options& o) {

@@ -39,7 +39,7 @@ class StageAccess {
   virtual std::vector<std::string> leg_solver_names() const = 0;
 };
 
-class Blackboard;  // pawprint/core/skill.hpp
+class Blackboard;  // pawprint/core/blackboard.hpp
 
 struct TickContext {
   std::uint64_t tick = 0;  ///< 0 for the first tick

@@ -5,6 +5,8 @@
 //
 // The class must derive from the stage interface and provide
 //   static pawprint::ParamSchema schema();   static const char* description();
+// and a skill also
+//   static pawprint::SkillPorts ports();     (the blackboard keys it reads and writes)
 // Built-in plugins are compiled into OBJECT libraries (cmake/PawprintPlugin.cmake) so the linker
 // cannot drop the registration. External plugins are shared libraries that use the same macro
 // plus PAWPRINT_PLUGIN_LIBRARY() once (see plugin_library.hpp).
@@ -29,7 +31,7 @@
 namespace pawprint {
 
 /// Bumped whenever a change to a public header breaks plugins built against the old one.
-inline constexpr int kPluginApiVersion = 1;
+inline constexpr int kPluginApiVersion = 2;  // 2: typed blackboard keys, skill ports
 
 struct PluginInfo {
   std::string stage;        ///< "detection", "mapping", "reach", "behavior", "backend", ...
@@ -38,6 +40,8 @@ struct PluginInfo {
   std::string source;       ///< the .cpp that registered it, or "LIBRARY.so (FILE.cpp)"
   std::function<ParamSchema()> schema;
   std::function<std::unique_ptr<Plugin>()> create;
+  /// Skills: the blackboard keys it reads and writes (its static ports()); empty otherwise.
+  std::function<SkillPorts()> ports = [] { return SkillPorts(); };
 };
 
 class Registry {
@@ -105,6 +109,23 @@ struct has_description : std::false_type {};
 template <typename T>
 struct has_description<T, std::void_t<decltype(T::description())>>
     : std::is_convertible<decltype(T::description()), std::string> {};
+template <typename T, typename = void>
+struct has_ports : std::false_type {};
+template <typename T>
+struct has_ports<T, std::void_t<decltype(T::ports())>>
+    : std::is_same<decltype(T::ports()), SkillPorts> {};
+/// A skill's static ports(); none for the other stages.
+template <typename Impl>
+std::function<SkillPorts()> ports_function() {
+  if constexpr (std::is_base_of_v<Skill, Impl>) {
+    static_assert(has_ports<Impl>::value,
+                  "PAWPRINT_REGISTER_PLUGIN: a skill needs `static pawprint::SkillPorts ports();` "
+                  "(the blackboard keys it reads and writes; `return {};` for none)");
+    return &Impl::ports;
+  } else {
+    return [] { return SkillPorts(); };
+  }
+}
 }  // namespace detail
 
 template <typename Interface, typename Impl>
@@ -120,9 +141,9 @@ bool register_plugin(const char* name, const char* file) {
       "PAWPRINT_REGISTER_PLUGIN: the class needs `static pawprint::ParamSchema schema();`");
   static_assert(detail::has_description<Impl>::value,
                 "PAWPRINT_REGISTER_PLUGIN: the class needs `static const char* description();`");
-  Registry::instance().add(PluginInfo{Interface::kStage, name, Impl::description(), file,
-                                      &Impl::schema,
-                                      [] { return std::unique_ptr<Plugin>(new Impl()); }});
+  Registry::instance().add(PluginInfo{
+      Interface::kStage, name, Impl::description(), file, &Impl::schema,
+      [] { return std::unique_ptr<Plugin>(new Impl()); }, detail::ports_function<Impl>()});
   return true;
 }
 

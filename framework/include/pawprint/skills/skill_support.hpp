@@ -12,31 +12,36 @@
 
 #include "pawprint/core/skill.hpp"
 #include "pawprint/kinematics/motion.hpp"
+#include "pawprint/skills/reach_path.hpp"
 
 namespace pawprint::skills {
 
-/// Blackboard keys (type in brackets; writer → readers).
+/// Blackboard keys (writer → readers). Each skill declares which it reads and writes in its
+/// static ports() (`pawprint schema SKILL`).
 namespace key {
-/// [JointVector] the joints last commanded by any skill; every skill → every skill.
-inline const std::string kCommanded = "joints.commanded";
-/// [Eigen::Vector3d] the located mark's floor point, body frame at locate time; locate_mark →
-/// reach_paw.
-inline const std::string kTarget = "mark.target_m";
-/// [std::array<Eigen::Vector3d, 4>] the four paw contact points (body frame, measured joints)
-/// when the mark was located: reach_paw re-anchors the target to the standing feet with them.
-inline const std::string kFeetAtLocate = "mark.feet_m";
-/// [Eigen::Vector2d] the mark's pixel in the last frame it was seen; head_sweep, locate_mark.
-inline const std::string kPixel = "mark.pixel";
-/// [Leg] the paw that reaches; locate_mark → shift_weight, reach_paw.
-inline const std::string kLeg = "reach.leg";
-/// [std::string] the reach instance (config name) that solves for that leg; locate_mark.
-inline const std::string kSolver = "reach.solver";
-/// [std::string] why this paw (or why none); locate_mark.
-inline const std::string kChoiceReason = "reach.reason";
-/// [Eigen::Vector3d] the planned body shift (body axes); shift_weight.
-inline const std::string kShift = "balance.shift_m";
-/// [double] the planned COM margin in the three-foot triangle after the shift; shift_weight.
-inline const std::string kMargin = "balance.margin_m";
+/// The joints last commanded by any skill; every skill → every skill.
+inline const Key<JointVector> kCommanded{"joints.commanded"};
+/// The located mark's floor point, body frame at locate time; locate_mark → reach_paw.
+inline const Key<Eigen::Vector3d> kTarget{"mark.target_m"};
+/// The four paw contact points (body frame, measured joints) when the mark was located:
+/// reach_paw re-anchors the target to the standing feet with them.
+inline const Key<std::array<Eigen::Vector3d, 4>> kFeetAtLocate{"mark.feet_m"};
+/// The mark's pixel in the last frame it was seen; head_sweep, locate_mark.
+inline const Key<Eigen::Vector2d> kPixel{"mark.pixel"};
+/// The paw that reaches; locate_mark → shift_weight, reach_paw.
+inline const Key<Leg> kLeg{"reach.leg"};
+/// The reach instance (config name) that solves for that leg; locate_mark → reach_paw.
+inline const Key<std::string> kSolver{"reach.solver"};
+/// Why this paw (or why none); locate_mark.
+inline const Key<std::string> kChoiceReason{"reach.reason"};
+/// The reach path locate_mark checked for that paw: its lift_m, min_lift_m, press_m and
+/// check_step_m are the path reach_paw executes (reach_paw fills in the start, floor normal and
+/// target); locate_mark → reach_paw.
+inline const Key<ReachPathRequest> kPath{"reach.path"};
+/// The planned body shift (body axes); shift_weight.
+inline const Key<Eigen::Vector3d> kShift{"balance.shift_m"};
+/// The planned COM margin in the three-foot triangle after the shift; shift_weight.
+inline const Key<double> kMargin{"balance.margin_m"};
 }  // namespace key
 
 /// The joints last commanded (blackboard), or the measured ones if no skill has commanded yet.

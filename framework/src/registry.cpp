@@ -36,6 +36,9 @@ const std::vector<std::string>& Registry::stages() {
 }
 
 void Registry::add(PluginInfo info) {
+  // __FILE__ is relative to the build folder when ccache's base_dir rewrites the compiler's
+  // paths ("../plugins/x/x.cpp" from build/): name the file from the source root all the same.
+  while (info.source.rfind("../", 0) == 0) info.source.erase(0, 3);
   if (staging_) {
     staged_.push_back(std::move(info));
     return;

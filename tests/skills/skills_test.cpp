@@ -524,8 +524,9 @@ TEST(Blackboard, KeyTypeNamesAreReadable) {
             "std::array<double, " + std::to_string(kJointCount) + ">");
   EXPECT_EQ(skills::key::kPixel.type_name(), "Eigen::Vector2d");
   EXPECT_EQ(skills::key::kPath.type_name(), "pawprint::skills::ReachPathRequest");
-  EXPECT_EQ(Key<std::vector<std::string>>("x").type_name(),
-            "std::vector<std::string, std::allocator<std::string> >");
+  EXPECT_EQ(Key<std::vector<double>>("x").type_name(),
+            "std::vector<double, std::allocator<double> >");
+  EXPECT_EQ(Key<Leg>("x").type_name(), "pawprint::Leg");
 }
 
 SkillPorts ports_of(const std::string& skill) {
@@ -616,7 +617,8 @@ TEST(SkillPorts, RequiredReadsAreReallyRequired) {
   const Eigen::Vector3d target = near_paw(Leg::LF, 0.015, 0.01);
   for (const char* name : {"shift_weight", "reach_paw"}) {
     int required = 0;
-    for (const SkillPort& p : ports_of(name).list()) {
+    const SkillPorts ports = ports_of(name);
+    for (const SkillPort& p : ports.list()) {
       if (p.access != PortAccess::read || !p.required) continue;
       ++required;
       Harness h(start);
@@ -636,7 +638,8 @@ TEST(SkillPorts, RequiredReadsAreReallyRequired) {
   }
   // The other skills require nothing.
   for (const char* name : {"go_to_posture", "head_sweep", "locate_mark", "wait"}) {
-    for (const SkillPort& p : ports_of(name).list()) {
+    const SkillPorts ports = ports_of(name);
+    for (const SkillPort& p : ports.list()) {
       EXPECT_FALSE(p.access == PortAccess::read && p.required) << name << " requires " << p.key;
     }
   }

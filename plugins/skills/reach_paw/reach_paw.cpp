@@ -22,8 +22,6 @@ namespace pawprint {
 namespace {
 
 struct ReachPawSettings {
-  double lift_m = 0.03;
-  double press_m = 0.002;
   double max_speed_rad_s = 0.8;
   double track_gain = 0.15;
   double max_correction_m = 0.006;
@@ -35,12 +33,6 @@ class ReachPaw final : public Skill {
   static SettingsSchema<ReachPawSettings> settings_schema() {
     using S = ReachPawSettings;
     SettingsSchema<S> s;
-    s.number("lift_m", &S::lift_m,
-             "height of the ball above the floor while it moves over the mark (lowered in 5 mm "
-             "steps, to 10 mm, where the leg's limits need it)")
-        .range(0.005, 0.1);
-    s.number("press_m", &S::press_m, "how far below the floor the last target is (firm contact)")
-        .range(0.0, 0.02);
     s.number("max_speed_rad_s", &S::max_speed_rad_s, "fastest any leg joint moves")
         .range(0.01, 10.0);
     s.number("track_gain", &S::track_gain,
@@ -55,8 +47,21 @@ class ReachPaw final : public Skill {
   static ParamSchema schema() { return settings_schema().schema(); }
   static const char* description() {
     return "lift the chosen paw, move it above the mark and lower its contact point onto it; "
-           "outcomes: succeeded, unreachable. Blackboard: reads reach.leg, reach.solver, "
-           "mark.target_m, mark.feet_m; writes joints.commanded";
+           "outcomes: succeeded, unreachable";
+  }
+  static SkillPorts ports() {
+    return SkillPorts()
+        .reads(skills::key::kLeg, "the paw that reaches")
+        .reads(skills::key::kSolver, "the reach instance that solves for it")
+        .reads(skills::key::kTarget, "the mark's floor point when it was located")
+        .reads(skills::key::kFeetAtLocate, "the paw contact points then (to re-anchor the mark)")
+        .reads(skills::key::kPath,
+               "the reach path locate_mark checked: its lift_m (hover height, lowered in 5 mm "
+               "steps to min_lift_m where the leg's limits need it) and press_m (how far below "
+               "the floor the last target is)")
+        .may_read(skills::key::kCommanded,
+                  "starts from the joints last commanded (the measured ones if none was)")
+        .writes(skills::key::kCommanded, "the joints it commands, every tick");
   }
 
   SkillResult tick(SkillTick& t) override {
@@ -133,24 +138,23 @@ class ReachPaw final : public Skill {
 
  private:
   std::optional<SkillResult> plan(SkillTick& t, const RobotModel& model) {
-    leg_ = t.blackboard.get<Leg>(skills::key::kLeg);
-    const auto& solver_name = t.blackboard.get<std::string>(skills::key::kSolver);
+    leg_ = t.blackboard.get(skills::key::kLeg);
+    const std::string& solver_name = t.blackboard.get(skills::key::kSolver);
     solver_ = t.tick.stages.leg_solver(solver_name);
     if (solver_ == nullptr) {
       return SkillResult::failed("failed", "no reach instance '" + solver_name + "'");
     }
-    target_then_ = t.blackboard.get<Eigen::Vector3d>(skills::key::kTarget);
-    feet_then_ = t.blackboard.get<std::array<Eigen::Vector3d, 4>>(skills::key::kFeetAtLocate);
+    target_then_ = t.blackboard.get(skills::key::kTarget);
+    feet_then_ = t.blackboard.get(skills::key::kFeetAtLocate);
     const JointVector start = skills::commanded_joints(t);
     const Eigen::Vector3d target = reanchored_target(model, t.tick.sensors.joint_rad);
     const Eigen::Vector3d moved = target - target_then_;
-    skills::ReachPathRequest request;
+    // The path locate_mark checked (its lift and press), from where the paw is now.
+    skills::ReachPathRequest request = t.blackboard.get(skills::key::kPath);
     request.start_rad = leg_angles(start, leg_);
     request.floor_normal = skills::standing_floor_normal(model, start, leg_);
     request.target_m = target;
     request.ball_radius_m = model.ball_radius_m();
-    request.lift_m = settings_.lift_m;
-    request.press_m = settings_.press_m;
     const skills::ReachPath path = skills::plan_reach_path(*solver_, request);
     if (!path.ok()) return SkillResult::failed("unreachable", path.failure);
     start_ball_ = path.start_ball_m;

@@ -7,14 +7,14 @@ namespace pawprint::skills {
 
 std::optional<Leg> ReachReport::chosen_leg(const Behavior& behavior) const {
   if (const Blackboard* bb = behavior.blackboard()) {
-    if (const Leg* leg = bb->find<Leg>(skills::key::kLeg)) return *leg;
+    if (const Leg* leg = bb->find(skills::key::kLeg)) return *leg;
   }
   return std::nullopt;
 }
 
 std::optional<Eigen::Vector3d> ReachReport::located_target(const Behavior& behavior) const {
   if (const Blackboard* bb = behavior.blackboard()) {
-    if (const auto* target = bb->find<Eigen::Vector3d>(skills::key::kTarget)) return *target;
+    if (const auto* target = bb->find(skills::key::kTarget)) return *target;
   }
   return std::nullopt;
 }

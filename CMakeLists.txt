@@ -19,6 +19,9 @@ option(PAWPRINT_WITH_MUJOCO "Build the MuJoCo simulator (sim/, the mujoco_sim ba
 add_compile_options(-Wall -Wextra -Werror)
 # __FILE__ relative to the repo, so plugin sources read the same in every checkout.
 add_compile_options(-fmacro-prefix-map=${CMAKE_SOURCE_DIR}/=)
+# Line tables only (-g1): function, file and line in backtraces and reports, at less compile and
+# link time than full debug info; the optimisation level, and so the code, is unchanged.
+set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g1 -DNDEBUG")
 if(PAWPRINT_SANITIZE)
   # -O1 with line tables only: about 40 % less compile time than -O2 -g (the sanitizer build is
   # the slowest part of CI), and the reports still name function, file and line.

@@ -4,6 +4,7 @@
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 bash scripts/setup.sh
-cmake -S . -B build -G Ninja
+source scripts/compiler_cache.sh
+cmake -S . -B build -G Ninja "${cache_flags[@]}"
 cmake --build build -j"$(nproc)" --target pawprint
 ./build/pawprint run configs/reach_mark.yaml --out out

@@ -5,8 +5,7 @@
 #   scripts/test.sh --no-mujoco   build-nomujoco/: PAWPRINT_WITH_MUJOCO=OFF, proves that the
 #                                 framework, the other plugins, the tool and the tests that need
 #                                 no simulator build and pass without MuJoCo and OSMesa
-# Compiles go through ccache when it is installed (scripts/debian-packages.txt lists it): the
-# --no-mujoco build then reuses the normal build's objects, and a rebuild costs little.
+# Compiles go through ccache when it is installed (scripts/compiler_cache.sh).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 bash scripts/setup.sh
@@ -18,12 +17,8 @@ case "${1:-}" in
   "") ;;
   *) echo "usage: scripts/test.sh [--sanitize | --no-mujoco]" >&2; exit 2 ;;
 esac
-if command -v ccache >/dev/null; then
-  # Absolute paths stay as they are (no CCACHE_BASEDIR): __FILE__ must keep the checkout prefix
-  # that -fmacro-prefix-map strips, and the build folders of one checkout share objects anyway.
-  flags+=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
-fi
-cmake -S . -B "$build" -G Ninja "${flags[@]}"
+source scripts/compiler_cache.sh
+cmake -S . -B "$build" -G Ninja "${flags[@]}" "${cache_flags[@]}"
 cmake --build "$build" -j"$(nproc)"
 if [[ "$build" == build-nomujoco ]]; then
   # Nothing of the simulator may be linked into what this build made.

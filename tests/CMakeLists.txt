@@ -19,7 +19,7 @@ function(pawprint_add_test name)
   endif()
   target_include_directories(${name} PRIVATE ${PAWPRINT_TEST_SUPPORT_DIR})
   target_compile_definitions(${name} PRIVATE
-    PAWPRINT_SOURCE_DIR="${CMAKE_SOURCE_DIR}" PAWPRINT_BINARY_DIR="${CMAKE_BINARY_DIR}")
+    PAWPRINT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT
                        "PAWPRINT_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
 endfunction()

@@ -1,5 +1,5 @@
 # Sony AIBO ERS-7 robot description: the one source of every ERS-7 number in Pawprint.
-# Read by pawprint::load_robot_model (framework/src/kinematics/robot_loader.cpp); see
+# Read by pawprint::load_robot_model (libs/kinematics/src/robot_loader.cpp); see
 # docs/kinematics.md. Facts and their derivations: docs/background.md.
 #
 # Frame (docs/background.md §1): the body frame, origin at the centre of the four J1 anchors, x forward,

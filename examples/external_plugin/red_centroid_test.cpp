@@ -17,7 +17,8 @@
 namespace {
 
 std::unique_ptr<pawprint::Detector> make_detector(const std::string& params_yaml) {
-  static const std::vector<std::string> loaded = pawprint::load_plugin_library(RED_CENTROID_LIBRARY);
+  static const std::vector<std::string> loaded =
+      pawprint::load_plugin_library(RED_CENTROID_LIBRARY);
   EXPECT_EQ(loaded, std::vector<std::string>{"detection/red_centroid"});
   const pawprint::PluginInfo* info =
       pawprint::Registry::instance().find(pawprint::Detector::kStage, "red_centroid");

@@ -8,8 +8,8 @@
 #include <random>
 
 #include "pawprint/core/detector.hpp"
-#include "pawprint/kinematics/robot_model.hpp"
 #include "pawprint/kinematics/camera_geometry.hpp"
+#include "pawprint/kinematics/robot_model.hpp"
 #include "pawprint/kinematics/stance.hpp"
 
 namespace pawprint::sim {

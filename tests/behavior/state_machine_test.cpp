@@ -11,13 +11,13 @@
 
 #include <fmt/format.h>
 
-#include "definition.hpp"  // plugins/behavior/state_machine
+#include "fake_skills.hpp"
 #include "pawprint/core/errors.hpp"
 #include "pawprint/core/events.hpp"
 #include "pawprint/core/skill.hpp"
 #include "pawprint/runtime/pipeline.hpp"
 #include "pawprint/runtime/scheduler.hpp"
-#include "test_skills.hpp"
+#include "pawprint/state_machine/definition.hpp"
 #include "tool_run.hpp"
 
 namespace pawprint {

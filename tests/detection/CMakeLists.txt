@@ -6,13 +6,12 @@ pawprint_add_test(test_detection
     scene.cpp
     reference_color_mask.cpp
     detector_harness.cpp
-    test_vision.cpp
-    test_scenes.cpp
-    test_color_mask.cpp
-    test_hough_shape.cpp
-    test_conformance.cpp
-    test_cases.cpp
-    test_detect_command.cpp
+    vision_test.cpp
+    scenes_test.cpp
+    color_mask_test.cpp
+    hough_shape_test.cpp
+    conformance_test.cpp
+    cases_test.cpp
+    detect_command_test.cpp
   LIBRARIES pawprint_vision)
 add_dependencies(test_detection pawprint)
-target_compile_definitions(test_detection PRIVATE PAWPRINT_TOOL="$<TARGET_FILE:pawprint>")

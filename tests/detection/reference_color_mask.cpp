@@ -45,8 +45,7 @@ bool accepts(const Image& image, int u, int v, const vision::MarkColor& color) {
          64 * (cb - 128) <= q(t.max_cb_over_cr) * (cr - 128);
 }
 
-std::vector<Detection> color_mask(const Image& image,
-                                  const plugins::detection::ColorMaskSettings& s,
+std::vector<Detection> color_mask(const Image& image, const color_mask::ColorMaskSettings& s,
                                   std::vector<std::uint8_t>* accepted) {
   const int w = image.width;
   const int h = image.height;

@@ -13,8 +13,7 @@ namespace pawprint::reference {
 /// The pixel test of mark_color.hpp, per pixel, with q(x) = round(64 x).
 bool accepts(const Image& image, int u, int v, const vision::MarkColor& color);
 
-std::vector<Detection> color_mask(const Image& image,
-                                  const plugins::detection::ColorMaskSettings& settings,
+std::vector<Detection> color_mask(const Image& image, const color_mask::ColorMaskSettings& settings,
                                   std::vector<std::uint8_t>* accepted = nullptr);
 
 }  // namespace pawprint::reference

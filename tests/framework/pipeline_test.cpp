@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <gtest/gtest.h>
 
+#include "fake_plugins.hpp"
 #include "pawprint/core/errors.hpp"
 #include "pawprint/runtime/pipeline.hpp"
-#include "test_plugins.hpp"
 
 namespace pawprint {
 namespace {

@@ -5,6 +5,7 @@
 #include "pawprint/core/events.hpp"
 #include "pawprint/kinematics/robot_model.hpp"
 #include "pawprint/runtime/registry.hpp"
+#include "robot_fixture.hpp"
 
 namespace pawprint {
 namespace {
@@ -71,10 +72,7 @@ TEST(Registry, ListIsInStageOrderThenByName) {
 // Every built-in plugin must validate and configure with its defaults, given the repository's
 // robot description.
 TEST(Registry, EveryBuiltInPluginConfiguresWithItsDefaults) {
-  Diagnostics robot_diagnostics;
-  auto robot = load_robot_model(std::string(PAWPRINT_SOURCE_DIR) + "/configs/robots/ers7.yaml",
-                                robot_diagnostics);
-  ASSERT_TRUE(robot) << robot_diagnostics.to_string();
+  const auto robot = test::ers7();
   int checked = 0;
   for (const PluginInfo* info : Registry::instance().list()) {
     if (is_test_double(*info)) continue;

@@ -8,5 +8,4 @@ pawprint_add_test(test_kinematics
   LIBRARIES ${orocos_kdl_LIBRARIES})
 target_include_directories(test_kinematics PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 add_dependencies(test_kinematics pawprint)
-target_compile_definitions(test_kinematics PRIVATE PAWPRINT_TOOL="$<TARGET_FILE:pawprint>")
 target_link_libraries(test_kinematics PRIVATE nlohmann_json::nlohmann_json)

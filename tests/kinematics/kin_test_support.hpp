@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// Shared helpers of the kinematics tests: the shipped ERS-7 description and random joint sets.
+// Shared helpers of the kinematics tests: random joint sets (the shipped ERS-7 description is
+// robot_fixture.hpp).
 #pragma once
 
 #include <cmath>
@@ -9,25 +10,12 @@
 #include <string>
 
 #include "pawprint/kinematics/robot_model.hpp"
+#include "robot_fixture.hpp"
 
 namespace pawprint::test {
 
 constexpr double kMm = 1e-3;
 constexpr double kDeg = M_PI / 180.0;
-
-inline std::string ers7_path() {
-  return std::string(PAWPRINT_SOURCE_DIR) + "/configs/robots/ers7.yaml";
-}
-
-inline std::shared_ptr<const RobotModel> ers7() {
-  static const std::shared_ptr<const RobotModel> model = [] {
-    Diagnostics d;
-    auto m = load_robot_model(ers7_path(), d);
-    if (!m) throw std::runtime_error("ers7.yaml does not load:\n" + d.to_string());
-    return m;
-  }();
-  return model;
-}
 
 inline LegAngles random_leg_angles(const RobotModel& model, Leg leg, std::mt19937& rng) {
   LegAngles q;

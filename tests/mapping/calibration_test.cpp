@@ -9,8 +9,8 @@
 
 #include "mapping_test_support.hpp"
 #include "pawprint/core/errors.hpp"
-#include "pawprint/kinematics/robot_model.hpp"
 #include "pawprint/kinematics/camera_geometry.hpp"
+#include "pawprint/kinematics/robot_model.hpp"
 #include "pawprint/kinematics/stance.hpp"
 #include "pawprint/runtime/pipeline.hpp"
 

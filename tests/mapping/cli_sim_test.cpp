@@ -6,9 +6,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "pawprint/lookup_table/table.hpp"
 #include "mapping_test_support.hpp"
 #include "pawprint/kinematics/stance.hpp"
+#include "pawprint/lookup_table/table.hpp"
 #include "pawprint/sim/floor_survey.hpp"
 #include "pawprint/vision/image_io.hpp"
 #include "tool_run.hpp"
@@ -57,7 +57,7 @@ TEST(MappingCli, BuildLutWritesATableOfThePose) {
                "--out " +
                out.string());
   ASSERT_EQ(r.code, 0) << r.out;
-  const lut::LookupTable t = lut::LookupTable::read(out);
+  const lookup_table::LookupTable t = lookup_table::LookupTable::read(out);
   EXPECT_DOUBLE_EQ(t.header().head.tilt_rad, -0.9);
   EXPECT_DOUBLE_EQ(t.header().head.pan_rad, 0.1);
   EXPECT_EQ(t.header().world, "grey_floor_red_mark");

@@ -10,10 +10,10 @@
 #include <map>
 #include <random>
 
-#include "pawprint/lookup_table/table.hpp"
 #include "mapping_test_support.hpp"
 #include "pawprint/core/errors.hpp"
 #include "pawprint/kinematics/camera_geometry.hpp"
+#include "pawprint/lookup_table/table.hpp"
 
 namespace pawprint {
 namespace {
@@ -24,9 +24,9 @@ const HeadAngles kHead{-0.5, 0.1, 0.0};
 
 // Samples of the ideal pinhole camera at `head` in the standing posture: the floor points of a
 // grid of floor positions, with the pixels they project to.
-std::vector<lut::Sample> pinhole_samples(const ViewGeometry& view, double step_m) {
+std::vector<lookup_table::Sample> pinhole_samples(const ViewGeometry& view, double step_m) {
   const PinholeIntrinsics& k = test::robot()->camera().intrinsics();
-  std::vector<lut::Sample> out;
+  std::vector<lookup_table::Sample> out;
   for (double x = 0.0; x <= 1.2; x += step_m) {
     for (double y = -0.8; y <= 0.8; y += step_m) {
       const double z =
@@ -39,19 +39,19 @@ std::vector<lut::Sample> pinhole_samples(const ViewGeometry& view, double step_m
   return out;
 }
 
-lut::LookupTable synthetic_table(const HeadAngles& head, double step_m = 0.004) {
+lookup_table::LookupTable synthetic_table(const HeadAngles& head, double step_m = 0.004) {
   const ViewGeometry view = view_geometry(*test::robot(), test::robot()->default_posture(), head);
   const PinholeIntrinsics& k = test::robot()->camera().intrinsics();
-  lut::TableHeader h;
+  lookup_table::TableHeader h;
   h.width_px = k.width_px;
   h.height_px = k.height_px;
   h.head = head;
   h.floor = view.floor;
   h.built_by = "lookup_table_test: pinhole samples";
-  lut::LookupTable t(h);
+  lookup_table::LookupTable t(h);
   const auto samples = pinhole_samples(view, step_m);
   t.header().samples = static_cast<int>(samples.size());
-  lut::fill_from_samples(t, samples);
+  lookup_table::fill_from_samples(t, samples);
   return t;
 }
 
@@ -60,7 +60,7 @@ fs::path temp_file(const std::string& name) {
 }
 
 TEST(LookupTable, FilledFromPinholeSamplesMatchesTheCalibrationMapper) {
-  const lut::LookupTable t = synthetic_table(kHead);
+  const lookup_table::LookupTable t = synthetic_table(kHead);
   const fs::path file = temp_file("a.lut");
   t.write(file);
   auto table_mapper = test::make_mapper("lookup_table", "{ tables: [" + file.string() + "] }");
@@ -89,7 +89,7 @@ TEST(LookupTable, FilledFromPinholeSamplesMatchesTheCalibrationMapper) {
 }
 
 TEST(LookupTable, NearestInterpolationUsesTheCellOfThePixel) {
-  const lut::LookupTable t = synthetic_table(kHead);
+  const lookup_table::LookupTable t = synthetic_table(kHead);
   const fs::path file = temp_file("n.lut");
   t.write(file);
   auto nearest = test::make_mapper("lookup_table",
@@ -106,7 +106,7 @@ TEST(LookupTable, NearestInterpolationUsesTheCellOfThePixel) {
     const int i_px = std::min(static_cast<int>(std::floor(u + 0.5)), 207);
     const int j_px = std::min(static_cast<int>(std::floor(v + 0.5)), 159);
     const float* cell = t.cell(i_px, j_px);
-    const lut::Lookup l = t.nearest(u, v);
+    const lookup_table::Lookup l = t.nearest(u, v);
     if (std::isnan(cell[0])) {
       EXPECT_NE(l.status, MappingStatus::ok);
       continue;
@@ -142,7 +142,7 @@ TEST(LookupTable, NearestInterpolationUsesTheCellOfThePixel) {
 // ok, so each case also maps a run of pixels that are.
 TEST(FloorMapperBatch, GivesWhatToFloorGivesForEachPixel) {
   const fs::path file = temp_file("b.lut");
-  lut::LookupTable table = synthetic_table(kHead);
+  lookup_table::LookupTable table = synthetic_table(kHead);
   // A floor tilted both ways, so z = z0 + dz_dx x + dz_dy y has two non-zero slopes whose
   // rounding shows an evaluation-order difference (the table's x, y need not fit it here).
   table.header().floor.normal = Eigen::Vector3d(0.07, -0.05, 1.0).normalized();
@@ -201,7 +201,7 @@ TEST(FloorMapperBatch, GivesWhatToFloorGivesForEachPixel) {
 }
 
 TEST(LookupTable, CellsAboveTheHorizonAndOutsideTheSamplesHaveNoFloorPoint) {
-  const lut::LookupTable t = synthetic_table(HeadAngles{});  // looks straight ahead
+  const lookup_table::LookupTable t = synthetic_table(HeadAngles{});  // looks straight ahead
   const ViewGeometry view =
       view_geometry(*test::robot(), test::robot()->default_posture(), HeadAngles{});
   auto calibration = test::make_mapper("calibration", "{ max_range_m: 5.0 }");
@@ -258,7 +258,7 @@ TEST(LookupTable, PicksTheTableOfTheHeadPoseAndElseReportsPoseNotCalibrated) {
 }
 
 TEST(LookupTable, FileRoundTripsHeaderAndCells) {
-  lut::TableHeader h;
+  lookup_table::TableHeader h;
   h.width_px = 5;
   h.height_px = 3;
   h.head = {-0.1, 0.2, 0.3};
@@ -270,13 +270,13 @@ TEST(LookupTable, FileRoundTripsHeaderAndCells) {
   h.world = "grey";
   h.built_by = "hand";
   h.samples = 7;
-  lut::LookupTable t(h);
+  lookup_table::LookupTable t(h);
   t.set(1, 2, 0.25f, -0.125f);
-  t.set_none(2, 2, lut::CellReason::above_horizon);
+  t.set_none(2, 2, lookup_table::CellReason::above_horizon);
   const fs::path file = temp_file("rt.lut");
   t.write(file);
   EXPECT_EQ(fs::file_size(file) > 5 * 3 * 8, true);
-  const lut::LookupTable r = lut::LookupTable::read(file);
+  const lookup_table::LookupTable r = lookup_table::LookupTable::read(file);
   EXPECT_EQ(r.width(), 5);
   EXPECT_EQ(r.height(), 3);
   EXPECT_DOUBLE_EQ(r.header().head.nod_rad, 0.3);
@@ -299,7 +299,7 @@ TEST(LookupTable, BadFilesAreClearErrors) {
   auto expect_error = [&](const std::string& content, const std::string& words) {
     std::ofstream(file, std::ios::binary) << content;
     try {
-      (void)lut::LookupTable::read(file);
+      (void)lookup_table::LookupTable::read(file);
       ADD_FAILURE() << "no error for: " << content.substr(0, 40);
     } catch (const std::runtime_error& e) {
       EXPECT_NE(std::string(e.what()).find(file.string()), std::string::npos) << e.what();

@@ -12,18 +12,11 @@
 #include "pawprint/core/floor_mapper.hpp"
 #include "pawprint/kinematics/robot_model.hpp"
 #include "pawprint/runtime/pipeline.hpp"
+#include "robot_fixture.hpp"
 
 namespace pawprint::test {
 
-inline std::shared_ptr<const RobotModel> robot() {
-  static std::shared_ptr<const RobotModel> model = [] {
-    Diagnostics d;
-    auto m = load_robot_model(std::string(PAWPRINT_SOURCE_DIR) + "/configs/robots/ers7.yaml", d);
-    EXPECT_TRUE(m) << d.to_string();
-    return m;
-  }();
-  return model;
-}
+inline std::shared_ptr<const RobotModel> robot() { return ers7(); }
 
 /// A mapper `name` configured with `params_yaml` (a YAML map) and the ERS-7 description.
 inline std::unique_ptr<FloorMapper> make_mapper(const std::string& name,

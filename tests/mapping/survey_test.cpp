@@ -58,19 +58,19 @@ TEST(FloorSurvey, ObservationsAreWhereTheRenderingCameraProjectsTheDisc) {
 
 std::unique_ptr<FloorMapper> built_table_mapper(sim::FloorSurvey& survey, const fs::path& file) {
   // What `pawprint build-lut --step-px 6` does, on a coarser grid.
-  std::vector<lut::Sample> samples;
+  std::vector<lookup_table::Sample> samples;
   for (const Eigen::Vector2d& p : survey.pixel_grid_targets(6.0, 1.0)) {
     if (const auto s = survey.observe(p)) samples.push_back({s->pixel_px, s->floor_m.head<2>()});
   }
-  lut::TableHeader h;
+  lookup_table::TableHeader h;
   h.width_px = 208;
   h.height_px = 160;
   h.head = survey.view().head;
   h.floor = survey.view().floor;
-  lut::LookupTable table(h);
-  lut::FillOptions fill;
+  lookup_table::LookupTable table(h);
+  lookup_table::FillOptions fill;
   fill.radius_px = 24.0;
-  lut::fill_from_samples(table, samples, fill);
+  lookup_table::fill_from_samples(table, samples, fill);
   EXPECT_GT(table.valid_cells(), 208 * 140);
   table.write(file);
   return test::make_mapper("lookup_table", "{ tables: [" + file.string() + "] }");
@@ -109,7 +109,7 @@ TEST(MappingAccuracy, BothMappersMeetTheBoundsWithTheTruePixel) {
 // pawprint calibrate's fit from survey observations at three head poses recovers the intrinsics
 // the simulator renders with (the mapping targets, docs/background.md §10: within 1%).
 TEST(IntrinsicsFit, RecoversTheRenderedCameraFromTheSurvey) {
-  std::vector<IntrinsicsObservation> obs;
+  std::vector<calibration::IntrinsicsObservation> obs;
   PinholeIntrinsics truth;
   for (const HeadAngles& h : {HeadAngles{-1.0, 0.0, 0.0}, HeadAngles{-0.6, 0.5, 0.0}}) {
     sim::FloorSurvey survey = make_survey(h);
@@ -119,7 +119,7 @@ TEST(IntrinsicsFit, RecoversTheRenderedCameraFromTheSurvey) {
       if (const auto s = survey.observe(p)) obs.push_back({s->pixel_px, s->floor_m, camera});
     }
   }
-  const IntrinsicsFit fit = fit_intrinsics(obs);
+  const calibration::IntrinsicsFit fit = calibration::fit_intrinsics(obs);
   EXPECT_GT(fit.used, 150);
   EXPECT_NEAR(fit.fx_px, truth.fx_px, 0.01 * truth.fx_px);
   EXPECT_NEAR(fit.fy_px, truth.fy_px, 0.01 * truth.fy_px);
@@ -136,7 +136,7 @@ TEST(IntrinsicsFit, ExactForNoiseFreeProjectionsAndRejectsTooFew) {
   camera.axes =
       view_geometry(*test::robot(), test::robot()->default_posture(), {-0.7, 0.2, 0.0}).camera.axes;
   camera.position_m = Eigen::Vector3d(0.15, 0.01, 0.08);
-  std::vector<IntrinsicsObservation> obs;
+  std::vector<calibration::IntrinsicsObservation> obs;
   for (double x = 0.2; x < 0.6; x += 0.05) {
     for (double y = -0.2; y < 0.2; y += 0.05) {
       const Eigen::Vector3d p(x, y, -0.14);
@@ -145,14 +145,14 @@ TEST(IntrinsicsFit, ExactForNoiseFreeProjectionsAndRejectsTooFew) {
     }
   }
   ASSERT_GT(obs.size(), 10u);
-  const IntrinsicsFit fit = fit_intrinsics(obs);
+  const calibration::IntrinsicsFit fit = calibration::fit_intrinsics(obs);
   EXPECT_NEAR(fit.fx_px, 210.0, 1e-9);
   EXPECT_NEAR(fit.fy_px, 205.0, 1e-9);
   EXPECT_NEAR(fit.cx_px, 100.0, 1e-9);
   EXPECT_NEAR(fit.cy_px, 82.0, 1e-9);
   EXPECT_LT(fit.rms_reprojection_px, 1e-9);
   obs.resize(2);
-  EXPECT_THROW(fit_intrinsics(obs), std::invalid_argument);
+  EXPECT_THROW(calibration::fit_intrinsics(obs), std::invalid_argument);
 }
 
 }  // namespace

@@ -7,16 +7,12 @@
 
 #include "pawprint/kinematics/robot_model.hpp"
 #include "pawprint/sim/mjcf.hpp"
+#include "robot_fixture.hpp"
 
 namespace pawprint::sim {
 namespace {
 
-std::shared_ptr<const RobotModel> robot() {
-  Diagnostics d;
-  auto m = load_robot_model(std::string(PAWPRINT_SOURCE_DIR) + "/configs/robots/ers7.yaml", d);
-  EXPECT_TRUE(m) << d.to_string();
-  return m;
-}
+std::shared_ptr<const RobotModel> robot() { return test::ers7(); }
 
 World small_world() {
   World w;

@@ -9,34 +9,27 @@
 #include <random>
 
 #include "configured_plugin.hpp"
-#include "mujoco_sim.hpp"
 #include "pawprint/core/clock.hpp"
 #include "pawprint/core/detector.hpp"
 #include "pawprint/core/errors.hpp"
-#include "pawprint/kinematics/robot_model.hpp"
 #include "pawprint/kinematics/balance.hpp"
 #include "pawprint/kinematics/camera_geometry.hpp"
 #include "pawprint/kinematics/polygon.hpp"
+#include "pawprint/kinematics/robot_model.hpp"
+#include "pawprint/mujoco_sim/mujoco_sim.hpp"
 #include "pawprint/runtime/pipeline.hpp"
 #include "pawprint/runtime/registry.hpp"
 #include "pawprint/runtime/scheduler.hpp"
 #include "pawprint/sim/simulator.hpp"
 #include "pawprint/vision/color.hpp"
+#include "robot_fixture.hpp"
 
 namespace pawprint::sim {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-std::shared_ptr<const RobotModel> robot() {
-  static std::shared_ptr<const RobotModel> model = [] {
-    Diagnostics d;
-    auto m = load_robot_model(default_robot_description_path(), d);
-    if (!m) throw std::runtime_error(d.to_string());
-    return m;
-  }();
-  return model;
-}
+std::shared_ptr<const RobotModel> robot() { return test::ers7(); }
 
 SimOptions physics_only() {
   SimOptions o;
@@ -124,7 +117,7 @@ TEST(Model, PawAndCameraPosesEqualKinematics) {
 TEST(Backend, WriteClampsAndReportsAndNeverExceedsLimits) {
   auto backend = Registry::instance().create<RobotBackend>("mujoco_sim");
   ASSERT_NE(backend, nullptr);
-  ParamSchema schema = MujocoSim::schema();
+  ParamSchema schema = mujoco_sim::MujocoSim::schema();
   ParamSet params = default_params(schema);
   params.set("camera_rate_hz", 0.0, true);
   PluginContext ctx;
@@ -141,7 +134,7 @@ TEST(Backend, WriteClampsAndReportsAndNeverExceedsLimits) {
   ASSERT_EQ(report.clamped.size(), 2u);
   EXPECT_EQ(report.clamped[0], JointId::head_pan);
   EXPECT_EQ(report.clamped[1], JointId::lf_j3);
-  auto& sim = dynamic_cast<MujocoSim&>(*backend).simulator();
+  auto& sim = dynamic_cast<mujoco_sim::MujocoSim&>(*backend).simulator();
   EXPECT_DOUBLE_EQ(sim.targets()[index_of(JointId::lf_j3)], knee.max_rad);
   EXPECT_TRUE(pan.contains(sim.targets()[index_of(JointId::head_pan)]));
   // The servo moves at most its max speed; after 1 s the knee is at its (clamped) target.
@@ -546,7 +539,7 @@ behavior:
         return detected >= 3;
       },
       120);
-  auto& sim = dynamic_cast<MujocoSim&>(*p->backend()).simulator();
+  auto& sim = dynamic_cast<mujoco_sim::MujocoSim&>(*p->backend()).simulator();
   EXPECT_GE(frames, detected);
   EXPECT_GE(detected, 3u) << "frames " << frames;
   EXPECT_FALSE(sim.fallen());

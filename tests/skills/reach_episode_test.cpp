@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <fstream>
 
+#include "build_paths.hpp"
 #include "pawprint/kinematics/robot_model.hpp"
 #include "pawprint/sim/episode.hpp"
 #include "pawprint/skills/reach_report.hpp"
@@ -15,7 +16,7 @@ namespace {
 
 std::filesystem::path write_config(const std::string& name, const std::string& behavior) {
   const std::string src = PAWPRINT_SOURCE_DIR;
-  const std::filesystem::path file = std::filesystem::path(PAWPRINT_BINARY_DIR) / name;
+  const std::filesystem::path file = test::build_dir() / name;
   std::ofstream(file) << "schema_version: 1\n"
                          "robot: { description: "
                       << src

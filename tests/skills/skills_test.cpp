@@ -10,23 +10,20 @@
 #include <map>
 #include <memory>
 
-#include "pawprint/locate_mark/locate_core.hpp"  // plugins/skills/locate_mark
-#include "pawprint/kinematics/robot_model.hpp"
 #include "pawprint/kinematics/balance.hpp"
 #include "pawprint/kinematics/camera_geometry.hpp"
 #include "pawprint/kinematics/paw_choice.hpp"
+#include "pawprint/kinematics/robot_model.hpp"
 #include "pawprint/kinematics/stance.hpp"
+#include "pawprint/locate_mark/locate_core.hpp"  // plugins/skills/locate_mark
 #include "pawprint/runtime/registry.hpp"
 #include "pawprint/skills/skill_support.hpp"
+#include "robot_fixture.hpp"
 
 namespace pawprint {
 namespace {
 
-std::shared_ptr<const RobotModel> model() {
-  static const auto m =
-      load_robot_model_or_throw(default_robot_description_path(PAWPRINT_SOURCE_DIR));
-  return m;
-}
+std::shared_ptr<const RobotModel> model() { return test::ers7(); }
 
 /// Reach instances of the real ers7_leg_ik plugin, named like the shipped configs.
 class Stages final : public StageAccess {
@@ -204,11 +201,13 @@ Eigen::Vector3d near_paw(Leg leg, double dx, double dy) {
 TEST(LocateMark, ChoosesTheNearerPawWithTheRealIk) {
   Stages stages({{"left_front", "LF"}, {"right_front", "RF"}});
   const JointVector q = reach_stance();
-  const auto left = skills::decide_paw(*model(), stages, q, near_paw(Leg::LF, 0.01, 0.0), 0.015);
+  const auto left =
+      locate_mark::decide_paw(*model(), stages, q, near_paw(Leg::LF, 0.01, 0.0), 0.015);
   ASSERT_TRUE(left.leg) << left.reason;
   EXPECT_EQ(*left.leg, Leg::LF);
   EXPECT_EQ(left.solver, "left_front");
-  const auto right = skills::decide_paw(*model(), stages, q, near_paw(Leg::RF, 0.01, 0.0), 0.015);
+  const auto right =
+      locate_mark::decide_paw(*model(), stages, q, near_paw(Leg::RF, 0.01, 0.0), 0.015);
   ASSERT_TRUE(right.leg) << right.reason;
   EXPECT_EQ(*right.leg, Leg::RF);
   EXPECT_EQ(right.solver, "right_front");
@@ -217,12 +216,13 @@ TEST(LocateMark, ChoosesTheNearerPawWithTheRealIk) {
 TEST(LocateMark, UnreachableForAFarMarkAndWithoutAReachInstance) {
   Stages stages({{"left_front", "LF"}, {"right_front", "RF"}});
   const JointVector q = reach_stance();
-  const auto far = skills::decide_paw(*model(), stages, q, near_paw(Leg::LF, 0.30, 0.0), 0.015);
+  const auto far =
+      locate_mark::decide_paw(*model(), stages, q, near_paw(Leg::LF, 0.30, 0.0), 0.015);
   EXPECT_FALSE(far.leg);
   EXPECT_NE(far.reason.find("cannot reach"), std::string::npos) << far.reason;
   Stages only_right(std::vector<std::pair<std::string, std::string>>{{"right_front", "RF"}});
   const auto no_lf =
-      skills::decide_paw(*model(), only_right, q, near_paw(Leg::LF, 0.01, 0.0), 0.015);
+      locate_mark::decide_paw(*model(), only_right, q, near_paw(Leg::LF, 0.01, 0.0), 0.015);
   EXPECT_FALSE(no_lf.leg);
   EXPECT_NE(no_lf.reason.find("no reach instance for LF"), std::string::npos) << no_lf.reason;
 }
@@ -232,7 +232,7 @@ TEST(LocateMark, LookAtPutsTheTargetOnTheOpticalAxis) {
   for (const Eigen::Vector3d& target :
        {Eigen::Vector3d(0.2, 0.05, -0.12), Eigen::Vector3d(0.22, -0.08, -0.11),
         Eigen::Vector3d(0.3, 0.15, -0.12)}) {
-    const HeadAngles h = skills::look_at(*model(), target, HeadAngles{-0.5, 0.0, -0.2}, -0.2);
+    const HeadAngles h = locate_mark::look_at(*model(), target, HeadAngles{-0.5, 0.0, -0.2}, -0.2);
     const CameraPose c = model()->camera_pose(h);
     const auto px = project(k, c.axes.transpose() * (target - c.position_m));
     ASSERT_TRUE(px) << target.transpose();
@@ -451,7 +451,7 @@ TEST(LocateMark, RejectsAPawWhoseHoverPathLeavesTheLimits) {
     }
     EXPECT_TRUE(blocked) << "hover at " << h << " m is solvable";
   }
-  const auto d = skills::decide_paw(*model(), stages, q, target, 0.015);
+  const auto d = locate_mark::decide_paw(*model(), stages, q, target, 0.015);
   EXPECT_FALSE(d.leg) << d.reason;
   EXPECT_NE(d.reason.find("LF: reach instance 'left_front': the hover segment"), std::string::npos)
       << d.reason;
@@ -460,12 +460,14 @@ TEST(LocateMark, RejectsAPawWhoseHoverPathLeavesTheLimits) {
 TEST(LocateMark, AcceptsTheBandAndRejectsJustBeyondIt) {
   Stages stages({{"left_front", "LF"}, {"right_front", "RF"}});
   const JointVector q = reach_stance();
-  const auto inside = skills::decide_paw(*model(), stages, q, near_paw(Leg::RF, 0.015, 0.0), 0.015);
+  const auto inside =
+      locate_mark::decide_paw(*model(), stages, q, near_paw(Leg::RF, 0.015, 0.0), 0.015);
   ASSERT_TRUE(inside.leg) << inside.reason;
   EXPECT_EQ(*inside.leg, Leg::RF);
   EXPECT_NE(inside.reason.find("whole path checked"), std::string::npos) << inside.reason;
   // 35 mm ahead of the paw: beyond the leg's reach after the shift (end point already fails).
-  const auto beyond = skills::decide_paw(*model(), stages, q, near_paw(Leg::RF, 0.035, 0.0), 0.015);
+  const auto beyond =
+      locate_mark::decide_paw(*model(), stages, q, near_paw(Leg::RF, 0.035, 0.0), 0.015);
   EXPECT_FALSE(beyond.leg) << beyond.reason;
   EXPECT_NE(beyond.reason.find("neither front paw"), std::string::npos) << beyond.reason;
 }

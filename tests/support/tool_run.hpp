@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // Runs the `pawprint` tool as a user would, for the tests of its subcommands. The test target
-// defines PAWPRINT_TOOL (the tool's path) and depends on the `pawprint` target.
+// depends on the `pawprint` target; the tool is the build's own (build_paths.hpp).
 #pragma once
 
 #include <sys/wait.h>
@@ -12,6 +12,8 @@
 #include <fstream>
 #include <iterator>
 #include <string>
+
+#include "build_paths.hpp"
 
 namespace pawprint::test {
 
@@ -32,7 +34,7 @@ struct ToolRun {
 inline ToolRun run_tool(const std::string& args, Stderr stderr_mode = Stderr::discard) {
   ToolRun r;
   std::string err_file;
-  std::string command = std::string(PAWPRINT_TOOL) + " " + args;
+  std::string command = tool_path().string() + " " + args;
   switch (stderr_mode) {
     case Stderr::discard:
       command += " 2>/dev/null";

@@ -10,11 +10,17 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
+
+#include "pawprint/core/clock.hpp"
+#include "pawprint/core/types.hpp"
+#include "pawprint/kinematics/robot_model.hpp"
+#include "pawprint/runtime/pipeline.hpp"
 
 namespace pawprint::cli {
 
@@ -33,6 +39,19 @@ void print_json(const nlohmann::json& value);
 /// Adds the required option `--head TILT,PAN,NOD` (radians) of the commands that work at one head
 /// pose; it fills `head` with the three angles.
 CLI::Option* add_head_option(CLI::App& cmd, std::vector<double>& head);
+
+// The openings the commands share. Each ends the command with CommandExit{2, ...} on bad input.
+
+/// The pipeline of `config`; a config error exits 2 with every diagnostic (FILE:LINE:COL: ...)
+/// and their count.
+std::unique_ptr<Pipeline> load_pipeline_or_exit(const std::string& config, const Clock& clock);
+/// The pipeline's robot description; exits 2 naming the config if it has none.
+std::shared_ptr<const RobotModel> robot_or_exit(const Pipeline& pipeline,
+                                                const std::string& config);
+/// Posture `posture` of `robot` (empty: its default) with the head at `head` (TILT, PAN, NOD from
+/// add_head_option); exits 2 for an unknown posture or a head angle outside its joint's limits.
+JointVector posture_with_head(const RobotModel& robot, const std::string& posture,
+                              const std::vector<double>& head);
 
 }  // namespace pawprint::cli
 

@@ -7,6 +7,8 @@
 
 #include <fmt/format.h>
 
+#include "pawprint/core/enum_names.hpp"
+
 namespace pawprint {
 namespace {
 
@@ -28,31 +30,19 @@ std::string range_text(const ParamSpec& spec) {
   return "";
 }
 
+constexpr EnumName<ParamType> kParamTypeNames[] = {{ParamType::boolean, "bool"},
+                                                   {ParamType::integer, "integer"},
+                                                   {ParamType::number, "number"},
+                                                   {ParamType::string, "string"},
+                                                   {ParamType::choice, "choice"},
+                                                   {ParamType::number_list, "number list"},
+                                                   {ParamType::string_list, "string list"},
+                                                   {ParamType::path, "path"},
+                                                   {ParamType::node, "map"}};
+
 }  // namespace
 
-std::string_view param_type_name(ParamType type) {
-  switch (type) {
-    case ParamType::boolean:
-      return "bool";
-    case ParamType::integer:
-      return "integer";
-    case ParamType::number:
-      return "number";
-    case ParamType::string:
-      return "string";
-    case ParamType::choice:
-      return "choice";
-    case ParamType::number_list:
-      return "number list";
-    case ParamType::string_list:
-      return "string list";
-    case ParamType::path:
-      return "path";
-    case ParamType::node:
-      return "map";
-  }
-  return "?";
-}
+std::string_view param_type_name(ParamType type) { return enum_name(kParamTypeNames, type); }
 
 std::string ParamSpec::expectation() const {
   std::string r = range_text(*this);

@@ -262,8 +262,8 @@ std::filesystem::path default_robot_description_path(const std::filesystem::path
   {
     std::error_code ec;
     const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-    const fs::path installed = exe.parent_path().parent_path() / "share" / "pawprint" / "robots" /
-                               relative.filename();
+    const fs::path installed =
+        exe.parent_path().parent_path() / "share" / "pawprint" / "robots" / relative.filename();
     if (!ec && fs::exists(installed, ec)) return installed;
   }
 #endif

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "pawprint/vision/mark_color.hpp"
 
+#include "pawprint/core/enum_names.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -213,16 +215,12 @@ bool have_avx2() {
 
 }  // namespace
 
+constexpr EnumName<ColorSpace> kColorSpaceNames[] = {
+    {ColorSpace::automatic, "auto"}, {ColorSpace::rgb, "rgb"}, {ColorSpace::ycbcr, "ycbcr"}};
+
 const char* color_space_name(ColorSpace space) {
-  switch (space) {
-    case ColorSpace::rgb:
-      return "rgb";
-    case ColorSpace::ycbcr:
-      return "ycbcr";
-    case ColorSpace::automatic:
-      break;
-  }
-  return "auto";
+  // The table's words are literals, so the view is NUL-terminated.
+  return enum_name(kColorSpaceNames, space).data();
 }
 
 std::int16_t ratio_q6(double x) { return static_cast<std::int16_t>(std::lround(64.0 * x)); }

@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: Apache-2.0
-#include "mujoco_sim.hpp"
+#include "pawprint/mujoco_sim/mujoco_sim.hpp"
 
 #include "pawprint/core/errors.hpp"
 #include "pawprint/kinematics/robot_model.hpp"
 #include "pawprint/runtime/registry.hpp"
 
-namespace pawprint::sim {
+namespace pawprint::mujoco_sim {
 
 SettingsSchema<MujocoSimSettings> MujocoSim::settings_schema() {
   using S = MujocoSimSettings;
@@ -16,8 +16,8 @@ SettingsSchema<MujocoSimSettings> MujocoSim::settings_schema() {
          "robot description used when the config has no robot: section; unset: "
          "configs/robots/ers7.yaml");
   s.number("timestep_ms", &S::timestep_ms, "physics step").range(0.1, 10.0);
-  s.nested(&S::sim, [](SettingsSchema<SimOptions>& o) {
-    using O = SimOptions;
+  s.nested(&S::sim, [](SettingsSchema<sim::SimOptions>& o) {
+    using O = sim::SimOptions;
     o.number("kp_nm_per_rad", &O::kp_nm_per_rad, "position-servo stiffness").range(0.01, 1000.0);
     o.number("damping_nms_per_rad", &O::damping_nms_per_rad, "joint damping").range(0.0, 100.0);
     o.number("armature_kgm2", &O::armature_kgm2, "reflected servo inertia per joint")
@@ -66,26 +66,26 @@ void MujocoSim::on_configure(const ParamSet& p) {
     robot = load_robot_model(file, d);
     if (!robot) throw ConfigError(d);
   }
-  World world = default_world();
+  sim::World world = sim::default_world();
   if (s.world) {
     Diagnostics d;
-    auto w = load_world(*s.world, d);
+    auto w = sim::load_world(*s.world, d);
     if (!w) throw ConfigError(d);
     world = *w;
   }
-  SimOptions o = s.sim;
+  sim::SimOptions o = s.sim;
   o.timestep_s = s.timestep_ms / 1000.0;
   o.fall_tilt_rad = s.fall_tilt_deg * 3.14159265358979323846 / 180.0;
   o.third_width_px = static_cast<int>(s.third_person_px[0]);
   o.third_height_px = static_cast<int>(s.third_person_px[1]);
   robot_ = robot;
-  sim_ = std::make_unique<Simulator>(std::move(robot), std::move(world), o);
+  sim_ = std::make_unique<sim::Simulator>(std::move(robot), std::move(world), o);
 }
 
-void MujocoSim::rebuild_world(World world) {
-  const SimOptions options = sim_->options();
+void MujocoSim::rebuild_world(sim::World world) {
+  const sim::SimOptions options = sim_->options();
   sim_.reset();  // one OSMesa context at a time
-  sim_ = std::make_unique<Simulator>(robot_, std::move(world), options);
+  sim_ = std::make_unique<sim::Simulator>(robot_, std::move(world), options);
 }
 
 SensorSnapshot MujocoSim::read() {
@@ -102,6 +102,6 @@ WriteReport MujocoSim::write(const JointCommand& command) { return sim_->command
 
 void MujocoSim::advance_to(double t_s) { sim_->advance_to(t_s); }
 
-}  // namespace pawprint::sim
+}  // namespace pawprint::mujoco_sim
 
-PAWPRINT_REGISTER_PLUGIN(pawprint::RobotBackend, pawprint::sim::MujocoSim, "mujoco_sim");
+PAWPRINT_REGISTER_PLUGIN(pawprint::RobotBackend, pawprint::mujoco_sim::MujocoSim, "mujoco_sim");

@@ -10,7 +10,7 @@
 #include "pawprint/core/settings_schema.hpp"
 #include "pawprint/runtime/registry.hpp"
 
-namespace pawprint {
+namespace pawprint::hold_posture {
 namespace {
 
 struct HoldPostureSettings {
@@ -89,6 +89,6 @@ class HoldPosture final : public Behavior {
 };
 
 }  // namespace
-}  // namespace pawprint
+}  // namespace pawprint::hold_posture
 
-PAWPRINT_REGISTER_PLUGIN(pawprint::Behavior, pawprint::HoldPosture, "hold_posture");
+PAWPRINT_REGISTER_PLUGIN(pawprint::Behavior, pawprint::hold_posture::HoldPosture, "hold_posture");

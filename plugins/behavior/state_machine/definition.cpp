@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-#include "definition.hpp"
+#include "pawprint/state_machine/definition.hpp"
 
 #include <algorithm>
 #include <cmath>

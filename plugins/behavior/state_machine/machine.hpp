@@ -10,8 +10,8 @@
 
 #include <boost/signals2/connection.hpp>
 
-#include "definition.hpp"
 #include "pawprint/core/skill.hpp"
+#include "pawprint/state_machine/definition.hpp"
 
 namespace pawprint::state_machine {
 

@@ -9,7 +9,7 @@
 #include "pawprint/core/settings_schema.hpp"
 #include "pawprint/runtime/registry.hpp"
 
-namespace pawprint::plugins::detection {
+namespace pawprint::color_mask {
 
 class ColorMaskDetector final : public Detector {
  public:
@@ -64,7 +64,7 @@ class ColorMaskDetector final : public Detector {
   std::optional<ColorMaskCore> core_;
 };
 
-}  // namespace pawprint::plugins::detection
+}  // namespace pawprint::color_mask
 
-using pawprint::plugins::detection::ColorMaskDetector;
+using pawprint::color_mask::ColorMaskDetector;
 PAWPRINT_REGISTER_PLUGIN(pawprint::Detector, ColorMaskDetector, "color_mask");

@@ -6,7 +6,7 @@
 #include <cstring>
 #include <stdexcept>
 
-namespace pawprint::plugins::detection {
+namespace pawprint::color_mask {
 
 ColorMaskCore::ColorMaskCore(const ColorMaskSettings& settings)
     : settings_(settings), color_(vision::CompiledMarkColor::from(settings.color)) {
@@ -200,4 +200,4 @@ std::vector<Detection> ColorMaskCore::detect(const Image& image, Image* accepted
   return marks;
 }
 
-}  // namespace pawprint::plugins::detection
+}  // namespace pawprint::color_mask

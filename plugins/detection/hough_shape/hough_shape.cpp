@@ -4,12 +4,12 @@
 #include <optional>
 #include <stdexcept>
 
-#include "pawprint/hough_shape/hough_shape_core.hpp"
 #include "pawprint/core/errors.hpp"
 #include "pawprint/core/settings_schema.hpp"
+#include "pawprint/hough_shape/hough_shape_core.hpp"
 #include "pawprint/runtime/registry.hpp"
 
-namespace pawprint::plugins::detection {
+namespace pawprint::hough_shape {
 
 class HoughShapeDetector final : public Detector {
  public:
@@ -85,7 +85,7 @@ class HoughShapeDetector final : public Detector {
   std::optional<HoughShapeCore> core_;
 };
 
-}  // namespace pawprint::plugins::detection
+}  // namespace pawprint::hough_shape
 
-using pawprint::plugins::detection::HoughShapeDetector;
+using pawprint::hough_shape::HoughShapeDetector;
 PAWPRINT_REGISTER_PLUGIN(pawprint::Detector, HoughShapeDetector, "hough_shape");

@@ -10,7 +10,7 @@
 #include "pawprint/vision/color.hpp"
 #include "pawprint/vision/cv_view.hpp"
 
-namespace pawprint::plugins::detection {
+namespace pawprint::hough_shape {
 
 namespace {
 constexpr int kShift = 4;  // OpenCV drawing in 1/16 px
@@ -553,4 +553,4 @@ std::vector<Detection> HoughShapeCore::detect(const Image& image, Image* edge_ma
   return marks;
 }
 
-}  // namespace pawprint::plugins::detection
+}  // namespace pawprint::hough_shape

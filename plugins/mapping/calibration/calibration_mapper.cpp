@@ -10,11 +10,11 @@
 
 #include "pawprint/core/errors.hpp"
 #include "pawprint/core/settings_schema.hpp"
-#include "pawprint/kinematics/robot_model.hpp"
 #include "pawprint/kinematics/camera_geometry.hpp"
+#include "pawprint/kinematics/robot_model.hpp"
 #include "pawprint/runtime/registry.hpp"
 
-namespace pawprint {
+namespace pawprint::calibration {
 namespace {
 
 enum class IntrinsicsSource { description, params };
@@ -170,6 +170,7 @@ class CalibrationMapper final : public FloorMapper {
 };
 
 }  // namespace
-}  // namespace pawprint
+}  // namespace pawprint::calibration
 
-PAWPRINT_REGISTER_PLUGIN(pawprint::FloorMapper, pawprint::CalibrationMapper, "calibration");
+PAWPRINT_REGISTER_PLUGIN(pawprint::FloorMapper, pawprint::calibration::CalibrationMapper,
+                         "calibration");

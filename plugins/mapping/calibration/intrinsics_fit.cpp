@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace pawprint {
+namespace pawprint::calibration {
 
 IntrinsicsFit fit_intrinsics(const std::vector<IntrinsicsObservation>& observations) {
   std::vector<Eigen::Vector2d> normalised;  // x/z, y/z in the camera frame
@@ -55,4 +55,4 @@ IntrinsicsFit fit_intrinsics(const std::vector<IntrinsicsObservation>& observati
   return fit;
 }
 
-}  // namespace pawprint
+}  // namespace pawprint::calibration

@@ -12,7 +12,7 @@
 #include <yaml-cpp/yaml.h>
 #include <Eigen/Eigenvalues>
 
-namespace pawprint::lut {
+namespace pawprint::lookup_table {
 namespace {
 
 constexpr const char* kMagic = "pawprint_lut";
@@ -264,4 +264,4 @@ void fill_from_samples(LookupTable& table, const std::vector<Sample>& samples,
   }
 }
 
-}  // namespace pawprint::lut
+}  // namespace pawprint::lookup_table

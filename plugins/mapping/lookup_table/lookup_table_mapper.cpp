@@ -11,12 +11,12 @@
 #define PAWPRINT_LUT_AVX2 1  // x86-64 build: an AVX2 batch kernel, used if the CPU has AVX2
 #endif
 
-#include "pawprint/lookup_table/table.hpp"
 #include "pawprint/core/errors.hpp"
 #include "pawprint/core/settings_schema.hpp"
+#include "pawprint/lookup_table/table.hpp"
 #include "pawprint/runtime/registry.hpp"
 
-namespace pawprint {
+namespace pawprint::lookup_table {
 namespace {
 
 enum class Interpolation { bilinear, nearest };
@@ -122,9 +122,9 @@ class LookupTableMapper final : public FloorMapper {
     for (const std::string& name : settings_.tables) {
       std::filesystem::path file(name);
       if (file.is_relative()) file = context().config_dir / file;
-      lut::LookupTable cells;
+      LookupTable cells;
       try {
-        cells = lut::LookupTable::read(file);
+        cells = LookupTable::read(file);
       } catch (const std::exception& e) {
         throw PluginError(std::string("tables: ") + e.what() +
                           " (build one with `pawprint build-lut`, see docs/mapping.md)");
@@ -147,10 +147,10 @@ class LookupTableMapper final : public FloorMapper {
   // A table with what map_pixel needs of it, worked out once at configure: its floor plane as
   // z = z0 + dz_dx·x + dz_dy·y.
   struct Table {
-    lut::LookupTable cells;
+    LookupTable cells;
     double z0 = 0.0, dz_dx = 0.0, dz_dy = 0.0;
   };
-  static Table make_table(lut::LookupTable cells) {
+  static Table make_table(LookupTable cells) {
     const FloorPlane f = cells.header().floor;  // normal.z() is not ~0 (checked by the caller)
     return {std::move(cells), f.offset_m / f.normal.z(), -f.normal.x() / f.normal.z(),
             -f.normal.y() / f.normal.z()};
@@ -159,7 +159,7 @@ class LookupTableMapper final : public FloorMapper {
   // The table whose head pose and body height match the view's, or null.
   const Table* table_for(const ViewGeometry& view) const {
     for (const Table& t : tables_) {
-      const lut::TableHeader& h = t.cells.header();
+      const TableHeader& h = t.cells.header();
       const double head_tolerance = settings_.head_tolerance_rad;
       if (std::abs(h.head.tilt_rad - view.head.tilt_rad) <= head_tolerance &&
           std::abs(h.head.pan_rad - view.head.pan_rad) <= head_tolerance &&
@@ -180,7 +180,7 @@ class LookupTableMapper final : public FloorMapper {
 #endif
   MappingStatus
   map_pixel(const Table& t, const Eigen::Vector2d& pixel, Eigen::Vector3d& point) const {
-    const lut::Lookup l =
+    const Lookup l =
         kNearest ? t.cells.nearest(pixel.x(), pixel.y()) : t.cells.lookup(pixel.x(), pixel.y());
     const double x = l.x_m, y = l.y_m;
     if (l.status != MappingStatus::ok || x * x + y * y > max_range2_) {
@@ -310,6 +310,7 @@ class LookupTableMapper final : public FloorMapper {
 };
 
 }  // namespace
-}  // namespace pawprint
+}  // namespace pawprint::lookup_table
 
-PAWPRINT_REGISTER_PLUGIN(pawprint::FloorMapper, pawprint::LookupTableMapper, "lookup_table");
+PAWPRINT_REGISTER_PLUGIN(pawprint::FloorMapper, pawprint::lookup_table::LookupTableMapper,
+                         "lookup_table");

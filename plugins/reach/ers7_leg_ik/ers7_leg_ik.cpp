@@ -10,7 +10,7 @@
 #include "pawprint/kinematics/robot_model.hpp"
 #include "pawprint/runtime/registry.hpp"
 
-namespace pawprint {
+namespace pawprint::ers7_leg_ik {
 namespace {
 
 struct Ers7LegIkSettings {
@@ -62,6 +62,6 @@ class Ers7LegIk final : public LegSolver {
 };
 
 }  // namespace
-}  // namespace pawprint
+}  // namespace pawprint::ers7_leg_ik
 
-PAWPRINT_REGISTER_PLUGIN(pawprint::LegSolver, pawprint::Ers7LegIk, "ers7_leg_ik");
+PAWPRINT_REGISTER_PLUGIN(pawprint::LegSolver, pawprint::ers7_leg_ik::Ers7LegIk, "ers7_leg_ik");

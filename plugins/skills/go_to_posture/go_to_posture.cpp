@@ -13,7 +13,7 @@
 #include "pawprint/runtime/registry.hpp"
 #include "pawprint/skills/skill_support.hpp"
 
-namespace pawprint {
+namespace pawprint::go_to_posture {
 namespace {
 
 struct GoToPostureSettings {
@@ -119,6 +119,6 @@ class GoToPosture final : public Skill {
 };
 
 }  // namespace
-}  // namespace pawprint
+}  // namespace pawprint::go_to_posture
 
-PAWPRINT_REGISTER_PLUGIN(pawprint::Skill, pawprint::GoToPosture, "go_to_posture");
+PAWPRINT_REGISTER_PLUGIN(pawprint::Skill, pawprint::go_to_posture::GoToPosture, "go_to_posture");

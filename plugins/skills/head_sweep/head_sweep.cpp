@@ -10,7 +10,7 @@
 #include "pawprint/runtime/registry.hpp"
 #include "pawprint/skills/skill_support.hpp"
 
-namespace pawprint {
+namespace pawprint::head_sweep {
 namespace {
 
 struct HeadSweepSettings {
@@ -118,6 +118,6 @@ class HeadSweep final : public Skill {
 };
 
 }  // namespace
-}  // namespace pawprint
+}  // namespace pawprint::head_sweep
 
-PAWPRINT_REGISTER_PLUGIN(pawprint::Skill, pawprint::HeadSweep, "head_sweep");
+PAWPRINT_REGISTER_PLUGIN(pawprint::Skill, pawprint::head_sweep::HeadSweep, "head_sweep");

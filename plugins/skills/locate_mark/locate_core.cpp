@@ -9,11 +9,11 @@
 #include "pawprint/kinematics/paw_choice.hpp"
 #include "pawprint/skills/reach_path.hpp"
 
-namespace pawprint::skills {
+namespace pawprint::locate_mark {
 
 PawDecision decide_paw(const RobotModel& model, const StageAccess& stages,
                        const JointVector& joints, const Eigen::Vector3d& target_m, double margin_m,
-                       const ReachPathRequest& path, const Leg* shifted_for) {
+                       const skills::ReachPathRequest& path, const Leg* shifted_for) {
   PawDecision out;
   const auto find_solver = [&](Leg leg, std::string& name) -> const LegSolver* {
     for (const std::string& n : stages.leg_solver_names()) {
@@ -34,12 +34,12 @@ PawDecision decide_paw(const RobotModel& model, const StageAccess& stages,
       out.reason = name + ": the config has no reach instance for " + name;
       return out;
     }
-    ReachPathRequest r = path;
+    skills::ReachPathRequest r = path;
     r.start_rad = leg_angles(joints, leg);
-    r.floor_normal = standing_floor_normal(model, joints, leg);
+    r.floor_normal = skills::standing_floor_normal(model, joints, leg);
     r.target_m = target_m;
     r.ball_radius_m = model.ball_radius_m();
-    const ReachPath p = plan_reach_path(*solver, r);
+    const skills::ReachPath p = skills::plan_reach_path(*solver, r);
     if (!p.ok()) {
       out.reason =
           name + " (weight already shifted): reach instance '" + out.solver + "': " + p.failure;
@@ -84,12 +84,12 @@ PawDecision decide_paw(const RobotModel& model, const StageAccess& stages,
     }
     JointVector after = o->balance.joints_after;
     set_leg_angles(after, o->leg, start.angles_rad);
-    ReachPathRequest r = path;
+    skills::ReachPathRequest r = path;
     r.start_rad = start.angles_rad;
-    r.floor_normal = standing_floor_normal(model, after, o->leg);
+    r.floor_normal = skills::standing_floor_normal(model, after, o->leg);
     r.target_m = target_m - o->balance.shift_m;
     r.ball_radius_m = model.ball_radius_m();
-    const ReachPath p = plan_reach_path(*solver, r);
+    const skills::ReachPath p = skills::plan_reach_path(*solver, r);
     if (!p.ok()) {
       reject(name + ": reach instance '" + solver_name + "': " + p.failure);
       continue;
@@ -132,4 +132,4 @@ HeadAngles look_at(const RobotModel& model, const Eigen::Vector3d& target_m,
   return {tilt, pan, nod_rad};
 }
 
-}  // namespace pawprint::skills
+}  // namespace pawprint::locate_mark

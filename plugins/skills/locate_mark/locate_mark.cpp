@@ -12,14 +12,14 @@
 #include <cstdio>
 #include <vector>
 
-#include "pawprint/locate_mark/locate_core.hpp"
 #include "pawprint/core/errors.hpp"
 #include "pawprint/core/settings_schema.hpp"
 #include "pawprint/kinematics/camera_geometry.hpp"
+#include "pawprint/locate_mark/locate_core.hpp"
 #include "pawprint/runtime/registry.hpp"
 #include "pawprint/skills/skill_support.hpp"
 
-namespace pawprint {
+namespace pawprint::locate_mark {
 namespace {
 
 struct LocateMarkSettings {
@@ -121,8 +121,7 @@ class LocateMark final : public Skill {
       const auto seen =
           kinematic_floor_point(model, now, t.tick.perception.detections.front().centre_px);
       if (!seen) return SkillResult::running();
-      const HeadAngles aim =
-          skills::look_at(model, *seen, head_angles(now), head_angles(now).nod_rad);
+      const HeadAngles aim = look_at(model, *seen, head_angles(now), head_angles(now).nod_rad);
       const HeadAngles* best = &poses_.front();
       for (const HeadAngles& h : poses_) {
         if (std::hypot(h.tilt_rad - aim.tilt_rad, h.pan_rad - aim.pan_rad) <
@@ -144,8 +143,8 @@ class LocateMark final : public Skill {
       if (off > settings_.centre_tolerance_px && moves_ < settings_.max_centring_moves) {
         const JointVector now = skills::commanded_joints(t);
         JointVector goal = now;
-        set_head_angles(goal, skills::look_at(model, t.tick.perception.target->point_m,
-                                              head_angles(now), head_angles(now).nod_rad));
+        set_head_angles(goal, look_at(model, t.tick.perception.target->point_m, head_angles(now),
+                                      head_angles(now).nod_rad));
         head_move_ = JointTrajectory(model, now, goal, head_joints(), 1.0);
         head_move_s_ = t.time_in_state_s;
         ++moves_;
@@ -177,9 +176,9 @@ class LocateMark final : public Skill {
 
     const Eigen::Vector3d target = sum_ / count_;
     const JointVector& measured = t.tick.sensors.joint_rad;
-    const skills::PawDecision d =
-        skills::decide_paw(model, t.tick.stages, measured, target, settings_.margin_m, path_,
-                           settings_.keep_paw ? t.blackboard.find(skills::key::kLeg) : nullptr);
+    const PawDecision d =
+        decide_paw(model, t.tick.stages, measured, target, settings_.margin_m, path_,
+                   settings_.keep_paw ? t.blackboard.find(skills::key::kLeg) : nullptr);
     // Re-locating (keep_paw), a failed decision leaves the first location on the blackboard, so
     // the behaviour may still reach with it.
     if (!settings_.keep_paw || d.leg) {
@@ -245,6 +244,6 @@ class LocateMark final : public Skill {
 };
 
 }  // namespace
-}  // namespace pawprint
+}  // namespace pawprint::locate_mark
 
-PAWPRINT_REGISTER_PLUGIN(pawprint::Skill, pawprint::LocateMark, "locate_mark");
+PAWPRINT_REGISTER_PLUGIN(pawprint::Skill, pawprint::locate_mark::LocateMark, "locate_mark");

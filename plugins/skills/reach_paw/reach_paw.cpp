@@ -18,7 +18,7 @@
 #include "pawprint/skills/reach_path.hpp"
 #include "pawprint/skills/skill_support.hpp"
 
-namespace pawprint {
+namespace pawprint::reach_paw {
 namespace {
 
 struct ReachPawSettings {
@@ -230,6 +230,6 @@ class ReachPaw final : public Skill {
 };
 
 }  // namespace
-}  // namespace pawprint
+}  // namespace pawprint::reach_paw
 
-PAWPRINT_REGISTER_PLUGIN(pawprint::Skill, pawprint::ReachPaw, "reach_paw");
+PAWPRINT_REGISTER_PLUGIN(pawprint::Skill, pawprint::reach_paw::ReachPaw, "reach_paw");

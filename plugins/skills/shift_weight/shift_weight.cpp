@@ -13,7 +13,7 @@
 #include "pawprint/runtime/registry.hpp"
 #include "pawprint/skills/skill_support.hpp"
 
-namespace pawprint {
+namespace pawprint::shift_weight {
 namespace {
 
 struct ShiftWeightSettings {
@@ -128,6 +128,6 @@ class ShiftWeight final : public Skill {
 };
 
 }  // namespace
-}  // namespace pawprint
+}  // namespace pawprint::shift_weight
 
-PAWPRINT_REGISTER_PLUGIN(pawprint::Skill, pawprint::ShiftWeight, "shift_weight");
+PAWPRINT_REGISTER_PLUGIN(pawprint::Skill, pawprint::shift_weight::ShiftWeight, "shift_weight");

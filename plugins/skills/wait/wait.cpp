@@ -6,7 +6,7 @@
 #include "pawprint/core/settings_schema.hpp"
 #include "pawprint/runtime/registry.hpp"
 
-namespace pawprint {
+namespace pawprint::wait {
 namespace {
 
 struct WaitSettings {
@@ -41,6 +41,6 @@ class Wait final : public Skill {
 };
 
 }  // namespace
-}  // namespace pawprint
+}  // namespace pawprint::wait
 
-PAWPRINT_REGISTER_PLUGIN(pawprint::Skill, pawprint::Wait, "wait");
+PAWPRINT_REGISTER_PLUGIN(pawprint::Skill, pawprint::wait::Wait, "wait");

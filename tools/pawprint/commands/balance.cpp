@@ -9,9 +9,9 @@
 #include <iostream>
 
 #include "command.hpp"
-#include "pawprint/kinematics/robot_model.hpp"
 #include "pawprint/kinematics/balance.hpp"
 #include "pawprint/kinematics/paw_choice.hpp"
+#include "pawprint/kinematics/robot_model.hpp"
 
 namespace {
 

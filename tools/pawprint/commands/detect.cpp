@@ -56,13 +56,7 @@ nlohmann::json to_json(const pawprint::Detection& d) {
 void run(const Options& o) {
   using namespace pawprint;
   SimClock clock;
-  std::unique_ptr<Pipeline> pipeline;
-  try {
-    pipeline = load_pipeline(o.config, clock);
-  } catch (const ConfigError& e) {
-    throw cli::CommandExit{2, e.diagnostics().to_string() + o.config + ": " +
-                                  std::to_string(e.diagnostics().error_count()) + " error(s)"};
-  }
+  std::unique_ptr<Pipeline> pipeline = cli::load_pipeline_or_exit(o.config, clock);
   Detector* detector = pipeline->detector();
   if (detector == nullptr) {
     throw cli::CommandExit{2, o.config + ": the config has no pipeline.detection"};

@@ -38,26 +38,13 @@ struct Loaded {
 
 Loaded load(const Options& o, SimClock& clock) {
   Loaded l;
-  try {
-    l.pipeline = load_pipeline(o.config, clock);
-  } catch (const ConfigError& e) {
-    throw cli::CommandExit{2, e.diagnostics().to_string()};
-  }
+  l.pipeline = cli::load_pipeline_or_exit(o.config, clock);
   if (l.pipeline->mapper() == nullptr) {
     throw cli::CommandExit{2, o.config + ": the config has no pipeline.mapping"};
   }
-  const auto robot = l.pipeline->robot();
-  if (!robot) {
-    throw cli::CommandExit{2, o.config + ": the config needs robot: { description: ... }"};
-  }
-  JointVector joints;
-  try {
-    joints = o.posture.empty() ? robot->default_posture() : robot->posture(o.posture);
-  } catch (const std::out_of_range& e) {
-    throw cli::CommandExit{2, e.what()};
-  }
-  const HeadAngles head{o.head[0], o.head[1], o.head[2]};
-  set_head_angles(joints, head);
+  const auto robot = cli::robot_or_exit(*l.pipeline, o.config);
+  const JointVector joints = cli::posture_with_head(*robot, o.posture, o.head);
+  const HeadAngles head = head_angles(joints);
   l.view = view_geometry(*robot, joints, head);
   l.pipeline->activate();
   return l;

@@ -4,16 +4,16 @@
 // (docs/background.md §8): the
 // supervisor moves a small disc over the floor in front of the camera (one position per pixel of
 // a grid every S pixels), each rendered frame gives the pixel that sees it, and the table is
-// filled from those samples (lut::fill_from_samples). Progress on stderr. Exit 2 for bad input,
-// 1 if too few samples were seen.
+// filled from those samples (lookup_table::fill_from_samples). Progress on stderr. Exit 2 for bad
+// input, 1 if too few samples were seen.
 #include <cmath>
 #include <iostream>
 
 #include <fmt/format.h>
 
 #include "command.hpp"
-#include "pawprint/lookup_table/table.hpp"
 #include "pawprint/kinematics/robot_model.hpp"
+#include "pawprint/lookup_table/table.hpp"
 #include "pawprint/sim/floor_survey.hpp"
 #include "progress_bar.hpp"
 
@@ -36,28 +36,12 @@ void run(const Options& o) {
       o.robot.empty() ? default_robot_description_path() : std::filesystem::path(o.robot), d);
   auto world = sim::load_world(o.world, d);
   if (!robot || !world) throw cli::CommandExit{2, d.to_string()};
-  JointVector joints;
-  try {
-    joints = o.posture.empty() ? robot->default_posture() : robot->posture(o.posture);
-  } catch (const std::out_of_range& e) {
-    throw cli::CommandExit{2, e.what()};
-  }
-  const HeadAngles head{o.head[0], o.head[1], o.head[2]};
-  for (JointId j : {JointId::head_tilt, JointId::head_pan, JointId::head_nod}) {
-    const double q = j == JointId::head_tilt  ? head.tilt_rad
-                     : j == JointId::head_pan ? head.pan_rad
-                                              : head.nod_rad;
-    if (!robot->limits(j).contains(q)) {
-      throw cli::CommandExit{
-          2, fmt::format("--head: {} = {} rad is outside [{}, {}]", joint_name(j), q,
-                         robot->limits(j).min_rad, robot->limits(j).max_rad)};
-    }
-  }
-  set_head_angles(joints, head);
+  const JointVector joints = cli::posture_with_head(*robot, o.posture, o.head);
+  const HeadAngles head = head_angles(joints);
 
   sim::FloorSurvey survey(robot, *world, joints);
   const auto targets = survey.pixel_grid_targets(o.step_px, o.max_range_m);
-  std::vector<lut::Sample> samples;
+  std::vector<lookup_table::Sample> samples;
   {
     cli::ProgressBar bar("build-lut", static_cast<long>(targets.size()));
     for (std::size_t i = 0; i < targets.size(); ++i) {
@@ -76,7 +60,7 @@ void run(const Options& o) {
                                           samples.size())};
   }
   const PinholeIntrinsics& k = robot->camera().intrinsics();
-  lut::TableHeader h;
+  lookup_table::TableHeader h;
   h.width_px = k.width_px;
   h.height_px = k.height_px;
   h.head = head;
@@ -89,14 +73,14 @@ void run(const Options& o) {
   h.robot = robot->description().name;
   h.world = world->name;
   h.samples = static_cast<int>(samples.size());
-  lut::FillOptions fill;
+  lookup_table::FillOptions fill;
   fill.radius_px = 4.0 * o.step_px;
   h.built_by = fmt::format(
       "pawprint build-lut: mujoco_sim survey, disc every {} px to {} m, posture {}, local "
       "homography fill radius {} px",
       o.step_px, o.max_range_m, o.posture.empty() ? "default" : o.posture, fill.radius_px);
-  lut::LookupTable table(h);
-  lut::fill_from_samples(table, samples, fill);
+  lookup_table::LookupTable table(h);
+  lookup_table::fill_from_samples(table, samples, fill);
   try {
     table.write(o.out);
   } catch (const std::exception& e) {

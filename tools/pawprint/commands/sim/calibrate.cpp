@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: Apache-2.0
 // `pawprint calibrate --world W [--head T,P,N]... [--out FRAGMENT.yaml]`: intrinsic calibration
 // in the simulator. At each head pose (default: three poses) the supervisor's floor survey gives
-// pixel / floor-point pairs; with the camera pose from the head-chain kinematics, fit_intrinsics
-// solves fx, fy, cx, cy by least squares and reports the reprojection error.
-// `pawprint calibrate --pairs FILE --head T,P,N ...`: the same from measured pairs (one per line:
-// `u v x y z`, pixels and body-frame metres; `#` comments), e.g. from a real robot.
-// Writes a config fragment for the calibration plugin (stdout, or --out). Exit 2 for bad input.
+// pixel / floor-point pairs; with the camera pose from the head-chain kinematics,
+// calibration::fit_intrinsics solves fx, fy, cx, cy by least squares and reports the reprojection
+// error. `pawprint calibrate --pairs FILE --head T,P,N ...`: the same from measured pairs (one per
+// line: `u v x y z`, pixels and body-frame metres; `#` comments), e.g. from a real robot. Writes a
+// config fragment for the calibration plugin (stdout, or --out). Exit 2 for bad input.
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -48,16 +48,17 @@ HeadAngles parse_head(const std::string& text) {
   return {v[0], v[1], v[2]};
 }
 
-std::vector<IntrinsicsObservation> read_pairs(const std::string& file, const CameraPose& camera) {
+std::vector<calibration::IntrinsicsObservation> read_pairs(const std::string& file,
+                                                           const CameraPose& camera) {
   std::ifstream in(file);
   if (!in) throw cli::CommandExit{2, file + ": cannot open"};
-  std::vector<IntrinsicsObservation> out;
+  std::vector<calibration::IntrinsicsObservation> out;
   std::string line;
   for (int n = 1; std::getline(in, line); ++n) {
     const auto hash = line.find('#');
     if (hash != std::string::npos) line.erase(hash);
     std::stringstream s(line);
-    IntrinsicsObservation o;
+    calibration::IntrinsicsObservation o;
     if (!(s >> o.pixel_px.x())) continue;  // blank or comment
     if (!(s >> o.pixel_px.y() >> o.point_m.x() >> o.point_m.y() >> o.point_m.z())) {
       throw cli::CommandExit{2, fmt::format("{}:{}: expected `u v x y z`", file, n)};
@@ -76,7 +77,7 @@ void run(const Options& o) {
   std::vector<HeadAngles> heads;
   for (const std::string& h : o.heads) heads.push_back(parse_head(h));
   const JointVector stand = robot->default_posture();
-  std::vector<IntrinsicsObservation> obs;
+  std::vector<calibration::IntrinsicsObservation> obs;
   std::optional<PinholeIntrinsics> truth;
   if (!o.pairs.empty()) {
     if (heads.size() != 1) throw cli::CommandExit{2, "--pairs needs exactly one --head"};
@@ -102,9 +103,9 @@ void run(const Options& o) {
       }
     }
   }
-  IntrinsicsFit fit;
+  calibration::IntrinsicsFit fit;
   try {
-    fit = fit_intrinsics(obs);
+    fit = calibration::fit_intrinsics(obs);
   } catch (const std::invalid_argument& e) {
     throw cli::CommandExit{2, e.what()};
   }

@@ -10,7 +10,8 @@
 // lighting and distractors.
 // `pawprint eval merge A.json B.json... [--out DIR]` joins shard reports into one.
 // Exit 0 when every target passes, 1 when one fails, 2 for bad options, config or reports.
-// Sampling, variations and the report live in plugins/backends/mujoco_sim/evaluation.hpp.
+// Sampling, variations and the report live in sim/include/pawprint/sim/eval/ (sampling, statistics,
+// report).
 #include <cmath>
 #include <fstream>
 #include <iostream>

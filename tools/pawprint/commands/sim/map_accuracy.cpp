@@ -39,24 +39,16 @@ std::string row(const std::string& name, const pawprint::sim::ErrorStats& s) {
 void run(const Options& o) {
   using namespace pawprint;
   SimClock clock;
-  std::unique_ptr<Pipeline> pipeline;
-  try {
-    pipeline = load_pipeline(o.config, clock);
-  } catch (const ConfigError& e) {
-    throw cli::CommandExit{2, e.diagnostics().to_string()};
-  }
+  std::unique_ptr<Pipeline> pipeline = cli::load_pipeline_or_exit(o.config, clock);
   const FloorMapper* mapper = pipeline->mapper();
   if (mapper == nullptr)
     throw cli::CommandExit{2, o.config + ": the config has no pipeline.mapping"};
-  if (!pipeline->robot()) {
-    throw cli::CommandExit{2, o.config + ": the config needs robot: { description: ... }"};
-  }
+  const auto robot = cli::robot_or_exit(*pipeline, o.config);
   Diagnostics d;
   auto world = sim::load_world(o.world, d);
   if (!world) throw cli::CommandExit{2, d.to_string()};
   pipeline->activate();
-  JointVector joints = pipeline->robot()->default_posture();
-  set_head_angles(joints, HeadAngles{o.head[0], o.head[1], o.head[2]});
+  const JointVector joints = cli::posture_with_head(*robot, "", o.head);
   sim::FloorSurvey survey(pipeline->robot(), *world, joints);
   sim::AccuracyOptions opt;
   opt.samples = o.samples;

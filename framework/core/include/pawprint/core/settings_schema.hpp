@@ -128,8 +128,8 @@ std::int64_t integer_default(I value, const std::string& key) {
 ///   void on_configure(const ParamSet& p) override { settings_ = settings_schema().fill(p); }
 ///
 /// The adders return a BoundParam, so range(), size(), existing(), validate() and require()
-/// chain as with ParamSchema's ParamSpec. A key without a value in the set (an optional path left unset)
-/// leaves its field at the struct's default.
+/// chain as with ParamSchema's ParamSpec. A key without a value in the set (an optional path left
+/// unset) leaves its field at the struct's default.
 template <typename S>
 class SettingsSchema {
  public:
@@ -247,7 +247,8 @@ class SettingsSchema {
     declare(sub);
     // The member's specs, in its order (ParamSchema::node checks the key is new; the copy then
     // replaces the whole spec).
-    for (const ParamSpec& spec : sub.schema().specs()) schema_.node(spec.key, spec.description) = spec;
+    for (const ParamSpec& spec : sub.schema().specs())
+      schema_.node(spec.key, spec.description) = spec;
     fillers_.push_back(
         [member, sub = std::move(sub)](const ParamSet& p, S& s) { sub.read(p, s.*member); });
   }

@@ -3,7 +3,8 @@
 // the episode spec drawn from (seed, index, region) — where the mark goes, whether it is
 // reachable, and the world variation (floor, lighting, distractors) — and the world variant built
 // from it. The report is statistics.hpp (summaries broken down by configuration and by variation,
-// the reach mission's targets of docs/background.md §10, merge) and report.hpp (episode records, Markdown).
+// the reach mission's targets of docs/background.md §10, merge) and report.hpp (episode records,
+// Markdown).
 //
 // Every draw depends only on (seed, index): shards, reruns and every configuration of one run
 // see the same episodes. Marks and variations use separate random streams, so turning a

@@ -27,7 +27,7 @@
 #include "pawprint/core/image.hpp"
 #include "pawprint/vision/mark_color.hpp"
 
-namespace pawprint::plugins::detection {
+namespace pawprint::color_mask {
 
 struct ColorMaskSettings {
   int window_px = 9;             ///< k, odd, 1..63
@@ -77,4 +77,4 @@ class ColorMaskCore {
   std::vector<Pixel> stack_;
 };
 
-}  // namespace pawprint::plugins::detection
+}  // namespace pawprint::color_mask

@@ -39,7 +39,7 @@
 #include "pawprint/core/image.hpp"
 #include "pawprint/vision/mark_color.hpp"
 
-namespace pawprint::plugins::detection {
+namespace pawprint::hough_shape {
 
 enum class EvidenceChannel : std::uint8_t { redness, luma };
 
@@ -114,4 +114,4 @@ class HoughShapeCore {
   std::vector<cv::Vec4i> hierarchy_;
 };
 
-}  // namespace pawprint::plugins::detection
+}  // namespace pawprint::hough_shape

@@ -13,7 +13,7 @@
 
 #include "pawprint/core/floor_mapper.hpp"
 
-namespace pawprint {
+namespace pawprint::calibration {
 
 struct IntrinsicsObservation {
   Eigen::Vector2d pixel_px = Eigen::Vector2d::Zero();
@@ -32,4 +32,4 @@ struct IntrinsicsFit {
 /// points on one image column or row).
 IntrinsicsFit fit_intrinsics(const std::vector<IntrinsicsObservation>& observations);
 
-}  // namespace pawprint
+}  // namespace pawprint::calibration

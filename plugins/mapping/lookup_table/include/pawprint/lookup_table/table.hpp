@@ -20,7 +20,7 @@
 #include "pawprint/core/floor_mapper.hpp"
 #include "pawprint/core/types.hpp"
 
-namespace pawprint::lut {
+namespace pawprint::lookup_table {
 
 inline constexpr int kFormatVersion = 1;
 
@@ -177,4 +177,4 @@ struct FillOptions {
 void fill_from_samples(LookupTable& table, const std::vector<Sample>& samples,
                        const FillOptions& options = {});
 
-}  // namespace pawprint::lut
+}  // namespace pawprint::lookup_table

@@ -14,7 +14,7 @@
 #include "pawprint/kinematics/robot_model.hpp"
 #include "pawprint/skills/reach_path.hpp"
 
-namespace pawprint::skills {
+namespace pawprint::locate_mark {
 
 struct PawDecision {
   std::optional<Leg> leg;  ///< null: unreachable
@@ -23,8 +23,8 @@ struct PawDecision {
 };
 
 /// The nearest front paw that can be lifted with a balance shift of `margin_m` (kinematics'
-/// choose_reaching_paw) and whose whole reach path after that shift (plan_reach_path, the one
-/// reach_paw executes: `path` gives its lift and press; start, normal and target are filled in
+/// choose_reaching_paw) and whose whole reach path after that shift (skills::plan_reach_path, the
+/// one reach_paw executes: `path` gives its lift and press; start, normal and target are filled in
 /// here) is solvable by the configured reach instance; otherwise the other paw; otherwise none,
 /// with the reason (naming the failing path segment). `stages` supplies the reach instances
 /// (e.g. left_front, right_front); a leg without one cannot be chosen. `shifted_for`: the weight is
@@ -32,7 +32,7 @@ struct PawDecision {
 /// with no further shift, its path checked from `joints`.
 PawDecision decide_paw(const RobotModel& model, const StageAccess& stages,
                        const JointVector& joints, const Eigen::Vector3d& target_m, double margin_m,
-                       const ReachPathRequest& path = {}, const Leg* shifted_for = nullptr);
+                       const skills::ReachPathRequest& path = {}, const Leg* shifted_for = nullptr);
 
 /// Head tilt and pan (nod fixed at `nod_rad`) that put `target_m` (body frame) on the camera's
 /// optical axis, within the head's joint limits (the closest the limits allow). Gauss–Newton on
@@ -40,4 +40,4 @@ PawDecision decide_paw(const RobotModel& model, const StageAccess& stages,
 HeadAngles look_at(const RobotModel& model, const Eigen::Vector3d& target_m,
                    const HeadAngles& start, double nod_rad);
 
-}  // namespace pawprint::skills
+}  // namespace pawprint::locate_mark

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-#include "test_skills.hpp"
+#include "fake_skills.hpp"
 
 #include "pawprint/core/events.hpp"
 #include "pawprint/runtime/registry.hpp"

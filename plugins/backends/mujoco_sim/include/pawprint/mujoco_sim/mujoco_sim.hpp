@@ -14,7 +14,7 @@
 #include "pawprint/sim/simulated_backend.hpp"
 #include "pawprint/sim/simulator.hpp"
 
-namespace pawprint::sim {
+namespace pawprint::mujoco_sim {
 
 /// The plugin's parameters: most are SimOptions fields (their defaults are SimOptions'); the
 /// others are in config units, turned into SimOptions by on_configure.
@@ -22,12 +22,13 @@ struct MujocoSimSettings {
   std::optional<std::filesystem::path> world;
   std::optional<std::filesystem::path> robot_description;
   double timestep_ms = 2.0;
-  SimOptions sim;  ///< timestep_s, fall_tilt_rad and the third-person size come from the keys below
+  sim::SimOptions
+      sim;  ///< timestep_s, fall_tilt_rad and the third-person size come from the keys below
   double fall_tilt_deg = 57.3;
   std::vector<double> third_person_px{0, 0};
 };
 
-class MujocoSim final : public RobotBackend, public SimulatedBackend {
+class MujocoSim final : public RobotBackend, public sim::SimulatedBackend {
  public:
   static SettingsSchema<MujocoSimSettings> settings_schema();
   static ParamSchema schema();
@@ -39,18 +40,18 @@ class MujocoSim final : public RobotBackend, public SimulatedBackend {
   void advance_to(double t_s) override;
 
   /// The supervisor: ground truth, marks, reset. Valid after configure().
-  Simulator& simulator() override { return *sim_; }
+  sim::Simulator& simulator() override { return *sim_; }
   /// Replaces the simulator by one built in `world` (same robot, same options; time 0). For
   /// evaluation's world variants (episode.hpp); call it before the pipeline is activated, since
   /// it invalidates any Simulator reference taken before.
-  void rebuild_world(World world) override;
+  void rebuild_world(sim::World world) override;
 
  protected:
   void on_configure(const ParamSet& params) override;
 
  private:
   std::shared_ptr<const RobotModel> robot_;
-  std::unique_ptr<Simulator> sim_;
+  std::unique_ptr<sim::Simulator> sim_;
 };
 
-}  // namespace pawprint::sim
+}  // namespace pawprint::mujoco_sim

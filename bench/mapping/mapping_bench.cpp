@@ -12,9 +12,9 @@
 #include <map>
 #include <random>
 
-#include "pawprint/lookup_table/table.hpp"
-#include "pawprint/kinematics/robot_model.hpp"
 #include "pawprint/kinematics/camera_geometry.hpp"
+#include "pawprint/kinematics/robot_model.hpp"
+#include "pawprint/lookup_table/table.hpp"
 #include "pawprint/runtime/pipeline.hpp"
 
 namespace {
@@ -128,7 +128,7 @@ BENCHMARK(BM_LookupTable_PerCall);
 // The table lookup alone (no interface call, no pose match, no FloorPoint).
 void BM_LookupTable_CellsOnly(benchmark::State& state) {
   const Setup& s = setup();
-  static const lut::LookupTable table = lut::LookupTable::read(
+  static const lookup_table::LookupTable table = lookup_table::LookupTable::read(
       std::string(PAWPRINT_SOURCE_DIR) + "/configs/tables/ers7_head_-1.0_0_0.lut");
   for (auto _ : state) {
     double sum = 0.0;

@@ -9,9 +9,9 @@
 namespace pawprint {
 namespace {
 
-using plugins::detection::EvidenceChannel;
-using plugins::detection::HoughShapeCore;
-using plugins::detection::HoughShapeSettings;
+using hough_shape::EvidenceChannel;
+using hough_shape::HoughShapeCore;
+using hough_shape::HoughShapeSettings;
 
 scenes::Scene orange_disc_scene() {
   scenes::SceneSpec s;

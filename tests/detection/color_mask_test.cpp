@@ -12,8 +12,8 @@
 namespace pawprint {
 namespace {
 
-using plugins::detection::ColorMaskCore;
-using plugins::detection::ColorMaskSettings;
+using color_mask::ColorMaskCore;
+using color_mask::ColorMaskSettings;
 
 void expect_same(const std::vector<Detection>& got, const std::vector<Detection>& want,
                  const std::string& what) {

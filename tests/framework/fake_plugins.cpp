@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-#include "test_plugins.hpp"
+#include "fake_plugins.hpp"
 
 #include "pawprint/core/errors.hpp"
 #include "pawprint/core/settings_schema.hpp"

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "build_paths.hpp"
 #include "detector_harness.hpp"
 #include "pawprint/vision/color.hpp"
 
@@ -52,7 +53,7 @@ void run_table(const std::string& plugin) {
   auto detector = harness::make_detector(plugin);
   ASSERT_NE(detector, nullptr);
   const auto& bad = known_bad().at(plugin);
-  std::ofstream md(std::string(PAWPRINT_BINARY_DIR) + "/detection_cases_" + plugin + ".md");
+  std::ofstream md(test::build_dir().string() + "/detection_cases_" + plugin + ".md");
   md << "| group | scene | RGB | YCbCr |\n|---|---|---|---|\n";
   int passed = 0, total = 0;
   std::map<std::string, std::pair<int, int>> by_group;

@@ -15,8 +15,8 @@
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "pawprint/hough_shape/hough_shape_core.hpp"
 #include "pawprint/core/errors.hpp"
+#include "pawprint/hough_shape/hough_shape_core.hpp"
 #include "pawprint/runtime/registry.hpp"
 #include "pawprint/vision/color.hpp"
 #include "pawprint/vision/cv_view.hpp"
@@ -132,7 +132,7 @@ void BM_OpenCV_InRange_Moments(benchmark::State& state) {
 BENCHMARK(BM_OpenCV_InRange_Moments);
 
 void BM_Naive_SlidingWindow_k9(benchmark::State& state) {
-  plugins::detection::ColorMaskSettings s;
+  color_mask::ColorMaskSettings s;
   s.window_px = 9;
   for (auto _ : state) {
     auto d = reference::color_mask(rgb_frame().image, s);
@@ -157,8 +157,8 @@ BENCHMARK(BM_HoughShape_RGB_NoGate);
 // cv::HoughCircles alone, with the plugin's parameters, on the whole frame's blurred redness (the
 // plugin's evidence image; the blur and the colour conversion are not charged to it).
 void BM_OpenCV_HoughCircles_alone(benchmark::State& state) {
-  const plugins::detection::HoughShapeSettings defaults;
-  const plugins::detection::HoughShapeCore core(defaults);
+  const hough_shape::HoughShapeSettings defaults;
+  const hough_shape::HoughShapeCore core(defaults);
   cv::Mat evidence;
   cv::GaussianBlur(vision::band(ycbcr_frame().image, vision::Band::cr), evidence, cv::Size(5, 5),
                    defaults.blur_sigma_px);

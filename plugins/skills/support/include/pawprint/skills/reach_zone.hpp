@@ -1,0 +1,90 @@
+// SPDX-License-Identifier: Apache-2.0
+// The reach zone: for a posture, the floor points where each front paw can put its contact
+// point — balance shift, then the whole lift → hover → lower path (reach_path.hpp) inside the
+// joint limits, solved by the leg's reach instance — and that the head camera can see whole,
+// with no part of the robot in front of it (body_shapes.hpp), from some head pose inside the
+// head limits. One home: locate_mark's paw decision (check_paw_reach), `pawprint reach-zone`,
+// and `pawprint eval`'s sampling all use it.
+//
+// API CONTRACT (issue 14): declared first so the zone, the eval and the behaviour can be written
+// against it; implemented in plugins/skills/support/src/reach_zone.cpp.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "pawprint/core/behavior.hpp"
+#include "pawprint/core/leg_solver.hpp"
+#include "pawprint/kinematics/balance.hpp"
+#include "pawprint/kinematics/robot_model.hpp"
+#include "pawprint/kinematics/stance.hpp"
+#include "pawprint/skills/reach_path.hpp"
+
+namespace pawprint::skills {
+
+/// The reach instance that solves for a leg (null: the config has none for it).
+using SolverLookup = std::function<const LegSolver*(Leg)>;
+/// The configured reach instances of a pipeline, by leg (the first instance for each leg).
+SolverLookup solvers_of(const StageAccess& stages);
+
+/// Can `leg` put its contact point on `target_m` (a floor point, body frame, `joints` now)?
+/// The one test behind the paw decision and the zone: the balance shift for lifting it
+/// (shift_for_lift with `margin_m`; skipped when `already_shifted`), then the whole reach path
+/// from where the leg is after that shift, every segment solved by `solver`.
+struct PawReach {
+  Leg leg = Leg::LF;
+  bool ok = false;
+  std::string reason;      ///< why not (naming the failing part), or a summary when ok
+  LiftShift balance;       ///< the shift (zero and ok when already_shifted)
+  ReachPath path;          ///< the checked path (after the shift, body frame then)
+  double distance_m = 0.0; ///< from the paw's contact now to the target
+};
+PawReach check_paw_reach(const RobotModel& model, const LegSolver& solver,
+                         const JointVector& joints, Leg leg, const Eigen::Vector3d& target_m,
+                         double margin_m, const ReachPathRequest& path, bool already_shifted);
+
+struct ReachZoneOptions {
+  double cell_m = 0.0025;     ///< grid step on the floor
+  double extent_m = 0.10;     ///< half-width of the square window around each front paw
+  double mark_size_m = 0.04;  ///< the mark (any yaw) must be seen whole: its circumscribed disc
+  double margin_m = 0.015;    ///< balance margin of the lift (locate_mark's margin_m)
+  ReachPathRequest path;      ///< lift_m, press_m, ... of the checked path (start/target filled in)
+  /// Head poses the behaviour may look from; empty: any pose inside the head limits.
+  std::vector<HeadAngles> head_poses;
+  double image_margin_px = 1.0;  ///< the mark must lie this far inside the image border
+};
+
+/// One front paw's zone on a grid of floor cells (floor coordinates of the posture's stance,
+/// stance.hpp: origin below the body origin, e1 forward, e2 left).
+enum ZoneCell : std::uint8_t { kReachable = 1, kVisible = 2, kUsable = kReachable | kVisible };
+struct PawZone {
+  Leg leg = Leg::LF;
+  Eigen::Vector2d contact_m = Eigen::Vector2d::Zero();  ///< the paw's contact, floor coordinates
+  Eigen::Vector2d origin_m = Eigen::Vector2d::Zero();   ///< centre of cell (0, 0)
+  double cell_m = 0.0;
+  int nx = 0, ny = 0;
+  std::vector<std::uint8_t> cells;  ///< ZoneCell flags, index iy * nx + ix
+  double reachable_cm2 = 0.0, visible_cm2 = 0.0, usable_cm2 = 0.0;
+  std::uint8_t at(const Eigen::Vector2d& floor_m) const;  ///< 0 outside the grid
+  Eigen::Vector2d centre(int ix, int iy) const;
+};
+struct ReachZone {
+  std::string posture;  ///< name in the robot description ("" if given as joints)
+  JointVector joints{};
+  Stance stance;
+  FloorFrame floor;
+  std::array<PawZone, 2> paws;  ///< LF, RF
+  /// Usable by either paw.
+  bool usable(const Eigen::Vector2d& floor_m) const;
+};
+/// Throws std::invalid_argument for a posture outside the joint limits, whose four feet are not
+/// on one plane (within 3 mm), or a description without link shapes (naming the missing ones).
+ReachZone compute_reach_zone(const RobotModel& model, const JointVector& posture,
+                             const SolverLookup& solvers, const ReachZoneOptions& options);
+
+}  // namespace pawprint::skills

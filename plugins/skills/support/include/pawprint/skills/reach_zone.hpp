@@ -88,3 +88,24 @@ ReachZone compute_reach_zone(const RobotModel& model, const JointVector& posture
                              const SolverLookup& solvers, const ReachZoneOptions& options);
 
 }  // namespace pawprint::skills
+
+// The picture (implemented in plugins/skills/support/src/reach_zone_picture.cpp with OpenCV via
+// pawprint_vision): a top view of the floor, x up the image, y to the left.
+#include "pawprint/core/image.hpp"
+namespace pawprint::skills {
+/// A point drawn on the zone picture (e.g. an eval mark coloured by its outcome).
+struct ZoneMarker {
+  Eigen::Vector2d floor_m = Eigen::Vector2d::Zero();  ///< floor coordinates of the zone
+  std::array<std::uint8_t, 3> rgb{255, 255, 255};
+};
+/// A named outline drawn on the picture (e.g. the eval's sampling region), floor coordinates.
+struct ZoneOutline {
+  std::string label;
+  std::vector<Eigen::Vector2d> polygon_m;
+  std::array<std::uint8_t, 3> rgb{255, 255, 255};
+};
+/// Top view: the four feet, each paw's reachable, visible and usable cells, the outlines and
+/// markers, a legend with the areas. rgb8.
+Image draw_reach_zone(const ReachZone& zone, const std::vector<ZoneOutline>& outlines = {},
+                      const std::vector<ZoneMarker>& markers = {}, double px_per_m = 2500.0);
+}  // namespace pawprint::skills

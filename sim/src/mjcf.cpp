@@ -4,8 +4,14 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <optional>
 #include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
+#include "pawprint/core/diagnostics.hpp"
+#include "pawprint/kinematics/body_shapes.hpp"
 #include "pawprint/kinematics/robot_model.hpp"
 
 namespace pawprint::sim {
@@ -78,18 +84,46 @@ std::string joint_xml(const JointSpec& j, const SimOptions& o) {
 // Robot geoms collide with the world (contype 1) but not with each other.
 constexpr const char* kRobotContact = "contype=\"2\" conaffinity=\"1\"";
 constexpr const char* kVisualOnly = "contype=\"0\" conaffinity=\"0\"";
-constexpr const char* kShellRgba = "0.82 0.82 0.85 1";
-constexpr const char* kJointRgba = "0.25 0.25 0.28 1";
 
-/// The trunk's box (visual and contact). The description has no trunk shape, so it is sized from
-/// the leg anchors: it spans the J1 axes and sits between the J2 axes.
-Eigen::Vector3d trunk_half_size(const RobotModel& model) {
-  double x = 0.0, y = 0.0;
-  for (const LegSpec& leg : model.description().legs) {
-    x = std::max(x, std::fabs(leg.joints[0].point_m.x()));
-    y = std::max(y, std::fabs(leg.joints[1].point_m.y()));
+/// The description's shapes carried by `link` (nullopt: the trunk) as geoms of that link's body,
+/// whose frame sits at `origin` (the joint's axis point; the body origin for the trunk) with the
+/// body's axes at the zero pose. Contact shapes on a leg link are feet: condim 3 and the floor
+/// friction of the options; the other contact shapes (trunk, head) keep MuJoCo's defaults.
+std::string shape_geoms(const RobotDescription& desc, const std::optional<JointId>& link,
+                        const Eigen::Vector3d& origin, const SimOptions& o,
+                        const std::string& indent) {
+  std::ostringstream x;
+  const bool leg_link = link && *link != JointId::head_tilt && *link != JointId::head_pan &&
+                        *link != JointId::head_nod;
+  for (const LinkShape& s : desc.shapes) {
+    if (s.link != link) continue;
+    x << indent << "<geom name=\"" << s.name << "\" type=\"" << shape_kind_name(s.kind) << "\"";
+    switch (s.kind) {
+      case ShapeKind::sphere:
+        x << " pos=\"" << vec(s.a_m - origin) << "\" size=\"" << num(s.radius_m) << "\"";
+        break;
+      case ShapeKind::capsule:
+        x << " fromto=\"" << vec(s.a_m - origin) << " " << vec(s.b_m - origin) << "\" size=\""
+          << num(s.radius_m) << "\"";
+        break;
+      case ShapeKind::box:
+        x << " pos=\"" << vec(s.a_m - origin) << "\" size=\"" << vec(s.half_size_m) << "\"";
+        break;
+    }
+    x << " rgba=\"" << num(s.rgba[0]) << " " << num(s.rgba[1]) << " " << num(s.rgba[2]) << " "
+      << num(s.rgba[3]) << "\" " << (s.collides ? kRobotContact : kVisualOnly);
+    if (s.collides && leg_link)
+      x << " condim=\"3\" friction=\"" << num(o.friction) << " 0.005 0.0001\"";
+    x << "/>\n";
   }
-  return {1.5 * x, 0.8 * y, 0.55 * y};
+  return x.str();
+}
+
+/// The trunk shape's box (its half sizes spread the trunk's mass for a realistic inertia).
+std::optional<Eigen::Vector3d> trunk_box_half_size(const RobotDescription& desc) {
+  for (const LinkShape& s : desc.shapes)
+    if (!s.link && s.name == "trunk" && s.kind == ShapeKind::box) return s.half_size_m;
+  return std::nullopt;
 }
 
 }  // namespace
@@ -98,7 +132,6 @@ std::string build_mjcf(const RobotModel& model, const World& world, const SimOpt
                        const Eigen::Vector3d& trunk_pos, const Eigen::Quaterniond& trunk_quat) {
   const RobotDescription& desc = model.description();
   const CameraSpec& cam = model.camera();
-  const double r_ball = model.ball_radius_m();
   std::ostringstream x;
   x << "<mujoco model=\"" << desc.name << "\">\n";
   x << "  <compiler angle=\"radian\" autolimits=\"true\"/>\n";
@@ -210,64 +243,57 @@ std::string build_mjcf(const RobotModel& model, const World& world, const SimOpt
   // The robot. Every body frame is parallel to the trunk frame at the zero pose and sits on its
   // joint's axis point, so MuJoCo's nested hinges are exactly the description's product of
   // exponentials.
-  const Eigen::Vector3d half = trunk_half_size(model);
+  // The simulator finds the paws, the trunk and the head by their shape names.
+  if (const std::vector<std::string> missing = missing_link_shapes(desc); !missing.empty()) {
+    throw std::invalid_argument("the robot description " +
+                                (desc.source.empty() ? desc.name : desc.source.string()) +
+                                " has no shapes for " + join(missing) +
+                                " (the simulator builds the robot from its shapes: section)");
+  }
+  const std::optional<Eigen::Vector3d> half = trunk_box_half_size(desc);
   x << "    <body name=\"trunk\" pos=\"" << vec(trunk_pos) << "\" quat=\"" << quat(trunk_quat)
     << "\">\n";
   x << "      <freejoint name=\"root\"/>\n";
-  x << "      " << inertial(desc.body_masses, Eigen::Vector3d::Zero(), o.inertia_radius_m, &half)
+  x << "      "
+    << inertial(desc.body_masses, Eigen::Vector3d::Zero(), o.inertia_radius_m,
+                half ? &*half : nullptr)
     << "\n";
-  x << "      <geom name=\"trunk\" type=\"box\" size=\"" << vec(half) << "\" rgba=\"" << kShellRgba
-    << "\" " << kRobotContact << "/>\n";
+  x << shape_geoms(desc, std::nullopt, Eigen::Vector3d::Zero(), o, "      ");
   for (const LegSpec& leg : desc.legs) {
     const auto& j = leg.joints;
-    const std::string name(leg_name(leg.leg));
-    std::string lower = name;
-    std::transform(lower.begin(), lower.end(), lower.begin(), ::tolower);
     x << "      <body name=\"" << joint_name(j[0].id) << "\" pos=\"" << vec(j[0].point_m)
       << "\">\n";
     x << "        " << joint_xml(j[0], o) << "\n";
     x << "        " << inertial(j[0].masses, j[0].point_m, o.inertia_radius_m) << "\n";
-    x << "        <geom type=\"sphere\" size=\"" << num(1.2 * r_ball) << "\" rgba=\"" << kJointRgba
-      << "\" " << kVisualOnly << "/>\n";
+    x << shape_geoms(desc, j[0].id, j[0].point_m, o, "        ");
     x << "        <body name=\"" << joint_name(j[1].id) << "\" pos=\""
       << vec(j[1].point_m - j[0].point_m) << "\">\n";
     x << "          " << joint_xml(j[1], o) << "\n";
     x << "          " << inertial(j[1].masses, j[1].point_m, o.inertia_radius_m) << "\n";
-    x << "          <geom type=\"capsule\" fromto=\"0 0 0 " << vec(j[2].point_m - j[1].point_m)
-      << "\" size=\"" << num(r_ball) << "\" rgba=\"" << kShellRgba << "\" " << kVisualOnly
-      << "/>\n";
+    x << shape_geoms(desc, j[1].id, j[1].point_m, o, "          ");
     x << "          <body name=\"" << joint_name(j[2].id) << "\" pos=\""
       << vec(j[2].point_m - j[1].point_m) << "\">\n";
     x << "            " << joint_xml(j[2], o) << "\n";
     x << "            " << inertial(j[2].masses, j[2].point_m, o.inertia_radius_m) << "\n";
-    const Eigen::Vector3d ball = leg.ball_centre_m - j[2].point_m;
-    x << "            <geom type=\"capsule\" fromto=\"0 0 0 " << vec(ball) << "\" size=\""
-      << num(0.8 * r_ball) << "\" rgba=\"" << kShellRgba << "\" " << kVisualOnly << "/>\n";
-    x << "            <geom name=\"" << lower << "_paw\" type=\"sphere\" pos=\"" << vec(ball)
-      << "\" size=\"" << num(r_ball) << "\" rgba=\"" << kJointRgba << "\" " << kRobotContact
-      << " condim=\"3\" friction=\"" << num(o.friction) << " 0.005 0.0001\"/>\n";
+    x << shape_geoms(desc, j[2].id, j[2].point_m, o, "            ");
     x << "          </body>\n        </body>\n      </body>\n";
   }
   const auto& h = desc.head.joints;
   x << "      <body name=\"" << joint_name(h[0].id) << "\" pos=\"" << vec(h[0].point_m) << "\">\n";
   x << "        " << joint_xml(h[0], o) << "\n";
   x << "        " << inertial(h[0].masses, h[0].point_m, o.inertia_radius_m) << "\n";
+  x << shape_geoms(desc, h[0].id, h[0].point_m, o, "        ");
   x << "        <body name=\"" << joint_name(h[1].id) << "\" pos=\""
     << vec(h[1].point_m - h[0].point_m) << "\">\n";
   x << "          " << joint_xml(h[1], o) << "\n";
   x << "          " << inertial(h[1].masses, h[1].point_m, o.inertia_radius_m) << "\n";
-  x << "          <geom type=\"capsule\" fromto=\"0 0 0 " << vec(h[2].point_m - h[1].point_m)
-    << "\" size=\"" << num(r_ball) << "\" rgba=\"" << kJointRgba << "\" " << kVisualOnly << "/>\n";
+  x << shape_geoms(desc, h[1].id, h[1].point_m, o, "          ");
   x << "          <body name=\"" << joint_name(h[2].id) << "\" pos=\""
     << vec(h[2].point_m - h[1].point_m) << "\">\n";
   x << "            " << joint_xml(h[2], o) << "\n";
   x << "            " << inertial(h[2].masses, h[2].point_m, o.inertia_radius_m) << "\n";
-  // Head shell: a box between the nod axis and the camera, ending just behind the lens.
+  x << shape_geoms(desc, h[2].id, h[2].point_m, o, "            ");
   const Eigen::Vector3d lens = desc.head.camera_position_m - h[2].point_m;
-  const double len = lens.norm();
-  x << "            <geom name=\"head\" type=\"box\" pos=\"" << vec(0.5 * lens) << "\" size=\""
-    << num(0.45 * len) << " " << num(0.35 * len) << " " << num(0.35 * len) << "\" rgba=\""
-    << kShellRgba << "\" " << kRobotContact << "/>\n";
   // MuJoCo cameras look along their −z with +y up: x = image right, y = −image down.
   const Eigen::Matrix3d& axes = desc.head.camera_axes;
   x << "            <camera name=\"head\" pos=\"" << vec(lens) << "\" xyaxes=\"" << vec(axes.col(0))

@@ -6,6 +6,7 @@
 
 #include "pawprint/core/errors.hpp"
 #include "pawprint/kinematics/camera_geometry.hpp"
+#include "pawprint/runtime/self_occlusion.hpp"
 
 namespace pawprint {
 
@@ -81,7 +82,22 @@ BehaviorStatus Scheduler::tick() {
     events.frame_captured(*frame_);
     if (Detector* detector = pipeline_.detector()) {
       try {
-        perception_.detections = detector->detect(*frame_, nullptr);
+        // With a robot description, every detector's marks are checked for self-occlusion in
+        // one place: its accepted pixels against the robot's silhouette, its box against the
+        // image border.
+        if (auto robot = pipeline_.robot()) {
+          Image accepted;
+          perception_.detections = detector->detect(*frame_, &accepted);
+          if (!perception_.detections.empty()) {
+            if (accepted.empty() || accepted.format != PixelFormat::mono8) {
+              accepted = Image::make(frame_->image.width, frame_->image.height, PixelFormat::mono8);
+            }
+            mark_self_occlusion(perception_.detections, accepted, *robot, sensors.joint_rad,
+                                frame_->head);
+          }
+        } else {
+          perception_.detections = detector->detect(*frame_, nullptr);
+        }
         events.marks_detected(perception_.detections, *frame_);
       } catch (const std::exception& e) {
         fault(instance_of(Detector::kStage), e.what());

@@ -27,6 +27,12 @@ struct Detection {
   double score = 0.0;                   ///< detector-specific evidence; larger is better
   double confidence = 0.0;              ///< in [0, 1]
   std::string shape;                    ///< "disc", "square", or "" when the detector doesn't say
+  /// Part of the mark may be hidden, so its centre and size are not to be trusted: its accepted
+  /// pixels touch the robot's own silhouette, or its box touches the image border. Filled for
+  /// every detector by the scheduler (pawprint/runtime/self_occlusion.hpp), not by the plugin.
+  bool partly_hidden = false;
+  /// What hides it: "robot: <shape name>" (e.g. "robot: lf_paw") or "image edge"; empty if none.
+  std::string hidden_by;
 };
 
 class Detector : public Plugin {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <fstream>
 
 #include "build_paths.hpp"
@@ -133,6 +134,41 @@ TEST(ReachMarkConfig, DefaultEpisodePutsThePawOnTheMark) {
   for (const auto& s : r.states) names.push_back(s.name);
   EXPECT_EQ(names, (std::vector<std::string>{"initialise", "search", "locate", "shift_weight",
                                              "relocate", "reach"}));
+}
+
+}  // namespace
+}  // namespace pawprint::sim
+
+namespace pawprint::sim {
+namespace {
+
+// A mark the left front paw partly covers once the robot crouches (the eval episode of
+// tests/simulator's HoughShapeFindsAMarkThePawPartlyHides): locate_mark must not use the centroid
+// of what is left. It looks from its other locate pose; seen only partly hidden, the episode ends
+// `unreachable` with the reason; if it is located after all, then within 3 mm of the truth.
+TEST(ReachMarkConfig, MarkPartlyUnderThePawIsNeverLocatedByItsCentroid) {
+  EpisodeOptions o;
+  o.probe = skills::reach_report();
+  o.max_time_s = 40.0;
+  o.mark_position_m = Eigen::Vector2d(0.1025, 0.0543);
+  o.mark_yaw_rad = 1.53;
+  const EpisodeResult r =
+      run_episode(std::filesystem::path(PAWPRINT_SOURCE_DIR) / "configs/reach_mark.yaml", o);
+  std::string states;
+  for (const auto& s : r.states) states += s.name + "(" + s.outcome + ") ";
+  std::printf("[ hidden   ] outcome %s: %s; located within %.1f mm; states %s\n", r.outcome.c_str(),
+              r.reason.c_str(), r.locate_error_m.value_or(-1.0) * 1e3, states.c_str());
+  EXPECT_FALSE(r.fell);
+  if (r.outcome == "unreachable") {
+    EXPECT_NE(r.reason.find("the mark is partly hidden by the robot (lf_paw) from every head pose "
+                            "locate may use"),
+              std::string::npos)
+        << r.reason << "; states " << states;
+    EXPECT_EQ(r.states.back().name, "locate") << states;
+  } else {
+    ASSERT_TRUE(r.locate_error_m) << r.outcome << ": " << r.reason;
+    EXPECT_LE(*r.locate_error_m, 0.003) << r.outcome << ": " << r.reason;
+  }
 }
 
 }  // namespace

@@ -8,12 +8,23 @@
 // With locate_poses_rad, a mark still not mapped from the fixed pose is `unreachable`: the poses
 // cover the region the paws reach, so a mark they cannot map lies outside it (without this a
 // lookup-table config would go back to searching, find the same mark, and loop).
+// A mark seen partly hidden (Detection::partly_hidden: by the robot's own body or the image
+// edge) is never averaged: its centroid is not its centre. After `frames` such frames at one head
+// pose, locate_mark looks from another one: a re-aim at the mark (look_at) with another nod angle,
+// which moves the camera, that the link shapes predict to see the mark whole; then its other
+// locate_poses_rad. A mark seen only partly hidden from every pose it may use ends `unreachable`
+// with the reason.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 #include <vector>
+
+#include <Eigen/Geometry>
 
 #include "pawprint/core/errors.hpp"
 #include "pawprint/core/settings_schema.hpp"
+#include "pawprint/kinematics/body_shapes.hpp"
 #include "pawprint/kinematics/camera_geometry.hpp"
 #include "pawprint/locate_mark/locate_core.hpp"
 #include "pawprint/runtime/registry.hpp"
@@ -153,6 +164,33 @@ class LocateMark final : public Skill {
       centring_ = false;  // centred (or as centred as the head allows): average from here
       return SkillResult::running();
     }
+    const Detection* best_seen =
+        t.tick.perception.detections.empty() ? nullptr : &t.tick.perception.detections.front();
+    if (mapped && best_seen != nullptr && best_seen->partly_hidden) {
+      // Not averaged; frames averaged here before are dropped too (only an unbroken run of
+      // frames that see the mark whole is used).
+      missed_ = 0;
+      sum_.setZero();
+      count_ = 0;
+      hidden_by_ = best_seen->hidden_by;
+      hidden_at_m_ = t.tick.perception.target->point_m;
+      {
+        // The mark's size from its visible area on the floor (pixels × (distance / f)², over
+        // the cosine of the ray's incidence): the radius of a disc of that area, at least the
+        // mark's if part is hidden; for the next pose's visibility check.
+        const PinholeIntrinsics& k = model.camera().intrinsics();
+        const JointVector now = skills::commanded_joints(t);
+        const ViewGeometry view = view_geometry(model, now, head_angles(now));
+        const Eigen::Vector3d ray = hidden_at_m_ - view.camera.position_m;
+        const double distance_m = ray.norm();
+        const double incidence = std::max(0.2, std::fabs(view.floor.normal.dot(ray) / distance_m));
+        const double area_m2 = std::max(1, best_seen->pixel_count) * distance_m * distance_m /
+                               (k.fx_px * k.fy_px) / incidence;
+        mark_radius_m_ = std::clamp(std::sqrt(area_m2 / M_PI), 0.01, 0.04) + 0.003;
+      }
+      if (++hidden_frames_ < settings_.frames) return SkillResult::running();
+      return look_from_another_pose(t, model, t.tick.perception.target->point_m);
+    }
     if (mapped) {
       sum_ += t.tick.perception.target->point_m;
       ++count_;
@@ -160,6 +198,12 @@ class LocateMark final : public Skill {
       if (!t.tick.perception.detections.empty())
         t.blackboard.set(skills::key::kPixel, t.tick.perception.detections.front().centre_px);
     } else if (++missed_ >= settings_.max_missed_frames) {
+      // Moved away from a pose that saw the mark partly hidden, and not mapped here: this pose
+      // does not help either.
+      if (!tried_.empty()) {
+        missed_ = 0;
+        return look_from_another_pose(t, model, hidden_at_m_);
+      }
       if (at_fixed_pose_ != nullptr) {
         char why[192];
         std::snprintf(why, sizeof why,
@@ -219,9 +263,105 @@ class LocateMark final : public Skill {
     head_move_.reset();
     head_move_s_ = 0.0;
     at_fixed_pose_ = nullptr;
+    hidden_frames_ = 0;
+    hidden_by_.clear();
+    tried_.clear();
   }
 
  private:
+  static bool same_pose(const HeadAngles& a, const HeadAngles& b, double tolerance_rad) {
+    return std::fabs(a.tilt_rad - b.tilt_rad) < tolerance_rad &&
+           std::fabs(a.pan_rad - b.pan_rad) < tolerance_rad &&
+           std::fabs(a.nod_rad - b.nod_rad) < tolerance_rad;
+  }
+
+  /// Does the camera at `head` (legs at `joints`) see the floor disc of `radius_m` around
+  /// `centre_m` whole: every point of its rim and its centre inside the image (3 px from the
+  /// border) and no link shape on the line of sight (body_shapes.hpp)?
+  static bool predicted_whole(const RobotModel& model, const JointVector& joints,
+                              const HeadAngles& head, const Eigen::Vector3d& centre_m,
+                              double radius_m) {
+    const std::vector<PosedShape> shapes = pose_shapes(model, joints, head);
+    const CameraPose cam = model.camera_pose(head);
+    const PinholeIntrinsics& k = model.camera().intrinsics();
+    const ViewGeometry view = view_geometry(model, joints, head);
+    const Eigen::Vector3d n = view.floor.normal;
+    const Eigen::Vector3d e1 = n.unitOrthogonal();
+    const Eigen::Vector3d e2 = n.cross(e1);
+    for (int i = 0; i <= 16; ++i) {
+      const double a = 2.0 * M_PI * i / 16.0;
+      const Eigen::Vector3d p =
+          i == 16 ? centre_m
+                  : Eigen::Vector3d(centre_m + radius_m * (std::cos(a) * e1 + std::sin(a) * e2));
+      const auto px = project(k, cam.axes.transpose() * (p - cam.position_m));
+      if (!px || px->x() < 3 || px->y() < 3 || px->x() > k.width_px - 4 ||
+          px->y() > k.height_px - 4)
+        return false;
+      if (segment_blocked(shapes, cam.position_m, p, 1e-3)) return false;
+    }
+    return true;
+  }
+
+  /// The mark is partly hidden from the current head pose: move the head to a pose not tried yet
+  /// that is predicted to see it whole (a re-aim with look_at at another nod, which moves the
+  /// camera; then the fixed locate poses, nearest first), or give up. A re-aimed pose the mapper
+  /// cannot map from (lookup tables are built for the locate poses only) fails by missed frames
+  /// and counts as tried.
+  SkillResult look_from_another_pose(SkillTick& t, const RobotModel& model,
+                                     const Eigen::Vector3d& seen_m) {
+    const JointVector now = skills::commanded_joints(t);
+    const HeadAngles here = head_angles(now);
+    tried_.push_back(here);
+    hidden_frames_ = 0;
+    auto tried = [&](const HeadAngles& h, double tolerance_rad) {
+      return std::any_of(tried_.begin(), tried_.end(),
+                         [&](const HeadAngles& x) { return same_pose(x, h, tolerance_rad); });
+    };
+    const JointVector& legs = t.tick.sensors.joint_rad;
+    std::optional<HeadAngles> next;
+    // Re-aims: look_at with nods over the nod limits, nearest the current nod first.
+    const JointLimits& nod = model.limits(JointId::head_nod);
+    std::vector<double> nods;
+    for (int i = 0; i < kReaimNods; ++i)
+      nods.push_back(nod.min_rad + (nod.max_rad - nod.min_rad) * i / (kReaimNods - 1));
+    std::sort(nods.begin(), nods.end(), [&](double a, double b) {
+      return std::fabs(a - here.nod_rad) < std::fabs(b - here.nod_rad);
+    });
+    for (const double n : nods) {
+      const HeadAngles aim = look_at(model, seen_m, here, n);
+      if (tried(aim, 0.02)) continue;
+      if (!predicted_whole(model, legs, aim, seen_m, mark_radius_m_)) continue;
+      next = aim;
+      break;
+    }
+    // The fixed locate poses, nearest the mark first.
+    if (!next && !poses_.empty()) {
+      const HeadAngles aim = look_at(model, seen_m, here, here.nod_rad);
+      for (const HeadAngles& h : poses_) {
+        if (tried(h, 1e-3)) continue;
+        if (!next || std::hypot(h.tilt_rad - aim.tilt_rad, h.pan_rad - aim.pan_rad) <
+                         std::hypot(next->tilt_rad - aim.tilt_rad, next->pan_rad - aim.pan_rad)) {
+          next = h;
+          at_fixed_pose_ = &h;
+        }
+      }
+    }
+    if (!next) {
+      const std::string by = hidden_by_.rfind("robot: ", 0) == 0
+                                 ? "the robot (" + hidden_by_.substr(7) + ")"
+                                 : "the " + (hidden_by_.empty() ? std::string("view") : hidden_by_);
+      return SkillResult::failed("unreachable", "the mark is partly hidden by " + by +
+                                                    " from every head pose locate may use");
+    }
+    JointVector goal = now;
+    set_head_angles(goal, *next);
+    head_move_ = JointTrajectory(model, now, goal, head_joints(), 1.0);
+    head_move_s_ = t.time_in_state_s;
+    centring_ = false;
+    return SkillResult::running();
+  }
+
+  static constexpr int kReaimNods = 5;  ///< nod angles considered, evenly over the nod limits
   /// Where the ray through `pixel` meets the floor of the current stance (head-chain geometry).
   static std::optional<Eigen::Vector3d> kinematic_floor_point(const RobotModel& model,
                                                               const JointVector& joints,
@@ -241,6 +381,11 @@ class LocateMark final : public Skill {
   Eigen::Vector3d sum_ = Eigen::Vector3d::Zero();
   int count_ = 0;
   int missed_ = 0;
+  int hidden_frames_ = 0;  ///< frames at this pose whose best mark was partly hidden
+  std::string hidden_by_;  ///< what hid it last
+  Eigen::Vector3d hidden_at_m_ = Eigen::Vector3d::Zero();  ///< where it was mapped then
+  double mark_radius_m_ = 0.03;    ///< its estimated radius (visible extent), plus a margin
+  std::vector<HeadAngles> tried_;  ///< head poses that saw the mark only partly hidden
 };
 
 }  // namespace

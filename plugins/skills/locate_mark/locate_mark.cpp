@@ -112,6 +112,7 @@ class LocateMark final : public Skill {
     const bool settled = !head_move_ || head_age >= head_move_->duration_s() + settings_.settle_s;
     if (!settled) return SkillResult::running();
     const bool mapped = t.tick.perception.target && t.tick.perception.target->ok();
+    if (mapped && at_fixed_pose_ == nullptr) maps_off_poses_ = true;
     if (!poses_.empty() && !head_move_ && !t.tick.perception.detections.empty()) {
       // At one of the fixed poses: locate from here, no centring (the mapper may work only
       // there). Seen but not mapped elsewhere: go to the fixed pose nearest the mark (its floor
@@ -266,6 +267,7 @@ class LocateMark final : public Skill {
     hidden_frames_ = 0;
     hidden_by_.clear();
     tried_.clear();
+    maps_off_poses_ = false;
   }
 
  private:
@@ -319,20 +321,34 @@ class LocateMark final : public Skill {
     };
     const JointVector& legs = t.tick.sensors.joint_rad;
     std::optional<HeadAngles> next;
-    // Re-aims: look_at with nods over the nod limits, nearest the current nod first.
-    const JointLimits& nod = model.limits(JointId::head_nod);
-    std::vector<double> nods;
-    for (int i = 0; i < kReaimNods; ++i)
-      nods.push_back(nod.min_rad + (nod.max_rad - nod.min_rad) * i / (kReaimNods - 1));
-    std::sort(nods.begin(), nods.end(), [&](double a, double b) {
-      return std::fabs(a - here.nod_rad) < std::fabs(b - here.nod_rad);
-    });
-    for (const double n : nods) {
-      const HeadAngles aim = look_at(model, seen_m, here, n);
-      if (tried(aim, 0.02)) continue;
-      if (!predicted_whole(model, legs, aim, seen_m, mark_radius_m_)) continue;
-      next = aim;
-      break;
+    // Where the mapper maps off the locate poses (calibration): re-aims (look_at with nods over
+    // the nod limits), then a grid over the head limits; the candidate predicted to see the mark
+    // whole that is nearest the current pose (largest joint difference).
+    if (poses_.empty() || maps_off_poses_) {
+      std::vector<HeadAngles> candidates;
+      const JointLimits& nod = model.limits(JointId::head_nod);
+      const JointLimits& tilt = model.limits(JointId::head_tilt);
+      const JointLimits& pan = model.limits(JointId::head_pan);
+      auto spread = [](const JointLimits& l, int i, int n) {
+        return l.min_rad + (l.max_rad - l.min_rad) * i / (n - 1);
+      };
+      for (int i = 0; i < kReaimNods; ++i)
+        candidates.push_back(look_at(model, seen_m, here, spread(nod, i, kReaimNods)));
+      for (int a = 0; a < 7; ++a)
+        for (int b = 0; b < 9; ++b)
+          for (int c = 0; c < kReaimNods; ++c)
+            candidates.push_back(
+                HeadAngles{spread(tilt, a, 7), spread(pan, b, 9), spread(nod, c, kReaimNods)});
+      double best = 1e9;
+      for (const HeadAngles& h : candidates) {
+        if (tried(h, 0.02)) continue;
+        const double d =
+            std::max({std::fabs(h.tilt_rad - here.tilt_rad), std::fabs(h.pan_rad - here.pan_rad),
+                      std::fabs(h.nod_rad - here.nod_rad)});
+        if (d >= best || !predicted_whole(model, legs, h, seen_m, mark_radius_m_)) continue;
+        best = d;
+        next = h;
+      }
     }
     // The fixed locate poses, nearest the mark first.
     if (!next && !poses_.empty()) {
@@ -384,6 +400,7 @@ class LocateMark final : public Skill {
   int hidden_frames_ = 0;  ///< frames at this pose whose best mark was partly hidden
   std::string hidden_by_;  ///< what hid it last
   Eigen::Vector3d hidden_at_m_ = Eigen::Vector3d::Zero();  ///< where it was mapped then
+  bool maps_off_poses_ = false;    ///< the mapper mapped the mark away from the locate poses
   double mark_radius_m_ = 0.03;    ///< its estimated radius (visible extent), plus a margin
   std::vector<HeadAngles> tried_;  ///< head poses that saw the mark only partly hidden
 };

@@ -5,9 +5,8 @@
 // with no part of the robot in front of it (body_shapes.hpp), from some head pose inside the
 // head limits. One home: locate_mark's paw decision (check_paw_reach), `pawprint reach-zone`,
 // and `pawprint eval`'s sampling all use it.
-//
-// API CONTRACT (issue 14): declared first so the zone, the eval and the behaviour can be written
-// against it; implemented in plugins/skills/support/src/reach_zone.cpp.
+// Implemented in plugins/skills/support/src/reach_zone.cpp (the zone) and reach_zone_picture.cpp
+// (the picture).
 #pragma once
 
 #include <array>
@@ -35,18 +34,20 @@ SolverLookup solvers_of(const StageAccess& stages);
 /// Can `leg` put its contact point on `target_m` (a floor point, body frame, `joints` now)?
 /// The one test behind the paw decision and the zone: the balance shift for lifting it
 /// (shift_for_lift with `margin_m`; skipped when `already_shifted`), then the whole reach path
-/// from where the leg is after that shift, every segment solved by `solver`.
+/// from where the leg is after that shift, every segment solved by `solver`. `solver_name` (the
+/// reach instance's config name) only labels the reason; locate_mark passes it.
 struct PawReach {
   Leg leg = Leg::LF;
   bool ok = false;
-  std::string reason;      ///< why not (naming the failing part), or a summary when ok
-  LiftShift balance;       ///< the shift (zero and ok when already_shifted)
-  ReachPath path;          ///< the checked path (after the shift, body frame then)
-  double distance_m = 0.0; ///< from the paw's contact now to the target
+  std::string reason;       ///< why not (naming the failing part), or a summary when ok
+  LiftShift balance;        ///< the shift (zero and ok when already_shifted)
+  ReachPath path;           ///< the checked path (after the shift, body frame then)
+  double distance_m = 0.0;  ///< from the paw's contact now to the target
 };
 PawReach check_paw_reach(const RobotModel& model, const LegSolver& solver,
                          const JointVector& joints, Leg leg, const Eigen::Vector3d& target_m,
-                         double margin_m, const ReachPathRequest& path, bool already_shifted);
+                         double margin_m, const ReachPathRequest& path, bool already_shifted,
+                         const std::string& solver_name = {});
 
 struct ReachZoneOptions {
   double cell_m = 0.0025;     ///< grid step on the floor
@@ -57,6 +58,9 @@ struct ReachZoneOptions {
   /// Head poses the behaviour may look from; empty: any pose inside the head limits.
   std::vector<HeadAngles> head_poses;
   double image_margin_px = 1.0;  ///< the mark must lie this far inside the image border
+  /// false: test visibility only in reachable cells (the stance search: only usable counts; the
+  /// visible area is then a lower bound).
+  bool visibility_everywhere = true;
 };
 
 /// One front paw's zone on a grid of floor cells (floor coordinates of the posture's stance,
@@ -70,6 +74,8 @@ struct PawZone {
   int nx = 0, ny = 0;
   std::vector<std::uint8_t> cells;  ///< ZoneCell flags, index iy * nx + ix
   double reachable_cm2 = 0.0, visible_cm2 = 0.0, usable_cm2 = 0.0;
+  LiftShift balance;   ///< the weight shift that lifting this paw needs (the same for every cell)
+  std::string reason;  ///< why nothing is reachable (no balance shift, no reach instance), else ""
   std::uint8_t at(const Eigen::Vector2d& floor_m) const;  ///< 0 outside the grid
   Eigen::Vector2d centre(int ix, int iy) const;
 };
@@ -84,8 +90,24 @@ struct ReachZone {
 };
 /// Throws std::invalid_argument for a posture outside the joint limits, whose four feet are not
 /// on one plane (within 3 mm), or a description without link shapes (naming the missing ones).
+/// Reachable cells: check_paw_reach with the shift computed once per paw. Visible cells: every
+/// point of the mark's disc (outline and inside) projects at least image_margin_px inside the
+/// image and no robot shape (posture, pre-shift: where locate looks from) is on its line to the
+/// camera, from one of options.head_poses, or (empty) from look_at the cell at five nod values
+/// across the nod limits (tilt and pan clamped to theirs).
 ReachZone compute_reach_zone(const RobotModel& model, const JointVector& posture,
                              const SolverLookup& solvers, const ReachZoneOptions& options);
+
+/// Head tilt and pan (nod fixed at `nod_rad`) that put `target_m` (body frame) on the camera's
+/// optical axis, within the head's joint limits (the closest the limits allow). Gauss–Newton on
+/// the head-chain kinematics, starting from `start`. (locate_mark's look_at.)
+HeadAngles look_at(const RobotModel& model, const Eigen::Vector3d& target_m,
+                   const HeadAngles& start, double nod_rad);
+
+/// The floor point (body frame) at floor coordinates `floor_m` of `floor`.
+inline Eigen::Vector3d floor_point(const FloorFrame& floor, const Eigen::Vector2d& floor_m) {
+  return floor.origin + floor.direction(floor_m);
+}
 
 }  // namespace pawprint::skills
 

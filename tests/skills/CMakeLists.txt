@@ -1,4 +1,6 @@
-pawprint_add_test(test_skills SOURCES skills_test.cpp)
+pawprint_add_test(test_skills SOURCES skills_test.cpp reach_zone_test.cpp)
+# reach_zone_test.cpp runs `pawprint reach-zone` (tool_run.hpp).
+add_dependencies(test_skills pawprint)
 # The skills end to end in the simulator (only with PAWPRINT_WITH_MUJOCO=ON).
 pawprint_add_test(test_reach_episode SIMULATOR
   SOURCES skill_sequence.cpp reach_episode_test.cpp LIBRARIES pawprint_reach_report)

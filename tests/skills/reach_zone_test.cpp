@@ -1,0 +1,355 @@
+// SPDX-License-Identifier: Apache-2.0
+// The reach zone (plugins/skills/support/include/pawprint/skills/reach_zone.hpp) against
+// independent truth: the model's forward kinematics of the checked path's joint angles, the
+// balance computation after the shift, the pinhole projection written out here, and the robot's
+// shapes (body_shapes.hpp). And `pawprint reach-zone` run as a user would.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "pawprint/kinematics/balance.hpp"
+#include "pawprint/kinematics/body_shapes.hpp"
+#include "pawprint/kinematics/stance.hpp"
+#include "pawprint/locate_mark/locate_core.hpp"  // plugins/skills/locate_mark
+#include "pawprint/runtime/registry.hpp"
+#include "pawprint/skills/reach_zone.hpp"
+#include "pawprint/skills/stance_search.hpp"
+#include "robot_fixture.hpp"
+#include "tool_run.hpp"
+
+namespace pawprint {
+namespace {
+
+std::shared_ptr<const RobotModel> model() { return test::ers7(); }
+
+/// The real ers7_leg_ik plugin for both front legs, named like the shipped configs.
+class FrontSolvers final : public StageAccess {
+ public:
+  FrontSolvers() {
+    for (const auto& [name, leg] : {std::pair<std::string, std::string>{"left_front", "LF"},
+                                    std::pair<std::string, std::string>{"right_front", "RF"}}) {
+      auto s = Registry::instance().create<LegSolver>("ers7_leg_ik");
+      ParamSet p;
+      p.set("leg", leg, true);
+      PluginContext c;
+      c.instance = name;
+      c.plugin = "ers7_leg_ik";
+      c.robot = model();
+      s->configure(p, c);
+      solvers_[name] = std::move(s);
+    }
+  }
+  Detector* detector() const override { return nullptr; }
+  const FloorMapper* mapper() const override { return nullptr; }
+  const LegSolver* leg_solver(const std::string& instance) const override {
+    auto it = solvers_.find(instance);
+    return it == solvers_.end() ? nullptr : it->second.get();
+  }
+  std::vector<std::string> leg_solver_names() const override {
+    std::vector<std::string> out;
+    for (const auto& [name, s] : solvers_) out.push_back(name);
+    return out;
+  }
+
+ private:
+  std::map<std::string, std::unique_ptr<LegSolver>> solvers_;
+};
+
+const FrontSolvers& stages() {
+  static const FrontSolvers s;
+  return s;
+}
+
+JointVector crouch() { return model()->posture("reach_crouch"); }
+
+/// The zone of reach_crouch at 5 mm cells, computed once for the tests that read it.
+const skills::ReachZone& crouch_zone() {
+  static const skills::ReachZone z = [] {
+    skills::ReachZoneOptions o;
+    o.cell_m = 0.005;
+    o.extent_m = 0.09;
+    return skills::compute_reach_zone(*model(), crouch(), skills::solvers_of(stages()), o);
+  }();
+  return z;
+}
+
+TEST(ReachZone, SolversOfFindsTheInstancePerLeg) {
+  const skills::SolverLookup find = skills::solvers_of(stages());
+  ASSERT_NE(find(Leg::LF), nullptr);
+  ASSERT_NE(find(Leg::RF), nullptr);
+  EXPECT_EQ(find(Leg::LF)->leg(), Leg::LF);
+  EXPECT_EQ(find(Leg::RF)->leg(), Leg::RF);
+  EXPECT_EQ(find(Leg::LH), nullptr);
+}
+
+// Every sampled reachable cell: the path's joint angles, put through the model's forward
+// kinematics, put the contact point on the target (moved by −shift, as the shift moves the body)
+// within 1 mm in the floor plane and press_m below it; every waypoint's angles reproduce the
+// waypoint and lie inside the joint limits; the shift leaves the COM the margin inside the other
+// three feet (compute_balance).
+TEST(ReachZone, ReachableCellsReallyReachByForwardKinematics) {
+  const skills::ReachZone& zone = crouch_zone();
+  const skills::ReachZoneOptions defaults;
+  int checked = 0;
+  for (const skills::PawZone& z : zone.paws) {
+    EXPECT_GT(z.reachable_cm2, 0.0) << leg_name(z.leg);
+    const LiftShift& shift = z.balance;
+    ASSERT_TRUE(shift.ok()) << shift.reason;
+    EXPECT_GE(compute_balance(*model(), shift.joints_after, z.leg).margin_m,
+              defaults.margin_m - 1e-4);
+    int seen = 0;
+    for (int iy = 0; iy < z.ny; ++iy) {
+      for (int ix = 0; ix < z.nx; ++ix) {
+        if ((z.cells[static_cast<std::size_t>(iy * z.nx + ix)] & skills::kReachable) == 0) {
+          continue;
+        }
+        if (seen++ % 7 != 0) continue;  // a sample spread over the zone
+        const Eigen::Vector3d target = skills::floor_point(zone.floor, z.centre(ix, iy));
+        const skills::PawReach r =
+            skills::check_paw_reach(*model(), *skills::solvers_of(stages())(z.leg), crouch(), z.leg,
+                                    target, defaults.margin_m, defaults.path, false);
+        ASSERT_TRUE(r.ok) << r.reason;
+        ASSERT_EQ(r.path.angles_rad.size(), 3u);
+        for (std::size_t w = 0; w < r.path.angles_rad.size(); ++w) {
+          const LegAngles& q = r.path.angles_rad[w];
+          for (int j = 0; j < 3; ++j) {
+            EXPECT_TRUE(model()->limits(leg_joint(z.leg, j)).contains(q[j], 1e-9));
+          }
+          EXPECT_LT((model()->foot_point(z.leg, q, FootPoint::ball_centre) - r.path.waypoints_m[w])
+                        .norm(),
+                    1e-3);
+        }
+        const Eigen::Vector3d n = shift.stance.floor.normal;
+        const Eigen::Vector3d contact =
+            model()->foot_point(z.leg, r.path.angles_rad.back(), FootPoint::ball_centre) -
+            model()->ball_radius_m() * n;
+        const Eigen::Vector3d off = contact - (target - shift.shift_m);
+        EXPECT_LT((off - off.dot(n) * n).norm(), 1e-3) << ix << "," << iy;
+        EXPECT_NEAR(off.dot(n), -defaults.path.press_m, 1e-3);
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GT(checked, 20);
+}
+
+TEST(ReachZone, AFarPointIsNeitherReachableNorUsable) {
+  const skills::ReachZone& zone = crouch_zone();
+  for (const skills::PawZone& z : zone.paws) {
+    const Eigen::Vector2d far = z.contact_m + Eigen::Vector2d(0.4, 0.0);
+    EXPECT_EQ(z.at(far) & skills::kReachable, 0);
+    EXPECT_FALSE(zone.usable(far));
+    const skills::PawReach r =
+        skills::check_paw_reach(*model(), *skills::solvers_of(stages())(z.leg), crouch(), z.leg,
+                                skills::floor_point(zone.floor, far), 0.015, {}, false);
+    EXPECT_FALSE(r.ok);
+    EXPECT_NE(r.reason.find("cannot reach"), std::string::npos) << r.reason;
+  }
+}
+
+TEST(ReachZone, AreasAreTheCellCountsTimesTheCellArea) {
+  const skills::ReachZone& zone = crouch_zone();
+  for (const skills::PawZone& z : zone.paws) {
+    int reach = 0, vis = 0, use = 0;
+    for (const std::uint8_t f : z.cells) {
+      reach += (f & skills::kReachable) != 0;
+      vis += (f & skills::kVisible) != 0;
+      use += (f & skills::kUsable) == skills::kUsable;
+    }
+    const double cell_cm2 = z.cell_m * z.cell_m * 1e4;
+    EXPECT_NEAR(z.reachable_cm2, reach * cell_cm2, 1e-9);
+    EXPECT_NEAR(z.visible_cm2, vis * cell_cm2, 1e-9);
+    EXPECT_NEAR(z.usable_cm2, use * cell_cm2, 1e-9);
+    EXPECT_GT(z.usable_cm2, 0.0);
+    // The grid is centred on the paw's contact.
+    EXPECT_LT((z.centre(z.nx / 2, z.ny / 2) - z.contact_m).norm(), 1e-12);
+  }
+}
+
+// A small window at the paw (the paw can always be put back down where it stands, and a little
+// around it): every cell is reachable, so the area is nx·ny·cell².
+TEST(ReachZone, AnAllReachableGridHasTheWholeArea) {
+  skills::ReachZoneOptions o;
+  o.cell_m = 0.002;
+  o.extent_m = 0.004;
+  const skills::ReachZone zone =
+      skills::compute_reach_zone(*model(), crouch(), skills::solvers_of(stages()), o);
+  for (const skills::PawZone& z : zone.paws) {
+    ASSERT_EQ(z.nx, 5);
+    ASSERT_EQ(z.ny, 5);
+    for (const std::uint8_t f : z.cells) ASSERT_NE(f & skills::kReachable, 0);
+    EXPECT_NEAR(z.reachable_cm2, z.nx * z.ny * o.cell_m * o.cell_m * 1e4, 1e-9);
+  }
+}
+
+// From one given head pose: every visible cell's mark disc (64 points on its outline, denser
+// than the zone samples, and its centre) projects inside the image by the pinhole model written
+// out here, and no robot shape is on the line from the camera (the shapes posed at the posture).
+TEST(ReachZone, AVisibleCellsMarkProjectsInsideTheImageAndIsNotBlocked) {
+  skills::ReachZoneOptions o;
+  o.cell_m = 0.005;
+  o.extent_m = 0.08;
+  const HeadAngles head{-1.30, 0.33, -0.2};  // the LF locate pose of behaviors/reach_mark.yaml
+  o.head_poses = {head};
+  const skills::ReachZone zone =
+      skills::compute_reach_zone(*model(), crouch(), skills::solvers_of(stages()), o);
+  const CameraPose cam = model()->camera_pose(head);
+  const PinholeIntrinsics k = model()->camera().intrinsics();
+  const std::vector<PosedShape> shapes = pose_shapes(*model(), crouch(), head);
+  const double radius = 0.5 * std::sqrt(2.0) * o.mark_size_m;
+  int visible = 0;
+  for (const skills::PawZone& z : zone.paws) {
+    for (int iy = 0; iy < z.ny; ++iy) {
+      for (int ix = 0; ix < z.nx; ++ix) {
+        if ((z.cells[static_cast<std::size_t>(iy * z.nx + ix)] & skills::kVisible) == 0) continue;
+        ++visible;
+        for (int s = 0; s <= 64; ++s) {
+          const double a = 2.0 * 3.14159265358979323846 * s / 64.0;
+          const Eigen::Vector2d d =
+              s == 64 ? Eigen::Vector2d::Zero()
+                      : Eigen::Vector2d(radius * std::cos(a), radius * std::sin(a));
+          const Eigen::Vector3d p = skills::floor_point(zone.floor, z.centre(ix, iy) + d);
+          // Camera frame: x right, y down, z along the optical axis (the pose's columns).
+          const Eigen::Vector3d q(cam.axes.col(0).dot(p - cam.position_m),
+                                  cam.axes.col(1).dot(p - cam.position_m),
+                                  cam.axes.col(2).dot(p - cam.position_m));
+          ASSERT_GT(q.z(), 0.0);
+          const double u = k.cx_px + k.fx_px * q.x() / q.z();
+          const double v = k.cy_px + k.fy_px * q.y() / q.z();
+          EXPECT_GE(u, 0.0);
+          EXPECT_GE(v, 0.0);
+          EXPECT_LE(u, k.width_px);
+          EXPECT_LE(v, k.height_px);
+          EXPECT_FALSE(segment_blocked(shapes, cam.position_m, p));
+        }
+      }
+    }
+  }
+  EXPECT_GT(visible, 0);
+  // A cell the camera cannot see from this pose: far to the robot's right (the LF pose looks left).
+  EXPECT_EQ(
+      zone.paws[1].at(zone.paws[1].contact_m + Eigen::Vector2d(0.0, -0.07)) & skills::kVisible, 0);
+}
+
+TEST(ReachZone, BadPosturesAreClearErrors) {
+  const auto solvers = skills::solvers_of(stages());
+  JointVector q = crouch();
+  q[static_cast<std::size_t>(JointId::lf_j3)] = 2.5;  // past the knee's 122°
+  try {
+    skills::compute_reach_zone(*model(), q, solvers, {});
+    ADD_FAILURE() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("lf_j3"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("outside the joint limits"), std::string::npos);
+  }
+  q = crouch();
+  q[static_cast<std::size_t>(JointId::rh_j3)] += 0.15;  // the RH paw comes up off the floor
+  try {
+    skills::compute_reach_zone(*model(), q, solvers, {});
+    ADD_FAILURE() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("not on one plane"), std::string::npos) << e.what();
+  }
+}
+
+// locate_mark's decision is check_paw_reach's answer for the nearer paw.
+TEST(ReachZone, DecidePawUsesCheckPawReach) {
+  const skills::ReachZone& zone = crouch_zone();
+  const skills::PawZone& lf = zone.paws[0];
+  const Eigen::Vector3d target =
+      skills::floor_point(zone.floor, lf.contact_m + Eigen::Vector2d(0.01, 0.0));
+  const auto d = locate_mark::decide_paw(*model(), stages(), crouch(), target, 0.015);
+  const skills::PawReach r =
+      skills::check_paw_reach(*model(), *skills::solvers_of(stages())(Leg::LF), crouch(), Leg::LF,
+                              target, 0.015, {}, false, "left_front");
+  ASSERT_TRUE(r.ok) << r.reason;
+  ASSERT_TRUE(d.leg) << d.reason;
+  EXPECT_EQ(*d.leg, Leg::LF);
+  EXPECT_EQ(d.reason, r.reason);
+  EXPECT_EQ(lf.at(lf.contact_m + Eigen::Vector2d(0.01, 0.0)) & skills::kReachable,
+            skills::kReachable);
+}
+
+// build_stance puts the four contacts on the requested floor points: independent check by the
+// model's forward kinematics and the stance (height, pitch) it computes.
+TEST(StanceSearch, BuildStancePutsTheFeetWhereAsked) {
+  skills::StanceParams p;
+  p.body_height_m = 0.10;
+  p.pitch_rad = 0.2;
+  p.front_x_m = 0.06;
+  p.front_out_m = 0.01;
+  p.hind_x_m = 0.03;
+  std::string why;
+  const auto q = skills::build_stance(*model(), p, crouch(), &why);
+  ASSERT_TRUE(q) << why;
+  const Stance s = compute_stance(*model(), *q);
+  EXPECT_NEAR(s.body_height_m, p.body_height_m, 1e-6);
+  EXPECT_NEAR(s.pitch_rad, p.pitch_rad, 1e-6);
+  for (const Leg leg : kAllLegs) EXPECT_LT(s.clearance_m[static_cast<std::size_t>(leg)], 1e-6);
+  const FloorFrame f = floor_frame(s.floor);
+  const Eigen::Vector2d lh = f.to_2d(s.contact_m[static_cast<std::size_t>(Leg::LH)]);
+  EXPECT_NEAR(lh.x(), -p.hind_x_m, 1e-6);
+  const Eigen::Vector2d lf = f.to_2d(s.contact_m[static_cast<std::size_t>(Leg::LF)]);
+  const Eigen::Vector2d j1 = f.to_2d(model()->leg(Leg::LF).joints[0].point_m);
+  EXPECT_NEAR(lf.x() - j1.x(), p.front_x_m, 1e-6);
+  EXPECT_NEAR(lf.y(), model()->leg(Leg::LF).ball_centre_m.y() + p.front_out_m, 1e-6);
+}
+
+// `pawprint reach-zone`, run as a user would.
+std::string temp_config() {
+  const std::string file = testing::TempDir() + "reach_zone_test.yaml";
+  std::ofstream(file) << "schema_version: 1\nrobot:\n  description: " << PAWPRINT_SOURCE_DIR
+                      << "/configs/robots/ers7.yaml\npipeline:\n  reach:\n"
+                         "    left_front: { plugin: ers7_leg_ik, params: { leg: LF } }\n"
+                         "    right_front: { plugin: ers7_leg_ik, params: { leg: RF } }\n"
+                         "behavior:\n  plugin: state_machine\n  params:\n    definition: "
+                      << PAWPRINT_SOURCE_DIR << "/behaviors/reach_mark.yaml\n";
+  return file;
+}
+
+TEST(ReachZoneCli, JsonGridsAreTheAreasAndThePostureIsTheBehavioursOwn) {
+  const std::string png = testing::TempDir() + "reach_zone_test.png";
+  std::remove(png.c_str());
+  const test::ToolRun r =
+      test::run_tool("reach-zone --config " + temp_config() + " --cell-mm 5 --json --png " + png);
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["posture"], "reach_crouch");  // behaviors/reach_mark.yaml's initialise state
+  ASSERT_EQ(j["paws"].size(), 2u);
+  for (const auto& p : j["paws"]) {
+    const double cell = p["grid"]["cell_m"].get<double>();
+    int cells = 0;
+    for (const auto& run : p["grid"]["usable"]) cells += run[2].get<int>() - run[1].get<int>() + 1;
+    EXPECT_NEAR(p["usable_cm2"].get<double>(), cells * cell * cell * 1e4, 1e-9);
+    EXPECT_GE(p["reachable_cm2"].get<double>(), p["usable_cm2"].get<double>());
+    EXPECT_GT(p["usable_cm2"].get<double>(), 0.0);
+    // The usable extent contains the centres of the usable runs.
+    const auto& first = p["grid"]["usable"][0];
+    const double x = p["grid"]["origin_m"][0].get<double>() + cell * first[1].get<int>();
+    EXPECT_GE(x, p["usable_extent_m"]["x"][0].get<double>() - 1e-9);
+    EXPECT_LE(x, p["usable_extent_m"]["x"][1].get<double>() + 1e-9);
+  }
+  std::ifstream in(png, std::ios::binary);
+  char magic[4] = {};
+  in.read(magic, 4);
+  EXPECT_EQ(std::string(magic + 1, 3), "PNG");
+}
+
+TEST(ReachZoneCli, BadInputExitsTwoWithTheReason) {
+  const test::ToolRun unknown = test::run_tool(
+      "reach-zone --config " + temp_config() + " --posture nope", test::Stderr::capture);
+  EXPECT_EQ(unknown.code, 2);
+  EXPECT_NE(unknown.err.find("reach_crouch"), std::string::npos) << unknown.err;
+  EXPECT_NE(unknown.err.find("webots_default"), std::string::npos) << unknown.err;
+  const test::ToolRun missing =
+      test::run_tool("reach-zone --config /nonexistent.yaml", test::Stderr::capture);
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_NE(missing.err.find("/nonexistent.yaml"), std::string::npos) << missing.err;
+}
+
+}  // namespace
+}  // namespace pawprint

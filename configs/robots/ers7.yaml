@@ -185,6 +185,37 @@ other_joints:                        # joints outside the kinematic chains: limi
   tail_pan: {limits_deg: [-45, 45], max_speed_rad_s: 15.1625479}     # INFO (KIN/WB -60..60)
   mouth: {limits_deg: [-55, -3], max_speed_rad_s: 10.1447263}        # INFO (KIN -55..0, WB -60..0)
 
+shapes:                              # the robot's own link shapes (libs/kinematics body_shapes.hpp): the simulator's
+  # geoms (sim/src/mjcf.cpp) and the self-occlusion mask both come from here. Zero pose, body
+  # coordinates, mm; link: the joint whose link carries the shape (trunk: fixed to the body).
+  # derived: these numbers reproduce the geometry the MJCF builder made from hard-coded rules
+  # before they moved here (ball radius r = 11.7165): trunk box spanning 1.5× the J1 anchors'
+  # |x| (65), 0.8× and 0.55× the J2 anchors' |y| (62.5); J1 spheres 1.2 r (visual only); thigh
+  # capsule J2 point → J3 point, radius r; shank capsule J3 point → ball centre, 0.8 r; paw
+  # sphere r at the ball centre (contact); neck capsule tilt/pan point → nod point, r; head box
+  # centred halfway from the nod point to the lens, half sizes 0.45/0.35/0.35 × that distance
+  # (82.3644 mm), ending just behind the lens. rgba: how the simulator draws it (default the
+  # shell 0.82 0.82 0.85 1; joints 0.25 0.25 0.28 1). collides: a contact geom in the simulator.
+  - {name: trunk, link: trunk, kind: box, centre_mm: [0, 0, 0], half_size_mm: [97.5, 50, 34.375], collides: true}
+  - {name: lf_shoulder, link: lf_j1, kind: sphere, centre_mm: [65, 0, 0], radius_mm: 14.0598, rgba: [0.25, 0.25, 0.28, 1]}
+  - {name: lf_thigh, link: lf_j2, kind: capsule, from_mm: [65, 62.5, 0], to_mm: [74, 67.2, -69.5], radius_mm: 11.7165}
+  - {name: lf_shank, link: lf_j3, kind: capsule, from_mm: [74, 67.2, -69.5], to_mm: [68.9699468515, 67.2, -134.740377998], radius_mm: 9.3732}
+  - {name: lf_paw, link: lf_j3, kind: sphere, centre_mm: [68.9699468515, 67.2, -134.740377998], radius_mm: 11.7165, collides: true, rgba: [0.25, 0.25, 0.28, 1]}
+  - {name: rf_shoulder, link: rf_j1, kind: sphere, centre_mm: [65, 0, 0], radius_mm: 14.0598, rgba: [0.25, 0.25, 0.28, 1]}
+  - {name: rf_thigh, link: rf_j2, kind: capsule, from_mm: [65, -62.5, 0], to_mm: [74, -67.2, -69.5], radius_mm: 11.7165}
+  - {name: rf_shank, link: rf_j3, kind: capsule, from_mm: [74, -67.2, -69.5], to_mm: [68.9699468515, -67.2, -134.740377998], radius_mm: 9.3732}
+  - {name: rf_paw, link: rf_j3, kind: sphere, centre_mm: [68.9699468515, -67.2, -134.740377998], radius_mm: 11.7165, collides: true, rgba: [0.25, 0.25, 0.28, 1]}
+  - {name: lh_hip, link: lh_j1, kind: sphere, centre_mm: [-65, 0, 0], radius_mm: 14.0598, rgba: [0.25, 0.25, 0.28, 1]}
+  - {name: lh_thigh, link: lh_j2, kind: capsule, from_mm: [-65, 62.5, 0], to_mm: [-74, 67.2, -69.5], radius_mm: 11.7165}
+  - {name: lh_shank, link: lh_j3, kind: capsule, from_mm: [-74, 67.2, -69.5], to_mm: [-60.4705526088, 67.2, -135.780243378], radius_mm: 9.3732}
+  - {name: lh_paw, link: lh_j3, kind: sphere, centre_mm: [-60.4705526088, 67.2, -135.780243378], radius_mm: 11.7165, collides: true, rgba: [0.25, 0.25, 0.28, 1]}
+  - {name: rh_hip, link: rh_j1, kind: sphere, centre_mm: [-65, 0, 0], radius_mm: 14.0598, rgba: [0.25, 0.25, 0.28, 1]}
+  - {name: rh_thigh, link: rh_j2, kind: capsule, from_mm: [-65, -62.5, 0], to_mm: [-74, -67.2, -69.5], radius_mm: 11.7165}
+  - {name: rh_shank, link: rh_j3, kind: capsule, from_mm: [-74, -67.2, -69.5], to_mm: [-60.4705526088, -67.2, -135.780243378], radius_mm: 9.3732}
+  - {name: rh_paw, link: rh_j3, kind: sphere, centre_mm: [-60.4705526088, -67.2, -135.780243378], radius_mm: 11.7165, collides: true, rgba: [0.25, 0.25, 0.28, 1]}
+  - {name: neck, link: head_pan, kind: capsule, from_mm: [67.5, 0, 19.5], to_mm: [67.5, 0, 99.5], radius_mm: 11.7165, rgba: [0.25, 0.25, 0.28, 1]}
+  - {name: head, link: head_nod, kind: box, centre_mm: [108.03, 0, 92.2], half_size_mm: [37.0639505315, 28.82751708, 28.82751708], collides: true}
+
 postures:                            # named joint sets; joints not given are 0
   webots_default:                    # WB proto default: J3 = 30° (p0), neck tilt -30°, nod +30°, body pitched 0.05 rad nose-down
     joints_deg: {lf_j3: 30, rf_j3: 30, lh_j3: 30, rh_j3: 30, head_tilt: -30, head_nod: 30}

@@ -2,7 +2,9 @@
 // configs/robots/*.yaml → RobotDescription → RobotModel. Every value is read through ConfigNode so
 // each problem names FILE:LINE:COL and the key path; unknown keys are errors; reading goes on
 // after an error so that one pass reports all of them.
+#include <algorithm>
 #include <cmath>
+#include <map>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -387,13 +389,150 @@ void read_postures(const ConfigNode& n, RobotDescription& d) {
   }
 }
 
+// `shapes:` — a list of link shapes. Every problem is reported; a bad entry is left out.
+void read_shapes(const ConfigNode& n, RobotDescription& d) {
+  if (!n.is_sequence()) {
+    n.error("expected a list of shapes ({name, link, kind, ...})");
+    return;
+  }
+  std::vector<std::string> links = {"trunk"};
+  for (std::size_t i = 0; i < kJointCount; ++i) {
+    const JointId id = static_cast<JointId>(i);
+    if (id == JointId::tail_tilt || id == JointId::tail_pan || id == JointId::mouth) continue;
+    links.emplace_back(joint_name(id));
+  }
+  std::map<std::string, std::string> seen;  // name → where it was first given
+  for (const ConfigNode& e : n.elements()) {
+    if (!e.expect_map()) continue;
+    e.check_keys({"name", "link", "kind", "centre_mm", "from_mm", "to_mm", "radius_mm",
+                  "half_size_mm", "collides", "rgba"});
+    LinkShape shape;
+    bool ok = e.require("name") & e.require("link") & e.require("kind");
+    if (const ConfigNode name = e["name"]; name.present()) {
+      if (auto v = name.as_string()) {
+        shape.name = *v;
+        const std::string here =
+            name.file() + ":" + std::to_string(name.line()) + ":" + std::to_string(name.column());
+        if (auto [it, fresh] = seen.emplace(*v, here); !fresh) {
+          name.error("duplicate shape name '" + *v + "' (first given at " + it->second +
+                     "); shape names are unique");
+          ok = false;
+        }
+      } else {
+        ok = false;
+      }
+    }
+    if (const ConfigNode link = e["link"]; link.present()) {
+      if (auto v = link.as_string()) {
+        if (*v == "trunk") {
+          shape.link = std::nullopt;
+        } else if (auto id = joint_from_name(*v);
+                   id && std::find(links.begin(), links.end(), *v) != links.end()) {
+          shape.link = *id;
+        } else {
+          link.error("unknown link '" + *v + "'; expected trunk or a leg or head joint (" +
+                     join(links) + ")");
+          ok = false;
+        }
+      } else {
+        ok = false;
+      }
+    }
+    std::vector<std::string> needs;
+    if (const ConfigNode kind = e["kind"]; kind.present()) {
+      if (auto v = kind.as_string()) {
+        if (*v == "sphere") {
+          shape.kind = ShapeKind::sphere;
+          needs = {"centre_mm", "radius_mm"};
+        } else if (*v == "capsule") {
+          shape.kind = ShapeKind::capsule;
+          needs = {"from_mm", "to_mm", "radius_mm"};
+        } else if (*v == "box") {
+          shape.kind = ShapeKind::box;
+          needs = {"centre_mm", "half_size_mm"};
+        } else {
+          kind.error("expected one of sphere, capsule, box, got '" + *v + "'");
+          ok = false;
+        }
+      } else {
+        ok = false;
+      }
+    }
+    if (!needs.empty()) {
+      for (const std::string& key : needs) ok = e.require(key) && ok;
+      for (const char* key : {"centre_mm", "from_mm", "to_mm", "radius_mm", "half_size_mm"}) {
+        if (e[key].present() && std::find(needs.begin(), needs.end(), key) == needs.end()) {
+          e[key].error(std::string("a ") + shape_kind_name(shape.kind) + " takes " +
+                       join(needs) + ", not " + key);
+          ok = false;
+        }
+      }
+    }
+    auto point = [&](const char* key, Eigen::Vector3d& out) {
+      if (const ConfigNode p = e[key]; p.present()) {
+        if (auto v = read_vec3(p); v && v->allFinite())
+          out = *v * kMm;
+        else
+          ok = false;
+      }
+    };
+    point("centre_mm", shape.a_m);
+    point("from_mm", shape.a_m);
+    point("to_mm", shape.b_m);
+    if (const ConfigNode r = e["radius_mm"]; r.present()) {
+      if (auto v = read_positive(r))
+        shape.radius_m = *v * kMm;
+      else
+        ok = false;
+    }
+    if (const ConfigNode h = e["half_size_mm"]; h.present()) {
+      if (auto v = read_vec3(h)) {
+        if (!(v->minCoeff() > 0.0) || !v->allFinite()) {
+          h.error("expected three half sizes > 0, got [" + fmt(v->x()) + ", " + fmt(v->y()) +
+                  ", " + fmt(v->z()) + "]");
+          ok = false;
+        } else {
+          shape.half_size_m = *v * kMm;
+        }
+      } else {
+        ok = false;
+      }
+    }
+    if (ok && shape.kind == ShapeKind::capsule && (shape.b_m - shape.a_m).norm() < 1e-9) {
+      e["to_mm"].error("a capsule's from_mm and to_mm must differ (use a sphere)");
+      ok = false;
+    }
+    if (const ConfigNode c = e["collides"]; c.present()) {
+      if (auto v = c.as_bool())
+        shape.collides = *v;
+      else
+        ok = false;
+    }
+    if (const ConfigNode c = e["rgba"]; c.present()) {
+      if (auto v = c.as_numbers(4)) {
+        bool in_range = true;
+        for (int i = 0; i < 4; ++i) in_range = in_range && (*v)[i] >= 0.0 && (*v)[i] <= 1.0;
+        if (!in_range) {
+          c.error("expected four numbers in [0, 1] (red, green, blue, alpha)");
+          ok = false;
+        } else {
+          for (int i = 0; i < 4; ++i) shape.rgba[i] = (*v)[i];
+        }
+      } else {
+        ok = false;
+      }
+    }
+    if (ok) d.shapes.push_back(shape);
+  }
+}
+
 std::shared_ptr<const RobotModel> read_model(const ConfigNode& root, Diagnostics& diagnostics,
                                              const std::filesystem::path& source) {
   const std::size_t errors_before = diagnostics.error_count();
   if (!root.expect_map()) return nullptr;
   root.entries();  // duplicate keys
   root.check_keys({"schema_version", "name", "ball_radius_mm", "legs", "head", "camera", "body",
-                   "other_joints", "postures", "default_posture"});
+                   "other_joints", "postures", "default_posture", "shapes"});
   for (const char* key :
        {"schema_version", "name", "ball_radius_mm", "legs", "head", "camera", "other_joints"}) {
     root.require(key);
@@ -430,6 +569,7 @@ std::shared_ptr<const RobotModel> read_model(const ConfigNode& root, Diagnostics
   }
   if (const ConfigNode other = root["other_joints"]; other.present()) read_other_joints(other, d);
   if (const ConfigNode postures = root["postures"]; postures.present()) read_postures(postures, d);
+  if (const ConfigNode shapes = root["shapes"]; shapes.present()) read_shapes(shapes, d);
   if (const ConfigNode def = root["default_posture"]; def.present()) {
     if (auto s = def.as_string()) {
       if (d.postures.count(*s) == 0 && !root["postures"][*s].present()) {

@@ -87,6 +87,25 @@ RobotModel::RobotModel(RobotDescription description) : d_(std::move(description)
     throw std::invalid_argument("default posture '" + d_.default_posture + "' is not defined");
   }
 
+  for (std::size_t i = 0; i < d_.shapes.size(); ++i) {
+    const LinkShape& s = d_.shapes[i];
+    const std::string who = "shape '" + s.name + "'";
+    for (std::size_t j = 0; j < i; ++j) {
+      if (d_.shapes[j].name == s.name) throw std::invalid_argument(who + ": duplicate name");
+    }
+    if (s.link && (*s.link == JointId::tail_tilt || *s.link == JointId::tail_pan ||
+                   *s.link == JointId::mouth || *s.link == JointId::count)) {
+      throw std::invalid_argument(who + ": its link must be the trunk, a leg or a head joint");
+    }
+    if (!s.a_m.allFinite() || !s.b_m.allFinite()) {
+      throw std::invalid_argument(who + ": non-finite point");
+    }
+    if (s.kind == ShapeKind::box ? !(s.half_size_m.minCoeff() > 0.0)
+                                 : !(s.radius_m > 0.0 && std::isfinite(s.radius_m))) {
+      throw std::invalid_argument(who + ": its size must be > 0");
+    }
+  }
+
   total_mass_kg_ = 0.0;
   for (const PointMass& m : d_.body_masses) total_mass_kg_ += m.mass_kg;
   for (const LegSpec& leg : d_.legs) {

@@ -3,9 +3,6 @@
 // (`shapes:` in configs/robots/ers7.yaml), posed by the joints. One home for "which part of the
 // robot is in front of the camera": the per-frame self-occlusion mask, the reach zone's
 // visibility test and the simulator's geoms all use these shapes.
-//
-// API CONTRACT (issue 14): declared first so the zone, the simulator and the detection helper
-// can be written against it; implemented in libs/kinematics/src/body_shapes.cpp.
 #pragma once
 
 #include <cstdint>
@@ -47,6 +44,15 @@ std::optional<double> first_hit(const std::vector<PosedShape>& shapes,
 /// True if a posed shape lies on the straight segment between the two points (excluding the
 /// last `end_clearance_m` before `to`: a floor point under the paw's ball is hidden by the ball,
 /// but a point the ball merely touches is not).
+/// first_hit, also naming the shape it enters.
+struct ShapeHit {
+  double distance_m = 0.0;
+  const PosedShape* shape = nullptr;  ///< an element of the `shapes` passed in
+};
+std::optional<ShapeHit> first_hit_shape(const std::vector<PosedShape>& shapes,
+                                        const Eigen::Vector3d& origin, const Eigen::Vector3d& dir,
+                                        double max_m);
+
 bool segment_blocked(const std::vector<PosedShape>& shapes, const Eigen::Vector3d& from,
                      const Eigen::Vector3d& to, double end_clearance_m = 1e-4);
 
@@ -67,8 +73,25 @@ Silhouette robot_silhouette(const RobotModel& model, const JointVector& joints,
                             const HeadAngles& head, const PinholeIntrinsics& intrinsics,
                             int width_px, int height_px);
 
-/// The links (by name: "trunk", "lf_thigh", "lf_shank", "lf_paw", ..., "head") that have no
-/// shape in the description; empty when the description is complete.
+/// A rectangle of pixels, bounds included.
+struct PixelRect {
+  int u_min = 0;
+  int v_min = 0;
+  int u_max = -1;
+  int v_max = -1;
+};
+
+/// The silhouette of already posed shapes seen from `camera` (body frame), computed only inside
+/// `regions` (every pixel when null; pixels outside the regions are 0). Each shape is tested
+/// only on the pixels its bounding sphere projects to, so the cost grows with the robot's area
+/// in the image, not with the image size times the shape count.
+Silhouette shapes_silhouette(const std::vector<PosedShape>& shapes, const CameraPose& camera,
+                             const PinholeIntrinsics& intrinsics, int width_px, int height_px,
+                             const std::vector<PixelRect>* regions = nullptr);
+
+/// The links (by name: "trunk", "lf_thigh", "lf_shank", "lf_paw", ..., "neck", "head") that have
+/// no shape of that name in the description; empty when the description is complete. Required:
+/// trunk; per leg <leg>_thigh, <leg>_shank, <leg>_paw; neck, head (the J1 spheres are optional).
 std::vector<std::string> missing_link_shapes(const RobotDescription& description);
 
 }  // namespace pawprint

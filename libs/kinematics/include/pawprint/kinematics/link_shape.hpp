@@ -1,10 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 // One link shape of the robot description (`shapes:`): given at the zero pose in body
 // coordinates, carried by one link (or the trunk). Posed by body_shapes.hpp.
-//
-// API CONTRACT (issue 14): see body_shapes.hpp.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 
@@ -25,6 +24,11 @@ struct LinkShape {
   double radius_m = 0.0;                          ///< sphere, capsule
   Eigen::Vector3d half_size_m = Eigen::Vector3d::Zero();  ///< box, body axes at the zero pose
   bool collides = false;  ///< the simulator makes it a contact geom (paws, trunk, head)
+  /// How the simulator draws it (red, green, blue, alpha in [0, 1]); the shell colour by default.
+  std::array<double, 4> rgba = {0.82, 0.82, 0.85, 1.0};
 };
+
+/// "sphere", "capsule", "box".
+const char* shape_kind_name(ShapeKind kind);
 
 }  // namespace pawprint

@@ -23,6 +23,7 @@
 #include "pawprint/core/geometry.hpp"
 #include "pawprint/core/leg_solver.hpp"
 #include "pawprint/core/types.hpp"
+#include "pawprint/kinematics/link_shape.hpp"
 
 namespace pawprint {
 
@@ -102,6 +103,8 @@ struct RobotDescription {
   std::map<JointId, OtherJointSpec> other_joints;
   std::map<std::string, JointVector> postures;  ///< named joint vectors (radians)
   std::string default_posture;
+  /// The link shapes (`shapes:`), zero pose, body frame; empty if the description has none.
+  std::vector<LinkShape> shapes;
 };
 
 class LegIk;  // pawprint/kinematics/leg_ik.hpp

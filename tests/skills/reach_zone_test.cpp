@@ -191,9 +191,10 @@ TEST(ReachZone, AnAllReachableGridHasTheWholeArea) {
 // out here, and no robot shape is on the line from the camera (the shapes posed at the posture).
 TEST(ReachZone, AVisibleCellsMarkProjectsInsideTheImageAndIsNotBlocked) {
   skills::ReachZoneOptions o;
-  o.cell_m = 0.005;
-  o.extent_m = 0.08;
-  const HeadAngles head{-1.30, 0.33, -0.2};  // the LF locate pose of behaviors/reach_mark.yaml
+  o.cell_m = 0.01;
+  o.extent_m = 0.25;
+  // Aimed 13-25 cm ahead of the LF paw: a view with room for whole marks.
+  const HeadAngles head{-0.6, 0.3, 0.0};
   o.head_poses = {head};
   const skills::ReachZone zone =
       skills::compute_reach_zone(*model(), crouch(), skills::solvers_of(stages()), o);
@@ -230,7 +231,7 @@ TEST(ReachZone, AVisibleCellsMarkProjectsInsideTheImageAndIsNotBlocked) {
     }
   }
   EXPECT_GT(visible, 0);
-  // A cell the camera cannot see from this pose: far to the robot's right (the LF pose looks left).
+  // A cell this pose cannot see: beside the RF paw, outboard (it looks ahead and left).
   EXPECT_EQ(
       zone.paws[1].at(zone.paws[1].contact_m + Eigen::Vector2d(0.0, -0.07)) & skills::kVisible, 0);
 }

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // `pawprint reach-zone --config C [--posture P] [--json] [--png FILE] [--cell-mm X]
-//                      [--extent-mm X] [--mark-mm X]`
+//                      [--extent-mm X] [--mark-mm X] [--head T,P,N]...`
 // `pawprint reach-zone --config C --search [--json] [--top N]`
 // The reach zone of a posture (plugins/skills/support/include/pawprint/skills/reach_zone.hpp):
 // per front paw the floor area it can reach (balance shift, the whole lift → hover → lower path by
@@ -36,6 +36,7 @@ struct Options {
   double cell_mm = 2.5;
   double extent_mm = 100.0;
   double mark_mm = 40.0;
+  std::vector<std::string> heads;
   bool json = false;
   bool search = false;
   int top = 5;
@@ -309,6 +310,22 @@ void run(const Options& o) {
   if (hints.margin_m) zo.margin_m = *hints.margin_m;
   if (hints.lift_m) zo.path.lift_m = *hints.lift_m;
   if (hints.press_m) zo.path.press_m = *hints.press_m;
+  for (const std::string& h : o.heads) {
+    HeadAngles a;
+    if (std::sscanf(h.c_str(), "%lf,%lf,%lf", &a.tilt_rad, &a.pan_rad, &a.nod_rad) != 3) {
+      throw cli::CommandExit{2, "--head " + h + ": expected TILT,PAN,NOD (radians)"};
+    }
+    const std::pair<JointId, double> parts[] = {{JointId::head_tilt, a.tilt_rad},
+                                                {JointId::head_pan, a.pan_rad},
+                                                {JointId::head_nod, a.nod_rad}};
+    for (const auto& [joint, q] : parts) {
+      if (!robot->limits(joint).contains(q)) {
+        throw cli::CommandExit{
+            2, "--head " + h + ": " + std::string(joint_name(joint)) + " outside its limits"};
+      }
+    }
+    zo.head_poses.push_back(a);
+  }
   if (o.search) {
     run_search(o, *robot, solvers, zo);
     return;
@@ -344,6 +361,9 @@ void setup(CLI::App& app) {
   cmd->add_option("--mark-mm", o->mark_mm, "mark size (mm; seen whole: its circumscribed disc)")
       ->check(CLI::Range(1.0, 200.0))
       ->capture_default_str();
+  cmd->add_option("--head", o->heads,
+                  "TILT,PAN,NOD (rad): see only from these head poses (repeatable; default: any "
+                  "pose inside the head limits)");
   cmd->add_option("--png", o->png, "write the top-view picture here");
   cmd->add_flag("--search", o->search, "search stances for the largest usable zone per paw");
   cmd->add_option("--top", o->top, "--search: how many stances to report")

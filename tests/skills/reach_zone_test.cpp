@@ -5,6 +5,7 @@
 // shapes (body_shapes.hpp). And `pawprint reach-zone` run as a user would.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -254,6 +255,21 @@ TEST(ReachZone, BadPosturesAreClearErrors) {
     ADD_FAILURE() << "no error";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("not on one plane"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ReachZone, ADescriptionWithoutShapesNamesTheMissingOnes) {
+  RobotDescription d = model()->description();
+  d.shapes.erase(std::remove_if(d.shapes.begin(), d.shapes.end(),
+                                [](const LinkShape& s) { return s.name == "lf_shank"; }),
+                 d.shapes.end());
+  const RobotModel without(d);
+  try {
+    skills::compute_reach_zone(without, crouch(), skills::solvers_of(stages()), {});
+    ADD_FAILURE() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("lf_shank"), std::string::npos) << e.what();
+    EXPECT_EQ(std::string(e.what()).find("rf_shank"), std::string::npos) << e.what();
   }
 }
 

@@ -8,8 +8,9 @@
 // The posture defaults to the one the config's behaviour starts in (the `posture` of its initial
 // state's parameters), else the description's default. The reach path's lift/press and the
 // balance margin come from the behaviour's locate_mark state when it has one.
-// --search: the stance search (body height, pitch, front and hind paw positions; stance_search
-// below). Exit 0 when both paws have a usable area, 1 when one is empty, 2 for bad input.
+// --search: the stance search (body height, pitch, front and hind paw positions;
+// pawprint/skills/stance_search.hpp), its grid replaced by --heights-mm ... --hind-x-mm. Exit 0
+// when both paws have a usable area, 1 when one is empty, 2 for bad input.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -36,11 +37,21 @@ struct Options {
   double cell_mm = 2.5;
   double extent_mm = 100.0;
   double mark_mm = 40.0;
+  double px_per_m = 2500.0;
   std::vector<std::string> heads;
   bool json = false;
   bool search = false;
   int top = 5;
+  // --search grid (empty: the defaults of stance_search.hpp).
+  std::vector<double> heights_mm, pitches_rad, front_x_mm, front_out_mm, hind_x_mm;
 };
+
+std::vector<double> metres(const std::vector<double>& mm, const std::vector<double>& fallback) {
+  if (mm.empty()) return fallback;
+  std::vector<double> out;
+  for (double v : mm) out.push_back(v * 1e-3);
+  return out;
+}
 
 /// What the behaviour definition of the config says: the initial state's posture, locate_mark's
 /// path and margin. Missing pieces stay empty; this never fails (the pipeline loaded already).
@@ -135,7 +146,7 @@ void run_zone(const Options& o, const RobotModel& robot, const skills::SolverLoo
   zone.posture = posture;
   if (!o.png.empty()) {
     try {
-      vision::write_image(o.png, skills::draw_reach_zone(zone));
+      vision::write_image(o.png, skills::draw_reach_zone(zone, {}, {}, o.px_per_m));
     } catch (const std::exception& e) {
       throw cli::CommandExit{2, e.what()};
     }
@@ -169,8 +180,14 @@ void run_zone(const Options& o, const RobotModel& robot, const skills::SolverLoo
       }
       paws.push_back(p);
     }
+    nlohmann::json feet = nlohmann::json::object();
+    for (const Leg leg : kAllLegs) {
+      feet[std::string(leg_name(leg))] =
+          v2(zone.floor.to_2d(zone.stance.contact_m[static_cast<std::size_t>(leg)]));
+    }
     cli::print_json({{"config", o.config},
                      {"posture", posture},
+                     {"feet_floor_m", feet},
                      {"posture_from", source},
                      {"body_height_m", zone.stance.body_height_m},
                      {"pitch_rad", zone.stance.pitch_rad},
@@ -226,6 +243,11 @@ void run_search(const Options& o, const RobotModel& robot, const skills::SolverL
   so.zone = zo;
   so.keep = o.top;
   so.fine_cell_m = zo.cell_m;
+  so.body_heights_m = metres(o.heights_mm, so.body_heights_m);
+  if (!o.pitches_rad.empty()) so.pitches_rad = o.pitches_rad;
+  so.front_x_m = metres(o.front_x_mm, so.front_x_m);
+  so.front_out_m = metres(o.front_out_mm, so.front_out_m);
+  so.hind_x_m = metres(o.hind_x_mm, so.hind_x_m);
   so.progress = [](std::size_t done, std::size_t total) {
     if (done % 100 == 0 || done == total) {
       std::fprintf(stderr, "\rstance search: %zu / %zu", done, total);
@@ -365,10 +387,26 @@ void setup(CLI::App& app) {
                   "TILT,PAN,NOD (rad): see only from these head poses (repeatable; default: any "
                   "pose inside the head limits)");
   cmd->add_option("--png", o->png, "write the top-view picture here");
+  cmd->add_option("--png-px-per-m", o->px_per_m, "the picture's scale (pixels per metre)")
+      ->check(CLI::Range(200.0, 20000.0))
+      ->capture_default_str();
   cmd->add_flag("--search", o->search, "search stances for the largest usable zone per paw");
   cmd->add_option("--top", o->top, "--search: how many stances to report")
       ->check(CLI::Range(1, 50))
       ->capture_default_str();
+  cmd->add_option("--heights-mm", o->heights_mm, "--search: body heights (mm), comma-separated")
+      ->delimiter(',');
+  cmd->add_option("--pitches-rad", o->pitches_rad, "--search: nose-down pitches (rad)")
+      ->delimiter(',');
+  cmd->add_option("--front-x-mm", o->front_x_mm,
+                  "--search: front contacts ahead of their J1 anchor (mm)")
+      ->delimiter(',');
+  cmd->add_option("--front-out-mm", o->front_out_mm,
+                  "--search: front contacts outward of the zero pose's (mm)")
+      ->delimiter(',');
+  cmd->add_option("--hind-x-mm", o->hind_x_mm,
+                  "--search: hind contacts behind the body origin (mm)")
+      ->delimiter(',');
   cmd->add_flag("--json", o->json, "machine-readable output");
   cmd->callback([o] { run(*o); });
 }

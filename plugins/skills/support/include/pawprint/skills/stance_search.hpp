@@ -33,12 +33,13 @@ std::optional<JointVector> build_stance(const RobotModel& model, const StancePar
                                         const JointVector& seed, std::string* why = nullptr);
 
 struct StanceSearchOptions {
-  std::vector<double> body_heights_m{0.075, 0.08,  0.085, 0.09,  0.095,
-                                     0.10,  0.105, 0.11,  0.115, 0.12};
-  std::vector<double> pitches_rad{0.0, 0.05, 0.10, 0.15, 0.20, 0.25, 0.30};
+  // The default grid (`pawprint reach-zone --search`); the command's --heights-mm, --pitches-rad,
+  // --front-x-mm, --front-out-mm and --hind-x-mm replace these lists.
+  std::vector<double> body_heights_m{0.075, 0.08, 0.085, 0.09, 0.095, 0.10, 0.105, 0.11};
+  std::vector<double> pitches_rad{0.0, 0.05, 0.10, 0.15, 0.20, 0.25};
   std::vector<double> front_x_m{0.0, 0.01, 0.02, 0.03, 0.04, 0.05, 0.06, 0.07, 0.08};
-  std::vector<double> front_out_m{0.0, 0.01};
-  std::vector<double> hind_x_m{0.01, 0.02, 0.04, 0.06, 0.08};
+  std::vector<double> front_out_m{0.0, 0.01, 0.02};
+  std::vector<double> hind_x_m{0.02, 0.04, 0.06, 0.08};
   double balance_margin_m = 0.015;  ///< COM margin inside the four feet's polygon
   double coarse_cell_m = 0.01;
   double fine_cell_m = 0.0025;

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // The decision of locate_mark, apart from the plugin so tests can call it directly: given the
-// averaged floor target, which front paw reaches it (kinematics' choose_reaching_paw: balance
-// shift exists, exact IK ok after it), confirmed by the configured reach instance of that leg
-// along the whole path reach_paw will take.
+// averaged floor target, which front paw reaches it: skills::check_paw_reach (reach_zone.hpp, the
+// one home of that test, which the reach zone uses too): balance shift exists, exact IK ok after
+// it, and the configured reach instance of that leg solves the whole path reach_paw will take.
 #pragma once
 
 #include <optional>
@@ -22,8 +22,8 @@ struct PawDecision {
   std::string reason;
 };
 
-/// The nearest front paw that can be lifted with a balance shift of `margin_m` (kinematics'
-/// choose_reaching_paw) and whose whole reach path after that shift (skills::plan_reach_path, the
+/// The nearest front paw for which skills::check_paw_reach holds: it can be lifted with a balance
+/// shift of `margin_m`, and its whole reach path after that shift (skills::plan_reach_path, the
 /// one reach_paw executes: `path` gives its lift and press; start, normal and target are filled in
 /// here) is solvable by the configured reach instance; otherwise the other paw; otherwise none,
 /// with the reason (naming the failing path segment). `stages` supplies the reach instances
@@ -36,7 +36,7 @@ PawDecision decide_paw(const RobotModel& model, const StageAccess& stages,
 
 /// Head tilt and pan (nod fixed at `nod_rad`) that put `target_m` (body frame) on the camera's
 /// optical axis, within the head's joint limits (the closest the limits allow). Gauss–Newton on
-/// the head-chain kinematics, starting from `start`.
+/// the head-chain kinematics, starting from `start`. (skills::look_at, which the zone uses.)
 HeadAngles look_at(const RobotModel& model, const Eigen::Vector3d& target_m,
                    const HeadAngles& start, double nod_rad);
 

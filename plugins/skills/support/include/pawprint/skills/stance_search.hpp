@@ -6,6 +6,7 @@
 // `pawprint reach-zone --search` runs it.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <functional>
 #include <optional>

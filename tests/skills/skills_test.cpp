@@ -17,8 +17,10 @@
 #include "pawprint/kinematics/stance.hpp"
 #include "pawprint/locate_mark/locate_core.hpp"  // plugins/skills/locate_mark
 #include "pawprint/runtime/registry.hpp"
+#include "pawprint/skills/posture_transition.hpp"
 #include "pawprint/skills/skill_support.hpp"
 #include "robot_fixture.hpp"
+#include "tucked_stance.hpp"
 
 namespace pawprint {
 namespace {
@@ -132,8 +134,10 @@ JointVector crouched() {
 TEST(GoToPosture, ReachesThePostureWithoutExceedingTheSpeedLimit) {
   const JointVector start = crouched();
   Harness h(start);
+  // The joint trajectory (transition: joints); the planted transition is tested below.
   auto skill = make_skill("go_to_posture", {{"max_speed_rad_s", 0.7},
-                                            {"head_rad", std::vector<double>{-0.8, 0.2, 0.1}}});
+                                            {"head_rad", std::vector<double>{-0.8, 0.2, 0.1}},
+                                            {"transition", std::string("joints")}});
   const SkillResult r = h.run(*skill, 500);
   ASSERT_EQ(r.status, BehaviorStatus::succeeded);
   JointVector expected = model()->default_posture();
@@ -149,6 +153,186 @@ TEST(GoToPosture, ReachesThePostureWithoutExceedingTheSpeedLimit) {
   EXPECT_GT(h.worst_speed_ratio(start, 0.7), 0.8);
   // The knees had to move 1.0 − 0.5236 rad: at ≤ 0.7 rad/s that takes ≥ 0.68 s.
   EXPECT_GE(h.tick_count * h.period, 0.476 / 0.7);
+}
+
+// --- go_to_posture's transitions ---------------------------------------------------------------
+
+/// Each foot's contact in floor coordinates relative to the front paws' mean contact, from the
+/// forward kinematics and the stance of `q` (the anchor of posture_transition.hpp: the front
+/// paws' mean stays put, heading along the LF–RF line's normal).
+std::array<Eigen::Vector2d, 4> feet_from_front_anchor(const JointVector& q) {
+  const Stance st = compute_stance(*model(), q);
+  const FloorFrame f = floor_frame(st.floor);
+  std::array<Eigen::Vector2d, 4> p;
+  for (Leg l : kAllLegs) {
+    p[static_cast<std::size_t>(l)] =
+        f.to_2d(model()->foot_point(l, leg_angles(q, l), FootPoint::ball_centre) -
+                model()->ball_radius_m() * st.floor.normal);
+  }
+  const Eigen::Vector2d lf = p[0], rf = p[1];
+  const Eigen::Vector2d across = (lf - rf).normalized();  // left, along the floor
+  const Eigen::Vector2d forward(across.y(), -across.x());
+  std::array<Eigen::Vector2d, 4> out;
+  for (std::size_t i = 0; i < 4; ++i) {
+    const Eigen::Vector2d d = p[i] - 0.5 * (lf + rf);
+    out[i] = Eigen::Vector2d(d.dot(forward), d.dot(across));
+  }
+  return out;
+}
+
+JointVector crouch_goal() {
+  JointVector q = model()->posture("reach_crouch");
+  set_head_angles(q, HeadAngles{-0.35, 0.0, -0.2});
+  return q;
+}
+
+/// The millimetres the reason gives for `leg` ("LH 52.3 mm"), or −1 if it does not name it.
+double reported_mm(const std::string& reason, Leg leg) {
+  const std::string name = std::string(leg_name(leg)) + " ";
+  const auto at = reason.find(name);
+  if (at == std::string::npos) return -1.0;
+  return std::stod(reason.substr(at + name.size()));
+}
+
+TEST(GoToPosture, JointsModeReportsTheFeetThatWouldSlideToTheCrouch) {
+  // Truth: where each foot stands relative to the front paws at both ends (FK + stance). The path
+  // length over the floor is at least the distance between its ends.
+  const JointVector start = model()->default_posture();
+  const JointVector goal = crouch_goal();
+  const auto a = feet_from_front_anchor(start), b = feet_from_front_anchor(goal);
+  Harness h(start);
+  auto skill = make_skill("go_to_posture", {{"posture", std::string("reach_crouch")},
+                                            {"head_rad", std::vector<double>{-0.35, 0.0, -0.2}},
+                                            {"transition", std::string("joints")}});
+  const SkillResult r = h.run(*skill, 1000);
+  ASSERT_EQ(r.status, BehaviorStatus::succeeded);
+  for (Leg l : kAllLegs) {
+    const auto i = static_cast<std::size_t>(l);
+    const double moved = (b[i] - a[i]).norm();
+    const double mm = reported_mm(r.reason, l);
+    if (moved > 0.003) {
+      ASSERT_GT(mm, 0.0) << leg_name(l) << " moves " << moved * 1e3 << " mm: " << r.reason;
+      EXPECT_GE(mm, moved * 1e3 - 0.05) << leg_name(l);
+      EXPECT_LE(mm, moved * 1e3 * 1.5) << leg_name(l);
+    } else {
+      EXPECT_LT(mm, 0.0) << leg_name(l) << " moves " << moved * 1e3 << " mm: " << r.reason;
+    }
+  }
+  // The crouch moves the hind paws 13 mm closer to the front paws: the hind feet are named.
+  EXPECT_GT((b[2] - a[2]).norm(), 0.01);
+  EXPECT_GT(reported_mm(r.reason, Leg::LH), 10.0) << r.reason;
+  EXPECT_GT(reported_mm(r.reason, Leg::RH), 10.0) << r.reason;
+  EXPECT_LT(reported_mm(r.reason, Leg::LF), 0.0) << r.reason;
+  // Joints mode is a plain joint interpolation: it ends on the goal.
+  for (std::size_t j = 0; j < kJointCount; ++j) {
+    if (head_and_leg_joints()[j]) {
+      EXPECT_NEAR(h.sensors.joint_rad[j], goal[j], 1e-9);
+    }
+  }
+}
+
+TEST(GoToPosture, NoFootNamedWhenTheLegsDoNotMove) {
+  Harness h(model()->default_posture());
+  auto skill = make_skill("go_to_posture", {{"head_rad", std::vector<double>{-0.8, 0.2, 0.1}}});
+  const SkillResult r = h.run(*skill, 500);
+  ASSERT_EQ(r.status, BehaviorStatus::succeeded);
+  EXPECT_NE(r.reason.find("no foot would slide"), std::string::npos) << r.reason;
+}
+
+/// Runs go_to_posture planted from the default stand to `goal` on the perfect robot and checks,
+/// from the forward kinematics of every commanded tick: at least three feet on the floor, the
+/// centre of mass inside the others when one is up, no foot on the floor ever moving relative to
+/// the front paws (which must keep their distance), each foot that moves doing so only while it
+/// is off the floor (one step each), and the end on the goal.
+void expect_planted_transition(const JointVector& goal,
+                               const std::map<std::string, ParamValue>& params,
+                               const std::vector<Leg>& expected_steppers) {
+  const JointVector start = model()->default_posture();
+  Harness h(start);
+  auto skill = make_skill("go_to_posture", params);
+  const SkillResult r = h.run(*skill, 4000);
+  ASSERT_EQ(r.status, BehaviorStatus::succeeded) << r.reason;
+  for (Leg l : expected_steppers) {
+    EXPECT_NE(r.reason.find(std::string(leg_name(l)) + " "), std::string::npos) << r.reason;
+  }
+  EXPECT_NE(r.reason.find("steps "), std::string::npos) << r.reason;
+  for (std::size_t j = 0; j < kJointCount; ++j) {
+    if (head_and_leg_joints()[j]) {
+      EXPECT_NEAR(h.sensors.joint_rad[j], goal[j], 1e-9) << j;
+    }
+  }
+  EXPECT_LE(h.worst_speed_ratio(start, 1.0), 1.0 + 1e-9);
+
+  std::array<Eigen::Vector2d, 4> last = feet_from_front_anchor(start);
+  std::array<int, 4> lifts{};
+  std::array<bool, 4> was_up{};
+  std::array<double, 4> drift{};
+  const auto dist = [](const std::array<Eigen::Vector2d, 4>& p) { return (p[0] - p[1]).norm(); };
+  const double front_gap = dist(last);
+  double worst_front_gap = 0.0, worst_margin = 1.0;
+  for (const JointVector& q : h.sent) {
+    const Stance st = compute_stance(*model(), q);
+    const auto now = feet_from_front_anchor(q);
+    worst_front_gap = std::max(worst_front_gap, std::fabs(dist(now) - front_gap));
+    int up = 0;
+    for (Leg l : kAllLegs) {
+      const auto i = static_cast<std::size_t>(l);
+      const bool is_up = st.clearance_m[i] > skills::kOnFloorClearanceM;
+      if (is_up) {
+        ++up;
+        if (!was_up[i]) ++lifts[i];
+        worst_margin = std::min(worst_margin, compute_balance(*model(), q, l).margin_m);
+      } else {
+        // A foot that just landed starts anew where it landed.
+        if (!was_up[i]) drift[i] = std::max(drift[i], (now[i] - last[i]).norm());
+        last[i] = now[i];
+      }
+      was_up[i] = is_up;
+    }
+    EXPECT_LE(up, 1);
+  }
+  EXPECT_LT(worst_front_gap, 1e-4) << "the front paws' distance changed";
+  const auto end = feet_from_front_anchor(goal);
+  for (Leg l : kAllLegs) {
+    const auto i = static_cast<std::size_t>(l);
+    const bool steps =
+        std::find(expected_steppers.begin(), expected_steppers.end(), l) != expected_steppers.end();
+    EXPECT_EQ(lifts[i], steps ? 1 : 0) << leg_name(l);
+    // Between ticks on the floor a foot moves at most what the last body move absorbs (< 3 mm
+    // in total, spread over the move), never by a slide of its own.
+    EXPECT_LT(drift[i], 0.0005) << leg_name(l);
+    EXPECT_LT((last[i] - end[i]).norm(), 1e-6) << leg_name(l);
+  }
+  if (!expected_steppers.empty()) {
+    EXPECT_GT(worst_margin, 0.010);
+  }
+  std::printf("[ planted  ] %s; %.2f s\n", r.reason.c_str(), h.tick_count * h.period);
+}
+
+TEST(GoToPosture, PlantedStepsTheHindFeetIntoTheCrouch) {
+  expect_planted_transition(crouch_goal(),
+                            {{"posture", std::string("reach_crouch")},
+                             {"head_rad", std::vector<double>{-0.35, 0.0, -0.2}}},
+                            {Leg::LH, Leg::RH});
+}
+
+TEST(GoToPosture, PlantedStepsTheHindFeetIntoATuckedStance) {
+  const test::TuckedStance tucked = test::tucked_stance(*model());
+  JointVector goal = model()->default_posture();
+  for (Leg l : kAllLegs) set_leg_angles(goal, l, is_front(l) ? tucked.front : tucked.hind);
+  const std::vector<double> front(tucked.front.data(), tucked.front.data() + 3);
+  const std::vector<double> hind(tucked.hind.data(), tucked.hind.data() + 3);
+  expect_planted_transition(goal, {{"front_leg_rad", front}, {"hind_leg_rad", hind}},
+                            {Leg::LH, Leg::RH});
+}
+
+TEST(PostureTransition, AnUnevenTargetIsAClearError) {
+  JointVector goal = model()->default_posture();
+  set_leg_angles(goal, Leg::LF, LegAngles(0.0, 0.0, 1.5));  // a raised paw
+  const skills::PostureTransition t =
+      skills::plan_posture_transition(*model(), model()->default_posture(), goal);
+  ASSERT_FALSE(t.ok());
+  EXPECT_NE(t.failure.find("not on one plane"), std::string::npos) << t.failure;
 }
 
 TEST(HeadSweep, NotFoundAfterAFullSweepWithinThePanRange) {
@@ -563,7 +747,7 @@ TEST(SkillPorts, EverySkillWritesExactlyTheKeysItDeclares) {
   {
     Harness h(crouched());
     auto skill = make_skill("go_to_posture");
-    ASSERT_EQ(h.run(*skill, 500).status, BehaviorStatus::succeeded);
+    ASSERT_EQ(h.run(*skill, 4000).status, BehaviorStatus::succeeded);
     expect_writes_match_ports("go_to_posture", {}, h.blackboard);
   }
   {

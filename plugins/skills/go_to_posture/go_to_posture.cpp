@@ -4,17 +4,41 @@
 // angles and leg angles (left and right take the same values: on the ERS-7 a positive angle
 // means "away from the body" on both sides); no joint faster than min(its limit, max_speed_rad_s).
 // Succeeds after holding settle_s.
+//
+// transition: planted (default) keeps every planted foot where it stands on the floor: if the
+// joint interpolation would slide a foot more than slide_tolerance_m, the move is planned by
+// plan_posture_transition (skills/posture_transition.hpp: the front paws stay put, every foot
+// whose place changes by more than that takes a step — weight shift, lift, carry, place, shift
+// back — and the body then moves to the target pose with all feet planted, every leg solved with
+// the exact IK each tick). transition: joints interpolates the joints as before. Either way the
+// feet that the joint interpolation would slide are reported (outcome reason and a log line).
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "pawprint/core/settings_schema.hpp"
 #include "pawprint/runtime/registry.hpp"
+#include "pawprint/skills/posture_transition.hpp"
 #include "pawprint/skills/skill_support.hpp"
 
 namespace pawprint::go_to_posture {
 namespace {
+
+spdlog::logger& logger() {
+  static std::shared_ptr<spdlog::logger> instance = [] {
+    if (auto existing = spdlog::get("go_to_posture")) return existing;
+    return spdlog::stderr_color_mt("go_to_posture");
+  }();
+  return *instance;
+}
+
+enum class Transition { planted, joints };
 
 struct GoToPostureSettings {
   std::string posture;  ///< empty: the description's default posture
@@ -23,6 +47,11 @@ struct GoToPostureSettings {
   std::vector<double> hind_leg_rad;
   double max_speed_rad_s = 1.0;
   double settle_s = 0.3;
+  Transition transition = Transition::planted;
+  double slide_tolerance_m = 0.003;
+  double step_lift_m = 0.02;
+  double margin_m = 0.015;
+  double max_lower_m = 0.04;
 };
 
 class GoToPosture final : public Skill {
@@ -46,12 +75,33 @@ class GoToPosture final : public Skill {
         .range(0.01, 10.0);
     s.number("settle_s", &S::settle_s, "hold the posture this long before succeeding")
         .range(0.0, 60.0);
+    s.choice("transition", &S::transition,
+             {{"planted", Transition::planted}, {"joints", Transition::joints}},
+             "planted: no planted foot slides on the floor (front paws stay put; a foot whose "
+             "place changes by more than slide_tolerance_m steps: weight shift, lift, carry, "
+             "place; then the body moves with all feet planted, exact IK every tick); joints: "
+             "interpolate the joint angles (feet may slide; they are reported)");
+    s.number("slide_tolerance_m", &S::slide_tolerance_m,
+             "a foot that would move less than this over the floor stays planted (planted), or "
+             "is not reported (joints)")
+        .range(0.0, 0.05);
+    s.number("step_lift_m", &S::step_lift_m,
+             "planted: how high a stepping foot's ball is lifted (lowered to 10 mm if the limits "
+             "need it)")
+        .range(0.01, 0.06);
+    s.number("margin_m", &S::margin_m,
+             "planted: centre-of-mass margin inside the other three feet while a foot steps")
+        .range(0.0, 0.1);
+    s.number("max_lower_m", &S::max_lower_m,
+             "planted: how far the weight shift may lower the body if the legs are too straight")
+        .range(0.0, 0.1);
     return s;
   }
   static ParamSchema schema() { return settings_schema().schema(); }
   static const char* description() {
-    return "move smoothly (speed-limited) to a posture of the robot description and head angles; "
-           "outcome: succeeded";
+    return "move smoothly (speed-limited) to a posture of the robot description and head angles, "
+           "stepping feet whose place changes instead of dragging them (transition: planted); "
+           "reports the feet a joint interpolation would slide; outcome: succeeded";
   }
   static SkillPorts ports() {
     return SkillPorts()
@@ -63,18 +113,73 @@ class GoToPosture final : public Skill {
   SkillResult tick(SkillTick& t) override {
     const RobotModel& model = skills::robot_of(*this);
     if (!planned_) {
-      const std::string& posture = settings_.posture;
-      JointVector goal =
-          model.posture(posture.empty() ? model.description().default_posture : posture);
-      if (head_) set_head_angles(goal, *head_);
-      for (Leg leg : kAllLegs) {
-        const auto& legs = is_front(leg) ? front_ : hind_;
-        if (legs) set_leg_angles(goal, leg, *legs);
-      }
-      trajectory_ = JointTrajectory(model, skills::commanded_joints(t), goal, head_and_leg_joints(),
-                                    settings_.max_speed_rad_s);
+      plan(t, model);
       planned_ = true;
     }
+    return plan_ ? tick_planted(t, model) : tick_joints(t, model);
+  }
+
+ private:
+  void plan(SkillTick& t, const RobotModel& model) {
+    const std::string& posture = settings_.posture;
+    JointVector goal =
+        model.posture(posture.empty() ? model.description().default_posture : posture);
+    if (head_) set_head_angles(goal, *head_);
+    for (Leg leg : kAllLegs) {
+      const auto& legs = is_front(leg) ? front_ : hind_;
+      if (legs) set_leg_angles(goal, leg, *legs);
+    }
+    const JointVector start = skills::commanded_joints(t);
+    const double tol = settings_.slide_tolerance_m;
+    const std::string sliding =
+        skills::describe_slides(skills::joint_path_slides(model, start, goal), tol);
+    char tol_mm[32];
+    std::snprintf(tol_mm, sizeof tol_mm, "%.1f mm", tol * 1e3);
+    const std::string slide_report =
+        sliding.empty()
+            ? std::string("no foot would slide more than ") + tol_mm + " along the joint path"
+            : std::string("feet that slide more than ") + tol_mm +
+                  " on the floor along the joint path: " + sliding;
+    plan_.reset();
+    summary_ = slide_report;
+    if (settings_.transition == Transition::planted && !sliding.empty()) {
+      skills::TransitionOptions o;
+      o.planted_tolerance_m = tol;
+      o.margin_m = settings_.margin_m;
+      o.max_lower_m = settings_.max_lower_m;
+      o.lift_m = settings_.step_lift_m;
+      o.min_lift_m = std::min(0.01, o.lift_m);
+      skills::PostureTransition p = skills::plan_posture_transition(model, start, goal, o);
+      if (p.ok()) {
+        plan_ = std::move(p);
+        summary_ = "planted transition: " + plan_->summary() +
+                   "; joint interpolation would have "
+                   "slid " +
+                   sliding;
+        phase_durations_.clear();
+        for (const skills::TransitionPhase& ph : plan_->phases) {
+          // Straight lines in space are not straight in joint space: 1.3× margin for the bend.
+          phase_durations_.push_back(1.3 * motion_duration_s(model, ph.joints_from, ph.joints_to,
+                                                             leg_joints(),
+                                                             settings_.max_speed_rad_s, 0.3));
+        }
+        phase_ = 0;
+        phase_start_s_ = 0.0;
+        planted_goal_ = goal;
+        head_trajectory_ =
+            JointTrajectory(model, start, goal, head_joints(), settings_.max_speed_rad_s);
+        logger().info("{}: {}", context().instance, summary_);
+        return;
+      }
+      summary_ = "planted transition impossible (" + p.failure + "), moved the joints instead; " +
+                 slide_report;
+    }
+    if (!sliding.empty()) logger().warn("{}: {}", context().instance, summary_);
+    trajectory_ =
+        JointTrajectory(model, start, goal, head_and_leg_joints(), settings_.max_speed_rad_s);
+  }
+
+  SkillResult tick_joints(SkillTick& t, const RobotModel& model) {
     const JointVector sent =
         skills::send_joints(t, model, trajectory_.at(t.time_in_state_s), head_and_leg_joints(),
                             settings_.max_speed_rad_s, context().instance);
@@ -84,7 +189,51 @@ class GoToPosture final : public Skill {
       if (head_and_leg_joints()[i])
         there = there && std::fabs(sent[i] - trajectory_.goal()[i]) < 1e-9;
     }
-    return there && t.time_in_state_s >= end ? SkillResult::succeeded() : SkillResult::running();
+    return there && t.time_in_state_s >= end ? SkillResult::succeeded(summary_)
+                                             : SkillResult::running();
+  }
+
+  SkillResult tick_planted(SkillTick& t, const RobotModel& model) {
+    const double now = t.time_in_state_s;
+    const JointVector commanded = skills::commanded_joints(t);
+    JointVector q = commanded;
+    const JointVector head = head_trajectory_.at(now);
+    for (std::size_t i = 0; i < kJointCount; ++i) {
+      if (head_joints()[i]) q[i] = head[i];
+    }
+    const auto& phases = plan_->phases;
+    double s = 1.0;
+    if (phase_ < phases.size()) {
+      // A foot leaves the floor only once the head (part of the centre of mass the weight shift
+      // was planned with) is where the plan has it.
+      if (!phases[phase_].moves_body && !head_trajectory_.done(now)) phase_start_s_ = now;
+      s = smoothstep((now - phase_start_s_) / phase_durations_[phase_]);
+      const JointVector legs = plan_->joints_at(model, phase_, s, commanded);
+      for (Leg leg : kAllLegs) set_leg_angles(q, leg, leg_angles(legs, leg));
+    }
+    const JointVector sent = skills::send_joints(t, model, q, head_and_leg_joints(),
+                                                 settings_.max_speed_rad_s, context().instance);
+    if (phase_ < phases.size()) {
+      const JointVector& end = phases[phase_].joints_to;
+      double off = 0.0;
+      for (std::size_t i = 0; i < kJointCount; ++i) {
+        if (leg_joints()[i]) off = std::max(off, std::fabs(sent[i] - end[i]));
+      }
+      if (s >= 1.0 && off < 1e-6) {
+        ++phase_;
+        phase_start_s_ = now;
+        if (phase_ == phases.size()) done_s_ = now;
+      }
+      return SkillResult::running();
+    }
+    const JointVector& goal = planted_goal_;
+    bool there = true;
+    for (std::size_t i = 0; i < kJointCount; ++i) {
+      if (head_and_leg_joints()[i]) there = there && std::fabs(sent[i] - goal[i]) < 1e-9;
+    }
+    return there && now >= std::max(done_s_, head_trajectory_.duration_s()) + settings_.settle_s
+               ? SkillResult::succeeded(summary_)
+               : SkillResult::running();
   }
 
  protected:
@@ -102,7 +251,10 @@ class GoToPosture final : public Skill {
     front_ = leg_angles_of(settings_.front_leg_rad, "front_leg_rad");
     hind_ = leg_angles_of(settings_.hind_leg_rad, "hind_leg_rad");
   }
-  void on_activate() override { planned_ = false; }
+  void on_activate() override {
+    planned_ = false;
+    plan_.reset();
+  }
 
  private:
   static std::optional<LegAngles> leg_angles_of(const std::vector<double>& v,
@@ -115,7 +267,16 @@ class GoToPosture final : public Skill {
   std::optional<LegAngles> front_, hind_;
   std::optional<HeadAngles> head_;
   bool planned_ = false;
-  JointTrajectory trajectory_;
+  std::string summary_;
+  JointTrajectory trajectory_;  ///< joints mode (or when no foot would slide)
+  // Planted mode.
+  std::optional<skills::PostureTransition> plan_;
+  std::vector<double> phase_durations_;
+  std::size_t phase_ = 0;
+  double phase_start_s_ = 0.0;
+  double done_s_ = 0.0;
+  JointVector planted_goal_{};
+  JointTrajectory head_trajectory_;
 };
 
 }  // namespace

@@ -1,6 +1,8 @@
 # pawprint_skill_support: what the skill plugins share (not a plugin): the commanded-posture
 # helpers, the reach path (lift, hover, lower) that locate_mark checks and reach_paw follows, and
-# the reach_mark behaviour's blackboard keys. External skills may link it too.
+# the reach_mark behaviour's blackboard keys, the planted-feet posture transition
+# (go_to_posture). External skills may link it too.
 pawprint_add_library(skill_support LAYER support SOURCES src/skill_support.cpp src/reach_path.cpp
+  src/posture_transition.cpp
   INCLUDE ${CMAKE_CURRENT_SOURCE_DIR}/include
   PUBLIC_LIBRARIES pawprint_core pawprint_kinematics)

@@ -7,3 +7,6 @@ pawprint_add_test(test_reach_episode SIMULATOR
 # `ctest -R Issue7CiSample` runs (or skips) it alone.
 pawprint_add_test(test_reach_sample SIMULATOR SOURCES reach_sample_test.cpp
   LIBRARIES pawprint_reach_report)
+# go_to_posture's planted-feet transition judged by the simulator's paw positions (~10 s).
+pawprint_add_test(test_posture_transition SIMULATOR SOURCES skill_sequence.cpp
+  posture_transition_test.cpp)

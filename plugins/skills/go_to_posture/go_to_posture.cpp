@@ -16,6 +16,7 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <optional>
@@ -52,6 +53,8 @@ struct GoToPostureSettings {
   double step_lift_m = 0.02;
   double margin_m = 0.015;
   double max_lower_m = 0.04;
+  double track_gain = 0.1;
+  double max_correction_m = 0.006;
 };
 
 class GoToPosture final : public Skill {
@@ -95,6 +98,13 @@ class GoToPosture final : public Skill {
     s.number("max_lower_m", &S::max_lower_m,
              "planted: how far the weight shift may lower the body if the legs are too straight")
         .range(0.0, 0.1);
+    s.number("track_gain", &S::track_gain,
+             "planted: per-tick gain of the correction that moves each foot's commanded ball "
+             "centre until the measured one (joint encoders) is where the plan has it (servo "
+             "sag would splay the feet); 0: off")
+        .range(0.0, 1.0);
+    s.number("max_correction_m", &S::max_correction_m, "planted: largest such correction")
+        .range(0.0, 0.02);
     return s;
   }
   static ParamSchema schema() { return settings_schema().schema(); }
@@ -165,7 +175,8 @@ class GoToPosture final : public Skill {
         }
         phase_ = 0;
         phase_start_s_ = 0.0;
-        planted_goal_ = goal;
+        ideal_ = ideal_previous_ = start;
+        for (auto& c : correction_) c.setZero();
         head_trajectory_ =
             JointTrajectory(model, start, goal, head_joints(), settings_.max_speed_rad_s);
         logger().info("{}: {}", context().instance, summary_);
@@ -195,8 +206,7 @@ class GoToPosture final : public Skill {
 
   SkillResult tick_planted(SkillTick& t, const RobotModel& model) {
     const double now = t.time_in_state_s;
-    const JointVector commanded = skills::commanded_joints(t);
-    JointVector q = commanded;
+    JointVector q = skills::commanded_joints(t);
     const JointVector head = head_trajectory_.at(now);
     for (std::size_t i = 0; i < kJointCount; ++i) {
       if (head_joints()[i]) q[i] = head[i];
@@ -208,17 +218,24 @@ class GoToPosture final : public Skill {
       // was planned with) is where the plan has it.
       if (!phases[phase_].moves_body && !head_trajectory_.done(now)) phase_start_s_ = now;
       s = smoothstep((now - phase_start_s_) / phase_durations_[phase_]);
-      const JointVector legs = plan_->joints_at(model, phase_, s, commanded);
-      for (Leg leg : kAllLegs) set_leg_angles(q, leg, leg_angles(legs, leg));
+      ideal_ = plan_->joints_at(model, phase_, s, ideal_);
+    }
+    track(t, model);
+    for (Leg leg : kAllLegs) {
+      const auto i = static_cast<std::size_t>(leg);
+      const Eigen::Vector3d ball =
+          model.foot_point(leg, leg_angles(ideal_, leg), FootPoint::ball_centre);
+      const IkResult r = model.solve_leg(leg, ball + correction_[i], FootPoint::ball_centre,
+                                         leg_angles(ideal_, leg));
+      set_leg_angles(q, leg, r.ok() ? r.angles_rad : leg_angles(ideal_, leg));
     }
     const JointVector sent = skills::send_joints(t, model, q, head_and_leg_joints(),
                                                  settings_.max_speed_rad_s, context().instance);
+    double off = 0.0;
+    for (std::size_t i = 0; i < kJointCount; ++i) {
+      if (head_and_leg_joints()[i]) off = std::max(off, std::fabs(sent[i] - q[i]));
+    }
     if (phase_ < phases.size()) {
-      const JointVector& end = phases[phase_].joints_to;
-      double off = 0.0;
-      for (std::size_t i = 0; i < kJointCount; ++i) {
-        if (leg_joints()[i]) off = std::max(off, std::fabs(sent[i] - end[i]));
-      }
       if (s >= 1.0 && off < 1e-6) {
         ++phase_;
         phase_start_s_ = now;
@@ -226,14 +243,37 @@ class GoToPosture final : public Skill {
       }
       return SkillResult::running();
     }
-    const JointVector& goal = planted_goal_;
-    bool there = true;
-    for (std::size_t i = 0; i < kJointCount; ++i) {
-      if (head_and_leg_joints()[i]) there = there && std::fabs(sent[i] - goal[i]) < 1e-9;
-    }
-    return there && now >= std::max(done_s_, head_trajectory_.duration_s()) + settings_.settle_s
-               ? SkillResult::succeeded(summary_)
+    return off < 1e-6 &&
+                   now >= std::max(done_s_, head_trajectory_.duration_s()) + settings_.settle_s
+               ? SkillResult::succeeded(summary_ + correction_report())
                : SkillResult::running();
+  }
+
+  /// The loaded servos sag (a few hundredths of a radian), which would splay the planted feet and
+  /// make them slip: each foot's commanded ball centre is corrected (integrally, bounded) until
+  /// the measured one, from the joint encoders, is where the plan has it.
+  void track(const SkillTick& t, const RobotModel& model) {
+    if (settings_.track_gain <= 0.0) return;
+    const JointVector& measured = t.tick.sensors.joint_rad;
+    for (Leg leg : kAllLegs) {
+      const auto i = static_cast<std::size_t>(leg);
+      const Eigen::Vector3d planned =
+          model.foot_point(leg, leg_angles(ideal_previous_, leg), FootPoint::ball_centre);
+      const Eigen::Vector3d actual =
+          model.foot_point(leg, leg_angles(measured, leg), FootPoint::ball_centre);
+      correction_[i] += settings_.track_gain * (planned - actual);
+      const double n = correction_[i].norm();
+      if (n > settings_.max_correction_m) correction_[i] *= settings_.max_correction_m / n;
+    }
+    ideal_previous_ = ideal_;
+  }
+
+  std::string correction_report() const {
+    double worst = 0.0;
+    for (const auto& c : correction_) worst = std::max(worst, c.norm());
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "; sag correction up to %.1f mm per foot", worst * 1e3);
+    return buf;
   }
 
  protected:
@@ -275,7 +315,9 @@ class GoToPosture final : public Skill {
   std::size_t phase_ = 0;
   double phase_start_s_ = 0.0;
   double done_s_ = 0.0;
-  JointVector planted_goal_{};
+  JointVector ideal_{};           ///< the plan's joints now (before the sag correction)
+  JointVector ideal_previous_{};  ///< last tick's, which the measured joints answer
+  std::array<Eigen::Vector3d, 4> correction_;
   JointTrajectory head_trajectory_;
 };
 

@@ -339,7 +339,10 @@ PostureTransition plan_posture_transition(const RobotModel& model, const JointVe
     f.steps = f.distance_m > o.planted_tolerance_m;
   }
   std::string failures;
-  for (const double lambda : {0.0, 0.25, 0.5, 0.75, 1.0}) {
+  // Steps at the target pose first: the less the body moves after a foot is placed, the less
+  // that foot creeps (a planted paw whose shank turns under load tends to roll, which the
+  // simulator shows as a few millimetres; docs/reach_mark.md).
+  for (const double lambda : {1.0, 0.75, 0.5, 0.25, 0.0}) {
     std::string failure;
     if (plan_with_step_pose(model, t, from, to, interpolate(t.body_start, t.body_target, lambda), o,
                             failure)) {

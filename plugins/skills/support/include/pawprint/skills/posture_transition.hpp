@@ -20,9 +20,11 @@
 //   2. per stepping foot: shift the weight off it (shift_for_lift), lift → carry → place
 //      (plan_reach_path with the leg's exact IK; press 0), shift back,
 //   3. body to the target pose (all feet planted): the last point is the target posture.
-// The step pose is the start pose, or if the steps cannot be made there, a pose part of the way
-// to the target (tried in order: 0, 1/4, 1/2, 3/4, 1 of the way); the first with every phase
-// inside the limits along its whole length is used.
+// The step pose is the target pose, or if the steps cannot be made there, a pose part of the way
+// (tried in order: 1, 3/4, 1/2, 1/4, 0 of the way from the start); the first with every phase
+// inside the limits along its whole length is used. The target pose first because a planted foot
+// creeps a little while its shank turns under load (the ball tends to roll): the less the body
+// moves after a foot is placed, the better it stays there.
 #pragma once
 
 #include <array>

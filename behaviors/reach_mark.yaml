@@ -10,8 +10,10 @@ states:
     params:
       posture: reach_crouch         # configs/robots/ers7.yaml: front paws 12 cm ahead, 11 cm below the body origin
       head_rad: [-0.35, 0.0, -0.2]
-      max_speed_rad_s: 1.0
-    timeout_s: 10
+      # transition: planted (the default): the hind paws step 13 mm forward instead of sliding
+      # (docs/reach_mark.md); 2 rad/s keeps it at ≈ 6 s with every foot within 3 mm.
+      max_speed_rad_s: 2.0
+    timeout_s: 15
     transitions:
       - { on: succeeded, to: search }
       - { on: timeout, finish: timed_out }

@@ -83,7 +83,9 @@ class GoToPosture final : public Skill {
              "planted: no planted foot slides on the floor (front paws stay put; a foot whose "
              "place changes by more than slide_tolerance_m steps: weight shift, lift, carry, "
              "place; then the body moves with all feet planted, exact IK every tick); joints: "
-             "interpolate the joint angles (feet may slide; they are reported)");
+             "interpolate the joint angles (feet may slide; they are reported). Planted falls back "
+             "to joints, saying why, when no planted plan exists (e.g. from a deep crouch to the "
+             "straight-legged stand)");
     s.number("slide_tolerance_m", &S::slide_tolerance_m,
              "a foot that would move less than this over the floor stays planted (planted), or "
              "is not reported (joints)")

@@ -190,8 +190,10 @@ JointVector with_head(JointVector q) {
   return q;
 }
 
+// As behaviors/reach_mark.yaml's initialise state does it (2 rad/s).
 TEST(PlantedTransition, DefaultStandToReachCrouch) {
-  expect_planted("crouch", "posture: reach_crouch, head_rad: [-0.35, 0.0, -0.2]",
+  expect_planted("crouch",
+                 "posture: reach_crouch, head_rad: [-0.35, 0.0, -0.2], max_speed_rad_s: 2.0",
                  with_head(test::ers7()->posture("reach_crouch")), kSlideLimitM);
 }
 

@@ -165,9 +165,7 @@ class GoToPosture final : public Skill {
       if (p.ok()) {
         plan_ = std::move(p);
         summary_ = "planted transition: " + plan_->summary() +
-                   "; joint interpolation would have "
-                   "slid " +
-                   sliding;
+                   "; joint interpolation would have slid " + sliding;
         phase_durations_.clear();
         for (const skills::TransitionPhase& ph : plan_->phases) {
           // Straight lines in space are not straight in joint space: 1.3× margin for the bend.

@@ -10,10 +10,15 @@ states:
     params:
       posture: reach_crouch         # configs/robots/ers7.yaml: front paws 12 cm ahead, 11 cm below the body origin
       head_rad: [-0.35, 0.0, -0.2]
-      # transition: planted (the default): the hind paws step 13 mm forward instead of sliding
-      # (docs/reach_mark.md); 2 rad/s keeps it at ≈ 6 s with every foot within 3 mm.
-      max_speed_rad_s: 2.0
-    timeout_s: 15
+      max_speed_rad_s: 1.0
+      # joints: the joint trajectory this behaviour's eval band and tables were measured with (it
+      # drags the paws: go_to_posture logs "LH 13.4 mm, RH 13.4 mm"). `transition: planted`
+      # steps the hind paws instead (docs/reach_mark.md) but moves where the robot stands
+      # relative to the band: CI sample median 3.9 → 4.5 mm, over its 4.0 mm bound, and +4 s;
+      # switch once the band comes from the computed zone (issue 14). Planted needs
+      # max_speed_rad_s 2.0 and timeout_s 15 here.
+      transition: joints
+    timeout_s: 10
     transitions:
       - { on: succeeded, to: search }
       - { on: timeout, finish: timed_out }

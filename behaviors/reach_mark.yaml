@@ -11,6 +11,13 @@ states:
       posture: reach_crouch         # configs/robots/ers7.yaml: front paws 12 cm ahead, 11 cm below the body origin
       head_rad: [-0.35, 0.0, -0.2]
       max_speed_rad_s: 1.0
+      # joints: the joint trajectory this behaviour's eval band and tables were measured with (it
+      # drags the paws: go_to_posture logs "LH 13.4 mm, RH 13.4 mm"). `transition: planted`
+      # steps the hind paws instead (docs/reach_mark.md) but moves where the robot stands
+      # relative to the band: CI sample median 3.9 → 4.5 mm, over its 4.0 mm bound, and +4 s;
+      # switch once the band comes from the computed zone (issue 14). Planted needs
+      # max_speed_rad_s 2.0 and timeout_s 15 here.
+      transition: joints
     timeout_s: 10
     transitions:
       - { on: succeeded, to: search }

@@ -68,5 +68,6 @@ states:
     timeout_s: 15
     transitions:
       - { on: succeeded, finish: succeeded }
+      - { on: missed, finish: missed }  # its own measurement cannot justify success (reason: the numbers)
       - { on: unreachable, finish: unreachable }
       - { on: timeout, finish: timed_out }

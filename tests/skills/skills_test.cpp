@@ -259,6 +259,8 @@ TEST(LocateMark, AveragesTheMappedFramesAndWritesTheBlackboard) {
   ASSERT_EQ(r.status, BehaviorStatus::succeeded) << r.reason;
   EXPECT_EQ(h.tick_count, 4u);
   EXPECT_LT((h.blackboard.get(skills::key::kTarget) - truth).norm(), 1e-12);
+  // The frames' spread: each is (n, -n) off the mean, n = 4, 2, 4, 2 mm: RMS sqrt(2 * 10) mm.
+  EXPECT_NEAR(h.blackboard.get(skills::key::kTargetSpread), std::sqrt(20.0) * 1e-3, 1e-12);
   EXPECT_EQ(h.blackboard.get(skills::key::kLeg), Leg::RF);
   EXPECT_EQ(h.blackboard.get(skills::key::kSolver), "right_front");
 }
@@ -343,11 +345,12 @@ TEST(ShiftWeight, PutsTheComInsideTheTriangleWithTheMarginWithoutMovingAFoot) {
 // What locate_mark leaves on the blackboard for a reach of LF to `target`, located at `start`,
 // with a reach path pressing `press_m` below the floor; all but the key named `skip`.
 void locate_for_lf(Harness& h, const JointVector& start, const Eigen::Vector3d& target,
-                   double press_m = 0.002, const std::string& skip = "") {
+                   double press_m = 0.002, const std::string& skip = "", double spread_m = 0.0) {
   const auto set = [&](const auto& key, const auto& value) {
     if (key.name() != skip) h.blackboard.set(key, value);
   };
   set(skills::key::kTarget, target);
+  set(skills::key::kTargetSpread, spread_m);
   set(skills::key::kFeetAtLocate, skills::paw_contacts(*model(), start));
   set(skills::key::kLeg, Leg::LF);
   set(skills::key::kSolver, std::string("left_front"));
@@ -418,6 +421,55 @@ TEST(ReachPaw, TrackingCorrectionPutsTheMeasuredContactOnTheMark) {
               with * 1e3);
   EXPECT_GT(without, 0.002);
   EXPECT_LT(with, 0.0006);
+}
+
+// reach_paw says succeeded only when its own measurement justifies it: the measured contact
+// point's distance to the mark plus the location's uncertainty (the located frames' spread and
+// the mapper floor) within success_tolerance_m. A perfect robot with a noisy location, and a
+// sagging one without the tracking correction, must say `missed`, with the numbers.
+TEST(ReachPaw, SaysMissedWhenItsOwnMeasurementCannotJustifySuccess) {
+  const auto reach_with = [](double spread_m, const std::map<std::string, ParamValue>& params,
+                             const LegAngles& sag) {
+    const JointVector start = reach_stance();
+    Harness h(start);
+    const Eigen::Vector3d target = near_paw(Leg::LF, 0.015, 0.01);
+    locate_for_lf(h, start, target, 0.0, "", spread_m);
+    auto shift = make_skill("shift_weight");
+    EXPECT_EQ(h.run(*shift, 1000).status, BehaviorStatus::succeeded);
+    const Eigen::Vector3d expected = target - h.blackboard.get(skills::key::kShift);
+    auto reach = make_skill("reach_paw", params);
+    const SkillResult r = h.run(*reach, 3000, [&](int) {
+      set_leg_angles(h.sensors.joint_rad, Leg::LF, leg_angles(h.sensors.joint_rad, Leg::LF) + sag);
+    });
+    const LegAngles measured = leg_angles(h.sensors.joint_rad, Leg::LF) + sag;
+    const double error =
+        (model()->foot_point(Leg::LF, measured, FootPoint::contact) - expected).head<2>().norm();
+    return std::make_pair(r, error);
+  };
+  const LegAngles none = LegAngles::Zero();
+  // Perfect robot, frames spread 2 mm: 0 + 2 + 3 (mapper floor) <= 6 mm.
+  const auto [ok, ok_error] = reach_with(0.002, {}, none);
+  EXPECT_EQ(ok.outcome, "succeeded") << ok.reason;
+  EXPECT_LT(ok_error, 1e-4);
+  EXPECT_NE(ok.reason.find("uncertainty 5.0 mm"), std::string::npos) << ok.reason;
+  // Spread 4 mm: 0 + 4 + 3 > 6 mm, though the paw is on the located point.
+  const auto [spread, spread_error] = reach_with(0.004, {}, none);
+  EXPECT_EQ(spread.outcome, "missed") << spread.reason;
+  EXPECT_EQ(spread.status, BehaviorStatus::failed);
+  EXPECT_LT(spread_error, 1e-4);
+  EXPECT_NE(spread.reason.find("located frames' spread 4.0 mm"), std::string::npos)
+      << spread.reason;
+  EXPECT_NE(spread.reason.find("exceeds the tolerance 6.0 mm"), std::string::npos) << spread.reason;
+  // A sagging servo, no tracking correction: the verdict follows the independently computed
+  // contact error (forward kinematics of the measured joints) against the tolerance.
+  const LegAngles sag(0.02, -0.01, 0.015);
+  for (const double tolerance : {0.004, 0.012}) {
+    const auto [r, error] =
+        reach_with(0.0, {{"track_gain", 0.0}, {"success_tolerance_m", tolerance}}, sag);
+    EXPECT_GT(error, 0.002);
+    EXPECT_EQ(r.outcome, error + 0.003 > tolerance ? "missed" : "succeeded")
+        << "error " << error * 1e3 << " mm, tolerance " << tolerance * 1e3 << ": " << r.reason;
+  }
 }
 }  // namespace
 }  // namespace pawprint
@@ -634,7 +686,7 @@ TEST(SkillPorts, RequiredReadsAreReallyRequired) {
           std::string::npos)
           << name << " without " << p.key;
     }
-    EXPECT_EQ(required, std::string(name) == "shift_weight" ? 1 : 5) << name;
+    EXPECT_EQ(required, std::string(name) == "shift_weight" ? 1 : 6) << name;
     // With all of them it does not fail for want of a key.
     Harness h(start);
     locate_for_lf(h, start, target);

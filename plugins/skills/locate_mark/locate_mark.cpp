@@ -81,6 +81,8 @@ class LocateMark final : public Skill {
     return SkillPorts()
         .may_read(skills::key::kLeg, "with keep_paw: the paw already chosen (none: choose again)")
         .writes(skills::key::kTarget, "the averaged floor target (body frame)")
+        .writes(skills::key::kTargetSpread,
+                "the spread of the averaged frames (RMS distance from their mean along the floor)")
         .writes(skills::key::kFeetAtLocate, "the four paw contact points when it was located")
         .writes(skills::key::kLeg, "the paw that reaches it")
         .writes(skills::key::kSolver, "the reach instance of that paw")
@@ -155,6 +157,7 @@ class LocateMark final : public Skill {
     }
     if (mapped) {
       sum_ += t.tick.perception.target->point_m;
+      located_.push_back(t.tick.perception.target->point_m);
       ++count_;
       missed_ = 0;
       if (!t.tick.perception.detections.empty())
@@ -183,6 +186,7 @@ class LocateMark final : public Skill {
     // the behaviour may still reach with it.
     if (!settings_.keep_paw || d.leg) {
       t.blackboard.set(skills::key::kTarget, target);
+      t.blackboard.set(skills::key::kTargetSpread, skills::target_spread_m(located_));
       t.blackboard.set(skills::key::kFeetAtLocate, skills::paw_contacts(model, measured));
       t.blackboard.set(skills::key::kChoiceReason, d.reason);
     }
@@ -212,6 +216,7 @@ class LocateMark final : public Skill {
   }
   void on_activate() override {
     sum_.setZero();
+    located_.clear();
     count_ = 0;
     missed_ = 0;
     centring_ = settings_.centre_tolerance_px > 0.0;
@@ -239,6 +244,7 @@ class LocateMark final : public Skill {
   double head_move_s_ = 0.0;
   skills::ReachPathRequest path_;
   Eigen::Vector3d sum_ = Eigen::Vector3d::Zero();
+  std::vector<Eigen::Vector3d> located_;  ///< the frames averaged into sum_ (for their spread)
   int count_ = 0;
   int missed_ = 0;
 };

@@ -7,7 +7,11 @@
 // locate + (their centroid now − their centroid then), from the measured joints. On the floor it
 // corrects for its own tracking error (servo sag under load): the measured contact point, from
 // the joint encoders, is steered onto the mark (track_gain, at most max_correction_m).
-// Outcomes: succeeded, unreachable (the solver fails along the path).
+// At the end it judges itself: succeeded only if the measured contact point's distance to the
+// re-anchored mark plus the location's uncertainty (the spread of the frames locate_mark averaged,
+// blackboard mark.target_spread_m, plus the stated mapper floor mapper_floor_m) is within
+// success_tolerance_m; otherwise `missed`, with those numbers in the reason.
+// Outcomes: succeeded, missed, unreachable (the solver fails along the path).
 #include <algorithm>
 #include <cstdio>
 #include <vector>
@@ -26,6 +30,8 @@ struct ReachPawSettings {
   double track_gain = 0.15;
   double max_correction_m = 0.006;
   double hold_s = 0.5;
+  double success_tolerance_m = 0.006;
+  double mapper_floor_m = 0.003;
 };
 
 class ReachPaw final : public Skill {
@@ -42,12 +48,23 @@ class ReachPaw final : public Skill {
     s.number("max_correction_m", &S::max_correction_m, "largest such correction").range(0.0, 0.02);
     s.number("hold_s", &S::hold_s, "hold the paw on the mark this long before succeeding")
         .range(0.0, 60.0);
+    s.number("success_tolerance_m", &S::success_tolerance_m,
+             "succeed only if the measured contact point (joint encoders) is within this of the "
+             "re-anchored mark after adding the location's uncertainty (the located frames' "
+             "spread plus mapper_floor_m); else outcome missed")
+        .range(0.0, 0.05);
+    s.number("mapper_floor_m", &S::mapper_floor_m,
+             "the location error the spread of the frames cannot show (the mapping's systematic "
+             "error), added to the uncertainty; default: the calibration mapping's ~3 mm "
+             "(docs/reach_mark.md)")
+        .range(0.0, 0.05);
     return s;
   }
   static ParamSchema schema() { return settings_schema().schema(); }
   static const char* description() {
     return "lift the chosen paw, move it above the mark and lower its contact point onto it; "
-           "outcomes: succeeded, unreachable";
+           "outcomes: succeeded, missed (its own measurement plus the location's uncertainty "
+           "exceeds success_tolerance_m), unreachable";
   }
   static SkillPorts ports() {
     return SkillPorts()
@@ -55,6 +72,8 @@ class ReachPaw final : public Skill {
         .reads(skills::key::kSolver, "the reach instance that solves for it")
         .reads(skills::key::kTarget, "the mark's floor point when it was located")
         .reads(skills::key::kFeetAtLocate, "the paw contact points then (to re-anchor the mark)")
+        .reads(skills::key::kTargetSpread,
+               "the spread of the located frames: part of the uncertainty of its success check")
         .reads(skills::key::kPath,
                "the reach path locate_mark checked: its lift_m (hover height, lowered in 5 mm "
                "steps to min_lift_m where the leg's limits need it) and press_m (how far below "
@@ -119,7 +138,20 @@ class ReachPaw final : public Skill {
         (error_m < 0.0005 || held >= settings_.hold_s + kMaxTrackingS)) {
       char buf[64];
       std::snprintf(buf, sizeof buf, "; tracking correction %.1f mm", correction_.norm() * 1e3);
-      return SkillResult::succeeded(summary_ + self_check(t, model, sent) + buf);
+      const std::string report = self_check(t, model, sent) + buf;
+      const double measured_m = measured_error_m(model, t.tick.sensors.joint_rad);
+      const double uncertainty_m = spread_m_ + settings_.mapper_floor_m;
+      char verdict[224];
+      std::snprintf(
+          verdict, sizeof verdict,
+          "; measured %.1f mm + uncertainty %.1f mm (located frames' spread %.1f mm, "
+          "mapper floor %.1f mm) %s tolerance %.1f mm",
+          measured_m * 1e3, uncertainty_m * 1e3, spread_m_ * 1e3, settings_.mapper_floor_m * 1e3,
+          measured_m + uncertainty_m <= settings_.success_tolerance_m ? "within" : "exceeds the",
+          settings_.success_tolerance_m * 1e3);
+      if (measured_m + uncertainty_m > settings_.success_tolerance_m)
+        return SkillResult::failed("missed", summary_ + report + verdict);
+      return SkillResult::succeeded(summary_ + report + verdict);
     }
     return SkillResult::running();
   }
@@ -146,6 +178,7 @@ class ReachPaw final : public Skill {
     }
     target_then_ = t.blackboard.get(skills::key::kTarget);
     feet_then_ = t.blackboard.get(skills::key::kFeetAtLocate);
+    spread_m_ = t.blackboard.get(skills::key::kTargetSpread);
     const JointVector start = skills::commanded_joints(t);
     const Eigen::Vector3d target = reanchored_target(model, t.tick.sensors.joint_rad);
     const Eigen::Vector3d moved = target - target_then_;
@@ -191,6 +224,17 @@ class ReachPaw final : public Skill {
     return target_then_ + moved;
   }
 
+  /// The measured contact point (joint encoders) to the re-anchored mark, along the floor.
+  double measured_error_m(const RobotModel& model, const JointVector& measured) const {
+    const Eigen::Vector3d n = skills::standing_floor_normal(model, measured, leg_);
+    const Eigen::Vector3d contact =
+        model.foot_point(leg_, leg_angles(measured, leg_), FootPoint::ball_centre) -
+        model.ball_radius_m() * n;
+    Eigen::Vector3d e = reanchored_target(model, measured) - contact;
+    e -= n.dot(e) * n;
+    return e.norm();
+  }
+
   /// What the robot itself measures at the end (joint encoders): the paw's contact point to the
   /// re-anchored mark, and the paw to where it was commanded, both along the floor.
   std::string self_check(const SkillTick& t, const RobotModel& model,
@@ -217,6 +261,7 @@ class ReachPaw final : public Skill {
   ReachPawSettings settings_;
   Eigen::Vector3d correction_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d target_then_ = Eigen::Vector3d::Zero();
+  double spread_m_ = 0.0;  ///< the located frames' spread (blackboard mark.target_spread_m)
   std::array<Eigen::Vector3d, 4> feet_then_;
   bool planned_ = false;
   Leg leg_ = Leg::LF;

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "pawprint/skills/skill_support.hpp"
 
+#include <cmath>
+
 #include "pawprint/core/errors.hpp"
 
 namespace pawprint::skills {
@@ -20,6 +22,16 @@ JointVector send_joints(SkillTick& t, const RobotModel& model, const JointVector
   }
   t.blackboard.set(key::kCommanded, sent);
   return sent;
+}
+
+double target_spread_m(const std::vector<Eigen::Vector3d>& points) {
+  if (points.size() < 2) return 0.0;
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (const Eigen::Vector3d& p : points) mean += p.head<2>();
+  mean /= static_cast<double>(points.size());
+  double sum_sq = 0.0;
+  for (const Eigen::Vector3d& p : points) sum_sq += (p.head<2>() - mean).squaredNorm();
+  return std::sqrt(sum_sq / static_cast<double>(points.size()));
 }
 
 std::array<Eigen::Vector3d, 4> paw_contacts(const RobotModel& model, const JointVector& joints) {

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -23,6 +24,10 @@ namespace key {
 inline const Key<JointVector> kCommanded{"joints.commanded"};
 /// The located mark's floor point, body frame at locate time; locate_mark → reach_paw.
 inline const Key<Eigen::Vector3d> kTarget{"mark.target_m"};
+/// The spread of the located frames averaged into mark.target_m (target_spread_m: RMS distance
+/// along the floor of each frame's point from their mean, metres); locate_mark → reach_paw, which
+/// counts it in the uncertainty of its own success check.
+inline const Key<double> kTargetSpread{"mark.target_spread_m"};
 /// The four paw contact points (body frame, measured joints) when the mark was located:
 /// reach_paw re-anchors the target to the standing feet with them.
 inline const Key<std::array<Eigen::Vector3d, 4>> kFeetAtLocate{"mark.feet_m"};
@@ -55,6 +60,10 @@ JointVector send_joints(SkillTick& t, const RobotModel& model, const JointVector
 
 /// The four paw contact points (body frame) of a joint vector.
 std::array<Eigen::Vector3d, 4> paw_contacts(const RobotModel& model, const JointVector& joints);
+
+/// The spread of located floor points: RMS of their distances from their mean in the body x-y
+/// plane (the floor, up to the body's small pitch). 0 for fewer than two points.
+double target_spread_m(const std::vector<Eigen::Vector3d>& points);
 
 /// The robot model from a skill's context; throws PluginError naming the skill if the config
 /// has no robot description.

@@ -40,6 +40,12 @@ Snapshot take_snapshot(Simulator& sim, Detector* detector, const std::string& la
 
 }  // namespace
 
+double locate_error_m(const Pose& body, const Eigen::Vector3d& target_body_m,
+                      const Eigen::Vector2d& mark_world_m) {
+  const Eigen::Vector3d world = body.position_m + body.rotation * target_body_m;
+  return (world.head<2>() - mark_world_m).norm();
+}
+
 EpisodeResult run_episode(const std::filesystem::path& config_file, const EpisodeOptions& o) {
   const auto wall_start = std::chrono::steady_clock::now();
   SimClock clock;
@@ -81,15 +87,11 @@ EpisodeResult run_episode(const std::filesystem::path& config_file, const Episod
           }
         }
         if (!r.locate_error_m && o.probe) {
-          if (const auto target = o.probe->located_target(*pipeline->behavior())) {
-            const Pose body = sim->body_pose();
-            const MarkTruth mark = sim->mark(marks.front());
-            const Eigen::Vector3d truth =
-                body.rotation.transpose() *
-                (Eigen::Vector3d(mark.position_m.x(), mark.position_m.y(), mark.top_z_m) -
-                 body.position_m);
-            r.locate_error_m = (truth - *target).head<2>().norm();
-          }
+          // The target first appears when the state that located it is left: the body's pose
+          // now is the one it was located with.
+          if (const auto target = o.probe->located_target(*pipeline->behavior()))
+            r.locate_error_m =
+                locate_error_m(sim->body_pose(), *target, sim->mark(marks.front()).position_m);
         }
         if (o.snapshots) r.snapshots.push_back(take_snapshot(*sim, pipeline->detector(), name, o));
       });

@@ -15,6 +15,8 @@ json episode_record(const EpisodeSpec& spec, const std::string& config, const Ep
   j["index"] = spec.index;
   j["config"] = config;
   j["expected"] = spec.reachable ? "succeeded" : "unreachable";
+  j["kind"] = mark_kind_name(spec.kind);
+  j["quarter"] = spec.quarter.empty() ? json() : json(spec.quarter);
   j["mark_m"] = {spec.mark_m.x(), spec.mark_m.y()};
   j["mark_yaw_rad"] = spec.mark_yaw_rad;
   j["world"] = variation_json(spec);
@@ -41,6 +43,14 @@ json episode_record(const EpisodeSpec& spec, const std::string& config, const Ep
 namespace {
 
 double number_or_nan(const json& j) { return j.is_number() ? j.get<double>() : std::nan(""); }
+
+/// "k/n (r %)" or "–" when n is 0.
+std::string counted(const json& s, const char* k, const char* n) {
+  const int total = s[n].get<int>();
+  if (total == 0) return "–";
+  return std::to_string(s[k].get<int>()) + "/" + std::to_string(total) + " (" +
+         format_number("%.1f %%", 100.0 * s[k].get<int>() / total) + ")";
+}
 
 std::string summary_row(const std::string& label, const json& s) {
   std::ostringstream row;
@@ -88,15 +98,26 @@ std::string report_markdown(const json& report) {
     md << "\n## `" << config << "`\n\n"
        << "| metric | value |\n|---|---|\n"
        << "| episodes | " << s["episodes"].get<int>() << " (" << s["reachable_episodes"].get<int>()
-       << " reachable, " << s["unreachable_episodes"].get<int>() << " out of reach) |\n"
-       << "| success on reachable marks | "
+       << " inside the zone, " << s["near_miss_episodes"].get<int>() << " just outside, "
+       << s["far_episodes"].get<int>() << " far) |\n"
+       << "| success inside the zone | "
        << format_number("%.1f %%", 100 * number_or_nan(s["success_rate"])) << " |\n"
        << "| error median / p95 / max | "
        << format_number("%.1f", number_or_nan(s["error_mm"]["median"])) << " / "
        << format_number("%.1f", number_or_nan(s["error_mm"]["p95"])) << " / "
        << format_number("%.1f", number_or_nan(s["error_mm"]["max"])) << " mm |\n"
-       << "| correct `unreachable` | "
-       << format_number("%.1f %%", 100 * number_or_nan(s["unreachable_correct_rate"])) << " |\n"
+       << "| claimed successes that missed (outcome `succeeded`, paw > "
+       << format_number("%.0f", report["success_mm"].get<double>()) << " mm) | "
+       << s["claimed_success_missed"].get<int>() << " |\n"
+       << "| locate error median / p95 / max (located target to the mark, "
+       << s["locate_error_mm"]["episodes"].get<int>() << " episodes) | "
+       << format_number("%.1f", number_or_nan(s["locate_error_mm"]["median"])) << " / "
+       << format_number("%.1f", number_or_nan(s["locate_error_mm"]["p95"])) << " / "
+       << format_number("%.1f", number_or_nan(s["locate_error_mm"]["max"])) << " mm |\n"
+       << "| correct `unreachable` just outside the zone (near miss) | "
+       << counted(s, "near_miss_correct", "near_miss_episodes") << " |\n"
+       << "| correct `unreachable` far out of reach | " << counted(s, "far_correct", "far_episodes")
+       << " |\n"
        << "| falls | " << s["falls"].get<int>() << " |\n"
        << "| joint targets clamped by the backend | " << s["clamped_targets"] << " |\n"
        << "| simulated time per episode, median / max | "
@@ -110,12 +131,11 @@ std::string report_markdown(const json& report) {
       std::string value = "–";
       if (t["value"].is_number()) {
         const double v = t["value"].get<double>();
-        const std::string name = t["name"].get<std::string>();
-        value =
-            name.find("mm") != std::string::npos ? format_number("%.1f mm", v)
-            : name.find("success") != std::string::npos || name.find("unreach") != std::string::npos
-                ? format_number("%.1f %%", 100 * v)
-                : format_number("%.0f", v);
+        const std::string unit = t.value("unit", std::string("count"));
+        value = unit == "mm"  ? format_number("%.1f mm", v)
+                : unit == "%" ? format_number("%.1f %%", 100 * v)
+                : unit == "s" ? format_number("%.1f s", v)
+                              : format_number("%.0f", v);
       }
       md << "| " << t["name"].get<std::string>() << " | " << value << " | "
          << t["bound"].get<std::string>() << " | "
@@ -125,10 +145,59 @@ std::string report_markdown(const json& report) {
     if (s["episodes"].get<int>() < min_n)
       md << "\nOnly " << s["episodes"].get<int>() << " episodes: the issue's targets are claimed "
          << "over at least " << min_n << ".\n";
+    if (report.contains("zones") && report["zones"].contains(config)) {
+      const json& z = report["zones"][config];
+      md << "\nZone of posture `" << z.value("posture", std::string("?")) << "`";
+      if (z.contains("picture"))
+        md << " (marks by outcome: `" << z["picture"].get<std::string>()
+           << "`: green success, red miss or claimed success that "
+              "missed, blue correct `unreachable`, orange wrong "
+              "`unreachable`)";
+      md << ". Quarters per paw: front / back at the median x of its usable cells, outer / "
+            "inner at their median |y| (floor coordinates of the stance):\n\n"
+         << "| paw | usable (cm²) | median x (m) | median \\|y\\| (m) |\n|---|---|---|---|\n";
+      for (const json& p : z["paws"])
+        md << "| " << p["leg"].get<std::string>() << " | "
+           << format_number("%.1f", number_or_nan(p["usable_cm2"])) << " | "
+           << format_number("%.3f", number_or_nan(p["median_x_m"])) << " | "
+           << format_number("%.3f", number_or_nan(p["median_abs_y_m"])) << " |\n";
+    }
+    if (c.contains("by_quarter") && !c["by_quarter"].empty())
+      md << breakdown_table("quarter of the zone", c["by_quarter"]);
     md << breakdown_table("floor", c["by_floor"]) << breakdown_table("lighting", c["by_lighting"])
        << breakdown_table("distractors", c["by_distractors"]);
   }
   return md.str();
+}
+
+std::array<std::uint8_t, 3> outcome_colour(const json& e, double success_mm) {
+  const std::string kind = episode_kind(e);
+  const std::string outcome = e.value("outcome", std::string());
+  const json d = e.contains("paw_to_mark_m") ? e["paw_to_mark_m"] : json();
+  const bool fell = e.value("fell", false);
+  if (kind == "zone" && outcome == "succeeded" && d.is_number() &&
+      d.get<double>() * 1e3 <= success_mm && !fell)
+    return {0, 200, 0};  // green: success
+  if (outcome == "unreachable") {
+    if (kind == "zone") return {255, 150, 0};  // orange: wrong unreachable
+    return {40, 90, 255};                      // blue: correct unreachable
+  }
+  return {230, 0, 0};  // red: a miss, a claimed success that missed, any other outcome
+}
+
+std::vector<skills::ZoneMarker> outcome_markers(const json& report, const std::string& config,
+                                                const Eigen::Vector2d& world_offset_m) {
+  const double success_mm = report["success_mm"].get<double>();
+  std::vector<skills::ZoneMarker> out;
+  for (const json& e : report["episodes"]) {
+    if (e["config"] != config) continue;
+    skills::ZoneMarker m;
+    m.floor_m = Eigen::Vector2d(e["mark_m"][0].get<double>(), e["mark_m"][1].get<double>()) -
+                world_offset_m;
+    m.rgb = outcome_colour(e, success_mm);
+    out.push_back(m);
+  }
+  return out;
 }
 
 }  // namespace pawprint::sim

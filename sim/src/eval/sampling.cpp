@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <iterator>
+#include <limits>
 #include <map>
 #include <random>
 #include <set>
@@ -13,6 +14,7 @@
 
 #include "pawprint/core/clock.hpp"
 #include "pawprint/core/config_node.hpp"
+#include "pawprint/core/errors.hpp"
 #include "pawprint/runtime/pipeline.hpp"
 #include "pawprint/sim/simulated_backend.hpp"
 
@@ -53,19 +55,82 @@ void read_band(const ConfigNode& n, Interval& x, Interval& abs_y,
   if (n.require("abs_y_m")) read_interval(n["abs_y_m"], 0.0, 2.0, 1.0, abs_y);
 }
 
+/// `reachable:` — a band {x_m, abs_y_m} or a zone reference {zone: {posture, cell_mm,
+/// mark_size_m}}.
+void read_reachable(const ConfigNode& n, SamplingRegion& r) {
+  if (!n.expect_map()) return;
+  if (!n["zone"].present()) {
+    read_band(n, r.reach_x_m, r.reach_abs_y_m, {"zone"});
+    return;
+  }
+  n.check_keys({"zone"});
+  const ConfigNode z = n["zone"];
+  if (!z.expect_map()) return;
+  z.check_keys({"posture", "cell_mm", "mark_size_m"});
+  ZoneReference ref;
+  if (z.require("posture")) {
+    const ConfigNode p = z["posture"];
+    if (auto name = p.as_string()) ref.posture = *name;
+    ref.where.file = p.file();
+    ref.where.line = p.line();
+    ref.where.column = p.column();
+    ref.where.key_path = p.path();
+  }
+  if (z["cell_mm"].present()) {
+    if (auto v = z["cell_mm"].as_number()) {
+      if (*v >= 0.5 && *v <= 20.0)
+        ref.cell_m = *v / 1000.0;
+      else
+        z["cell_mm"].error("must be a number in [0.5, 20]");
+    }
+  }
+  if (z["mark_size_m"].present()) {
+    if (auto v = z["mark_size_m"].as_number()) {
+      if (*v > 0.0 && *v <= 0.2)
+        ref.mark_size_m = *v;
+      else
+        z["mark_size_m"].error("must be a number in (0, 0.2]");
+    }
+  }
+  r.zone = ref;
+  r.near_miss_share = 0.15;
+}
+
 std::optional<SamplingRegion> read_region(const ConfigNode& root) {
   Diagnostics& diagnostics = root.diagnostics();
   const std::size_t errors_before = diagnostics.error_count();
   SamplingRegion r;
   r.source = root.file();
   if (!root.expect_map()) return std::nullopt;
-  root.check_keys({"schema_version", "reachable", "out_of_reach", "mark_yaw_deg", "distractors"});
+  root.check_keys(
+      {"schema_version", "reachable", "near_miss", "out_of_reach", "mark_yaw_deg", "distractors"});
   if (root.require("schema_version")) {
     if (auto v = root["schema_version"].as_int(); v && *v != 1)
       root["schema_version"].error("unsupported schema_version " + std::to_string(*v) +
                                    " (this build reads 1)");
   }
-  if (root.require("reachable")) read_band(root["reachable"], r.reach_x_m, r.reach_abs_y_m);
+  if (root.require("reachable")) read_reachable(root["reachable"], r);
+  const ConfigNode near = root["near_miss"];
+  if (near.present() && near.expect_map()) {
+    near.check_keys({"share", "within_m"});
+    if (!r.zone) near.error("needs `reachable: {zone: ...}` (a near miss is outside the zone)");
+    if (near["share"].present()) {
+      if (auto v = near["share"].as_number()) {
+        if (*v >= 0.0 && *v <= 1.0)
+          r.near_miss_share = *v;
+        else
+          near["share"].error("must be a number in [0, 1]");
+      }
+    }
+    if (near["within_m"].present()) {
+      if (auto v = near["within_m"].as_number()) {
+        if (*v > 0.0 && *v <= 0.2)
+          r.near_miss_within_m = *v;
+        else
+          near["within_m"].error("must be a number in (0, 0.2]");
+      }
+    }
+  }
   if (root.require("out_of_reach")) read_band(root["out_of_reach"], r.far_x_m, r.far_abs_y_m);
   read_interval(root["mark_yaw_deg"], -360.0, 360.0, kPi / 180.0, r.mark_yaw_rad);
   const ConfigNode d = root["distractors"];
@@ -190,9 +255,132 @@ const std::vector<std::pair<std::string, Lighting>>& variation_lightings() {
   return lightings;
 }
 
+// --- Zone --------------------------------------------------------------------------------------
+
+std::string mark_kind_name(MarkKind kind) {
+  switch (kind) {
+    case MarkKind::zone:
+      return "zone";
+    case MarkKind::near_miss:
+      return "near_miss";
+    case MarkKind::far:
+      return "far";
+  }
+  return "zone";
+}
+
+std::uint8_t zone_cell_at(const skills::PawZone& paw, const Eigen::Vector2d& floor_m) {
+  if (paw.cell_m <= 0.0) return 0;
+  // Cell (ix, iy) covers centre ± cell/2: [centre − cell/2, centre + cell/2).
+  const Eigen::Vector2d k = (floor_m - paw.origin_m) / paw.cell_m;
+  const double fx = std::floor(k.x() + 0.5), fy = std::floor(k.y() + 0.5);
+  if (fx < 0 || fy < 0 || fx >= paw.nx || fy >= paw.ny) return 0;
+  const auto i = static_cast<std::size_t>(fy) * static_cast<std::size_t>(paw.nx) +
+                 static_cast<std::size_t>(fx);
+  return i < paw.cells.size() ? paw.cells[i] : 0;
+}
+
+bool SamplingZone::usable(const Eigen::Vector2d& floor_m) const {
+  for (const skills::PawZone& p : zone.paws)
+    if ((zone_cell_at(p, floor_m) & skills::kUsable) == skills::kUsable) return true;
+  return false;
+}
+
+double SamplingZone::distance_to_usable_m(const Eigen::Vector2d& floor_m) const {
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < paws.size(); ++k) {
+    const double half = 0.5 * zone.paws[k].cell_m;
+    for (const Eigen::Vector2d& c : paws[k].usable) {
+      const Eigen::Vector2d d = ((floor_m - c).cwiseAbs().array() - half).cwiseMax(0.0).matrix();
+      best = std::min(best, d.norm());
+    }
+  }
+  return best;
+}
+
+std::string SamplingZone::quarter(std::size_t paw, const Eigen::Vector2d& floor_m) const {
+  const Paw& p = paws.at(paw);
+  return std::string(floor_m.x() >= p.median_x_m ? "front" : "back") +
+         (std::abs(floor_m.y()) >= p.median_abs_y_m ? "_outer" : "_inner");
+}
+
+namespace {
+double median_of(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+}  // namespace
+
+SamplingZone prepare_sampling_zone(skills::ReachZone zone, const Eigen::Vector2d& world_offset_m,
+                                   double near_miss_within_m) {
+  SamplingZone s;
+  s.zone = std::move(zone);
+  s.world_offset_m = world_offset_m;
+  s.near_miss_within_m = near_miss_within_m;
+  Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector2d hi = -lo;
+  double cell = 0.0;
+  for (std::size_t k = 0; k < 2; ++k) {
+    const skills::PawZone& pz = s.zone.paws[k];
+    std::vector<double> xs, ys;
+    for (int iy = 0; iy < pz.ny; ++iy) {
+      for (int ix = 0; ix < pz.nx; ++ix) {
+        const std::size_t i = static_cast<std::size_t>(iy) * static_cast<std::size_t>(pz.nx) +
+                              static_cast<std::size_t>(ix);
+        if (i >= pz.cells.size() || (pz.cells[i] & skills::kUsable) != skills::kUsable) continue;
+        const Eigen::Vector2d c = pz.origin_m + pz.cell_m * Eigen::Vector2d(ix, iy);
+        s.paws[k].usable.push_back(c);
+        xs.push_back(c.x());
+        ys.push_back(std::abs(c.y()));
+        lo = lo.cwiseMin(c);
+        hi = hi.cwiseMax(c);
+        cell = std::max(cell, pz.cell_m);
+      }
+    }
+    s.paws[k].median_x_m = median_of(xs);
+    s.paws[k].median_abs_y_m = median_of(ys);
+  }
+  if (s.paws[0].usable.empty() && s.paws[1].usable.empty())
+    throw std::invalid_argument("the reach zone of posture '" + s.zone.posture +
+                                "' is empty: no cell is usable (reachable and seen whole) by "
+                                "either front paw");
+  // Candidate cells of the near-miss band: a grid over the usable cells' box widened by the
+  // band; a cell whose centre is farther than band + one cell from every usable cell holds no
+  // point of the band.
+  s.near_cell_m = cell;
+  const double reach = near_miss_within_m + cell;
+  lo.array() -= reach;
+  hi.array() += reach;
+  const int nx = static_cast<int>(std::ceil((hi.x() - lo.x()) / cell));
+  const int ny = static_cast<int>(std::ceil((hi.y() - lo.y()) / cell));
+  for (int iy = 0; iy <= ny; ++iy) {
+    for (int ix = 0; ix <= nx; ++ix) {
+      const Eigen::Vector2d c = lo + cell * Eigen::Vector2d(ix, iy);
+      const double d = s.distance_to_usable_m(c);
+      if (d <= reach) s.near_cells.push_back(c);
+    }
+  }
+  return s;
+}
+
+Eigen::Vector2d zone_world_offset(const skills::ReachZone& zone,
+                                  const std::vector<Eigen::Vector2d>& start_feet_m) {
+  if (start_feet_m.size() < 2)
+    throw std::invalid_argument("zone_world_offset: needs the front paws' start positions");
+  const Eigen::Vector2d world = 0.5 * (start_feet_m[0] + start_feet_m[1]);
+  const Eigen::Vector2d floor = 0.5 * (zone.paws[0].contact_m + zone.paws[1].contact_m);
+  return world - floor;
+}
+
 EpisodeSpec sample_episode(std::uint64_t seed, int index, const SamplingRegion& region,
                            double unreachable_share, const WorldVariations& variations,
-                           const std::vector<Eigen::Vector2d>& feet_m, double mark_size_m) {
+                           const std::vector<Eigen::Vector2d>& feet_m, double mark_size_m,
+                           const SamplingZone* zone) {
+  if (region.zone && zone == nullptr)
+    throw std::invalid_argument(
+        "sample_episode: the region draws reachable marks from a zone; pass its computed zone");
   EpisodeSpec s;
   s.index = index;
   s.sim_seed = seed + static_cast<std::uint64_t>(index);
@@ -200,14 +388,58 @@ EpisodeSpec sample_episode(std::uint64_t seed, int index, const SamplingRegion& 
     // The mark stream (the same draws as the first pawprint eval, so old seeds reproduce).
     std::mt19937_64 rng(seed * 1000003ULL + static_cast<std::uint64_t>(index));
     std::uniform_real_distribution<double> u(0.0, 1.0);
-    s.reachable = !(u(rng) < unreachable_share);
+    const double kind = u(rng);
+    const double near_share = region.zone ? region.near_miss_share : 0.0;
+    s.kind = kind < unreachable_share                ? MarkKind::far
+             : kind < unreachable_share + near_share ? MarkKind::near_miss
+                                                     : MarkKind::zone;
+    s.reachable = s.kind == MarkKind::zone;
     const double side = u(rng) < 0.5 ? 1.0 : -1.0;
-    if (s.reachable) {
+    if (s.kind == MarkKind::far) {
+      s.mark_m.x() = region.far_x_m.draw(u(rng));
+      s.mark_m.y() = side * region.far_abs_y_m.draw(u(rng));
+    } else if (!region.zone) {
       s.mark_m.x() = region.reach_x_m.draw(u(rng));
       s.mark_m.y() = side * region.reach_abs_y_m.draw(u(rng));
     } else {
-      s.mark_m.x() = region.far_x_m.draw(u(rng));
-      s.mark_m.y() = side * region.far_abs_y_m.draw(u(rng));
+      const auto pick_index = [&](std::size_t n) {
+        return std::min(n - 1, static_cast<std::size_t>(u(rng) * static_cast<double>(n)));
+      };
+      const std::size_t n_lf = zone->paws[0].usable.size();
+      const std::size_t n_rf = zone->paws[1].usable.size();
+      bool found = false;
+      for (int attempt = 0; attempt < 1000 && !found; ++attempt) {
+        if (s.kind == MarkKind::zone) {
+          // Uniform over the union of both paws' usable cells: a cell of either, a point in
+          // it; a point of RF's cell that LF's zone covers too is drawn again (no double weight).
+          const std::size_t k = pick_index(n_lf + n_rf);
+          const std::size_t paw = k < n_lf ? 0 : 1;
+          const Eigen::Vector2d& c = zone->paws[paw].usable[paw == 0 ? k : k - n_lf];
+          const double cell = zone->zone.paws[paw].cell_m;
+          const Eigen::Vector2d p = c + cell * Eigen::Vector2d(u(rng) - 0.5, u(rng) - 0.5);
+          if ((zone_cell_at(zone->zone.paws[paw], p) & skills::kUsable) != skills::kUsable)
+            continue;  // on the cell's far edge (half-open cells)
+          if (paw == 1 &&
+              (zone_cell_at(zone->zone.paws[0], p) & skills::kUsable) == skills::kUsable)
+            continue;
+          s.mark_m = p + zone->world_offset_m;
+          s.quarter = zone->quarter(paw, p);
+          found = true;
+        } else {
+          // Uniform over the band: a candidate cell, a point in it, kept if no paw's zone covers
+          // it and it is within the band of a usable cell.
+          const Eigen::Vector2d& c = zone->near_cells[pick_index(zone->near_cells.size())];
+          const Eigen::Vector2d p =
+              c + zone->near_cell_m * Eigen::Vector2d(u(rng) - 0.5, u(rng) - 0.5);
+          if (zone->usable(p) || zone->distance_to_usable_m(p) > zone->near_miss_within_m) continue;
+          s.mark_m = p + zone->world_offset_m;
+          found = true;
+        }
+      }
+      if (!found)
+        throw std::runtime_error("sample_episode: no " + mark_kind_name(s.kind) +
+                                 " point found in 1000 draws (episode " + std::to_string(index) +
+                                 ")");
     }
     s.mark_yaw_rad = region.mark_yaw_rad.draw(u(rng));
   }
@@ -308,6 +540,40 @@ StartGeometry start_geometry(const std::filesystem::path& config) {
   for (const PawTruth& paw : s->paw_truth()) g.feet_m.push_back(paw.ball_centre_m.head<2>());
   g.mark_size_m = s->world().marks.front().size_m;
   return g;
+}
+
+SamplingZone sampling_zone_for(const std::filesystem::path& config, const SamplingRegion& region,
+                               const StartGeometry& start) {
+  if (!region.zone)
+    throw std::invalid_argument(region.source.string() + ": the region has no zone reference");
+  const ZoneReference& ref = *region.zone;
+  SimClock clock;
+  auto pipeline = load_pipeline(config, clock);
+  const auto robot = pipeline->robot();
+  if (!robot)
+    throw std::invalid_argument(config.string() +
+                                ": the zone needs the config's robot description");
+  const auto& postures = robot->description().postures;
+  if (postures.find(ref.posture) == postures.end()) {
+    std::vector<std::string> names;
+    for (const auto& [name, joints] : postures) names.push_back(name);
+    Diagnostics d;
+    Diagnostic e = ref.where;
+    e.message = "'" + ref.posture + "' is not a posture of the robot description of " +
+                config.string() + "; it has " + join(names);
+    const std::string guess = closest_match(ref.posture, names);
+    if (!guess.empty()) e.message += " (did you mean '" + guess + "'?)";
+    d.add(e);
+    throw ConfigError(d);
+  }
+  skills::ReachZoneOptions options;
+  options.cell_m = ref.cell_m;
+  options.mark_size_m = ref.mark_size_m > 0.0 ? ref.mark_size_m : start.mark_size_m;
+  skills::ReachZone zone = skills::compute_reach_zone(*robot, robot->posture(ref.posture),
+                                                      skills::solvers_of(*pipeline), options);
+  zone.posture = ref.posture;
+  const Eigen::Vector2d offset = zone_world_offset(zone, start.feet_m);
+  return prepare_sampling_zone(std::move(zone), offset, region.near_miss_within_m);
 }
 
 }  // namespace pawprint::sim

@@ -44,6 +44,12 @@ std::string distractors_key(const json& e) {
   return std::to_string(w.is_object() && w.contains("distractors") ? w["distractors"].size() : 0);
 }
 
+/// The quarter of the zone a zone mark was drawn in ("unknown" for band regions and old records).
+std::string quarter_key(const json& e) {
+  const json q = field(e, "quarter");
+  return q.is_string() ? q.get<std::string>() : "unknown";
+}
+
 json breakdown(const std::vector<json>& episodes, double success_mm,
                std::string (*key)(const json&)) {
   std::map<std::string, std::vector<json>> groups;
@@ -62,40 +68,74 @@ std::string format_number(const char* format, double v) {
   return buf;
 }
 
+const std::vector<std::string>& zone_quarter_names() {
+  static const std::vector<std::string> names{"front_outer", "front_inner", "back_outer",
+                                              "back_inner"};
+  return names;
+}
+
+std::string episode_kind(const json& e) {
+  if (e.contains("kind") && e["kind"].is_string()) return e["kind"].get<std::string>();
+  return e.value("expected", std::string("succeeded")) == "succeeded" ? "zone" : "far";
+}
+
 json summarise(const std::vector<json>& episodes, double success_mm) {
-  int reachable = 0, successes = 0, far = 0, far_correct = 0, falls = 0;
+  int reachable = 0, successes = 0, near = 0, near_correct = 0, far = 0, far_correct = 0, falls = 0,
+      claimed_missed = 0;
   std::uint64_t clamped = 0;
-  std::vector<double> errors_mm, wall_s, sim_s;
+  std::vector<double> errors_mm, locate_mm, wall_s, sim_s;
   for (const auto& e : episodes) {
     const bool fell = e["fell"].get<bool>();
     if (fell) ++falls;
     clamped += e.value("clamped_targets", std::uint64_t{0});
     wall_s.push_back(e["wall_time_s"].get<double>());
     sim_s.push_back(e["sim_time_s"].get<double>());
-    if (e["expected"] == "succeeded") {
+    const json d = field(e, "paw_to_mark_m");
+    // A success the ground truth does not confirm (no measured paw counts as not confirmed).
+    if (e["outcome"] == "succeeded" && !(d.is_number() && d.get<double>() * 1e3 <= success_mm))
+      ++claimed_missed;
+    const json located = field(e, "locate_error_m");
+    if (located.is_number()) locate_mm.push_back(located.get<double>() * 1e3);
+    const std::string kind = episode_kind(e);
+    if (kind == "zone") {
       ++reachable;
-      const json& d = e["paw_to_mark_m"];
       if (e["outcome"] == "succeeded" && d.is_number() && d.get<double>() * 1e3 <= success_mm &&
           !fell)
         ++successes;
       if (d.is_number()) errors_mm.push_back(d.get<double>() * 1e3);
+    } else if (kind == "near_miss") {
+      ++near;
+      if (e["outcome"] == "unreachable") ++near_correct;
     } else {
       ++far;
       if (e["outcome"] == "unreachable") ++far_correct;
     }
   }
+  const auto rate = [](int k, int n) { return n ? json(static_cast<double>(k) / n) : json(); };
   json s;
   s["episodes"] = episodes.size();
   s["reachable_episodes"] = reachable;
   s["successes"] = successes;
-  s["success_rate"] = reachable ? json(static_cast<double>(successes) / reachable) : json();
+  s["success_rate"] = rate(successes, reachable);
   s["success_mm"] = success_mm;
   s["error_mm"] = {{"median", percentile(errors_mm, 0.5)},
                    {"p95", percentile(errors_mm, 0.95)},
                    {"max", percentile(errors_mm, 1.0)}};
-  s["unreachable_episodes"] = far;
-  s["unreachable_correct"] = far_correct;
-  s["unreachable_correct_rate"] = far ? json(static_cast<double>(far_correct) / far) : json();
+  s["claimed_success_missed"] = claimed_missed;
+  s["locate_error_mm"] = {{"episodes", locate_mm.size()},
+                          {"median", percentile(locate_mm, 0.5)},
+                          {"p95", percentile(locate_mm, 0.95)},
+                          {"max", percentile(locate_mm, 1.0)}};
+  s["near_miss_episodes"] = near;
+  s["near_miss_correct"] = near_correct;
+  s["near_miss_correct_rate"] = rate(near_correct, near);
+  s["far_episodes"] = far;
+  s["far_correct"] = far_correct;
+  s["far_correct_rate"] = rate(far_correct, far);
+  // Both kinds that should end `unreachable` (the breakdown tables).
+  s["unreachable_episodes"] = near + far;
+  s["unreachable_correct"] = near_correct + far_correct;
+  s["unreachable_correct_rate"] = rate(near_correct + far_correct, near + far);
   s["falls"] = falls;
   s["clamped_targets"] = clamped;
   s["sim_time_s"] = {{"median", percentile(sim_s, 0.5)}, {"max", percentile(sim_s, 1.0)}};
@@ -103,42 +143,65 @@ json summarise(const std::vector<json>& episodes, double success_mm) {
   return s;
 }
 
-json check_targets(const json& s, const Targets& t) {
+json check_targets(const json& s, const Targets& t, const json& by_quarter) {
   const bool has_reachable = s["reachable_episodes"].get<int>() > 0;
-  auto at_most = [&](const json& v, double bound) -> json {
-    if (!has_reachable) return json();  // n/a
-    return v.is_number() && v.get<double>() <= bound;
+  // pass: null (n/a) when there is nothing to judge.
+  auto at_least = [](const json& v, double bound, bool judged) -> json {
+    if (!judged) return json();
+    return v.is_number() && v.get<double>() >= bound - 1e-12;
   };
+  auto at_most = [](const json& v, double bound, bool judged) -> json {
+    if (!judged) return json();
+    return v.is_number() && v.get<double>() <= bound + 1e-12;
+  };
+  auto line = [](const std::string& name, const json& value, const std::string& bound,
+                 const char* unit, const json& pass) {
+    return json{{"name", name}, {"value", value}, {"bound", bound}, {"unit", unit}, {"pass", pass}};
+  };
+  const std::string percent_bound = ">= " + format_number("%.0f %%", 100 * t.min_success_rate);
   json out = json::array();
-  out.push_back(
-      {{"name", "success on reachable marks"},
-       {"value", s["success_rate"]},
-       {"bound", ">= " + format_number("%.0f %%", 100 * t.min_success_rate)},
-       {"pass", has_reachable ? json(s["success_rate"].get<double>() >= t.min_success_rate - 1e-12)
-                              : json()}});
-  out.push_back({{"name", "error median (mm)"},
-                 {"value", s["error_mm"]["median"]},
-                 {"bound", "<= " + format_number("%.1f mm", t.max_median_mm)},
-                 {"pass", at_most(s["error_mm"]["median"], t.max_median_mm)}});
-  out.push_back({{"name", "error p95 (mm)"},
-                 {"value", s["error_mm"]["p95"]},
-                 {"bound", "<= " + format_number("%.1f mm", t.max_p95_mm)},
-                 {"pass", at_most(s["error_mm"]["p95"], t.max_p95_mm)}});
-  out.push_back({{"name", "falls"},
-                 {"value", s["falls"]},
-                 {"bound", "<= " + std::to_string(t.max_falls)},
-                 {"pass", s["falls"].get<int>() <= t.max_falls}});
-  const bool has_far = s["unreachable_episodes"].get<int>() > 0;
-  out.push_back({{"name", "correct `unreachable`"},
-                 {"value", s["unreachable_correct_rate"]},
-                 {"bound", ">= " + format_number("%.0f %%", 100 * t.min_unreachable_correct_rate)},
-                 {"pass", has_far ? json(s["unreachable_correct_rate"].get<double>() >=
-                                         t.min_unreachable_correct_rate - 1e-12)
-                                  : json()}});
-  out.push_back({{"name", "joint targets clamped by the backend"},
-                 {"value", s["clamped_targets"]},
-                 {"bound", "<= " + std::to_string(t.max_clamped_targets)},
-                 {"pass", s["clamped_targets"].get<std::uint64_t>() <= t.max_clamped_targets}});
+  out.push_back(line("success inside the zone", s["success_rate"], percent_bound, "%",
+                     at_least(s["success_rate"], t.min_success_rate, has_reachable)));
+  out.push_back(line("error median (mm)", s["error_mm"]["median"],
+                     "<= " + format_number("%.1f mm", t.max_median_mm), "mm",
+                     at_most(s["error_mm"]["median"], t.max_median_mm, has_reachable)));
+  out.push_back(line("error p95 (mm)", s["error_mm"]["p95"],
+                     "<= " + format_number("%.1f mm", t.max_p95_mm), "mm",
+                     at_most(s["error_mm"]["p95"], t.max_p95_mm, has_reachable)));
+  out.push_back(line("claimed successes that missed", s["claimed_success_missed"],
+                     "<= " + std::to_string(t.max_claimed_success_missed), "count",
+                     s["claimed_success_missed"].get<int>() <= t.max_claimed_success_missed));
+  out.push_back(line("correct `unreachable` just outside the zone (near miss)",
+                     s["near_miss_correct_rate"],
+                     ">= " + format_number("%.0f %%", 100 * t.min_near_miss_correct_rate), "%",
+                     at_least(s["near_miss_correct_rate"], t.min_near_miss_correct_rate,
+                              s["near_miss_episodes"].get<int>() > 0)));
+  out.push_back(line(
+      "correct `unreachable` far out of reach", s["far_correct_rate"],
+      ">= " + format_number("%.0f %%", 100 * t.min_far_correct_rate), "%",
+      at_least(s["far_correct_rate"], t.min_far_correct_rate, s["far_episodes"].get<int>() > 0)));
+  out.push_back(line("falls", s["falls"], "<= " + std::to_string(t.max_falls), "count",
+                     s["falls"].get<int>() <= t.max_falls));
+  out.push_back(line("joint targets clamped by the backend", s["clamped_targets"],
+                     "<= " + std::to_string(t.max_clamped_targets), "count",
+                     s["clamped_targets"].get<std::uint64_t>() <= t.max_clamped_targets));
+  out.push_back(line(
+      "simulated time per episode, median (s)", s["sim_time_s"]["median"],
+      "<= " + format_number("%.0f s", t.max_sim_time_median_s), "s",
+      at_most(s["sim_time_s"]["median"], t.max_sim_time_median_s, s["episodes"].get<int>() > 0)));
+  const double lo = t.quarter_success_rate - t.quarter_tolerance;
+  const double hi = t.quarter_success_rate + t.quarter_tolerance;
+  for (const std::string& q : zone_quarter_names()) {
+    const json qs = by_quarter.contains(q) ? by_quarter[q] : json();
+    const bool judged = qs.is_object() && qs["reachable_episodes"].get<int>() > 0;
+    const json value = judged ? qs["success_rate"] : json();
+    json pass;
+    if (judged) pass = value.get<double>() >= lo - 1e-12 && value.get<double>() <= hi + 1e-12;
+    out.push_back(line("success in quarter " + q, value,
+                       format_number("%.0f", 100 * t.quarter_success_rate) + " ± " +
+                           format_number("%.0f", 100 * t.quarter_tolerance) + " %",
+                       "%", pass));
+  }
   return out;
 }
 
@@ -152,7 +215,11 @@ void complete_report(json& report, const Targets& targets) {
       if (e["config"] == config) mine.push_back(e);
     json c;
     c["summary"] = summarise(mine, success_mm);
-    c["targets"] = check_targets(c["summary"], targets);
+    std::vector<json> in_zone;
+    for (const json& e : mine)
+      if (episode_kind(e) == "zone") in_zone.push_back(e);
+    c["by_quarter"] = breakdown(in_zone, success_mm, quarter_key);
+    c["targets"] = check_targets(c["summary"], targets, c["by_quarter"]);
     for (const auto& t : c["targets"])
       if (t["pass"].is_boolean() && !t["pass"].get<bool>()) all_pass = false;
     c["by_floor"] = breakdown(mine, success_mm, floor_key);

@@ -87,8 +87,8 @@ struct EpisodeResult {
   Eigen::Vector2d mark_m = Eigen::Vector2d::Zero();  ///< ground truth, world
   /// Horizontal distance from the chosen paw's contact point (ground truth) to the mark centre.
   std::optional<double> paw_to_mark_m;
-  /// Located target (EpisodeOptions::probe) to the true mark centre, both in the body frame
-  /// when the located state was left: the perception error alone.
+  /// Located target (EpisodeOptions::probe) to the true mark centre (locate_error_m), with the
+  /// body's pose when the state that located it was left: the perception error alone.
   std::optional<double> locate_error_m;
   bool paw_in_contact = false;  ///< the chosen paw touches the floor at the end
   bool fell = false;            ///< fallen() was true at any tick
@@ -100,6 +100,12 @@ struct EpisodeResult {
   std::vector<Snapshot> snapshots;
   std::vector<std::string> faults;
 };
+
+/// The perception error of a located target: the target (body frame at locate time) put in the
+/// world with the body's pose then, to the mark's centre (world), horizontally. The located
+/// point is on the floor under the mark's face; its height does not count.
+double locate_error_m(const Pose& body_at_locate, const Eigen::Vector3d& target_body_m,
+                      const Eigen::Vector2d& mark_world_m);
 
 /// Runs one episode of `config_file` (its backend must be mujoco_sim). Throws ConfigError for a
 /// bad config and std::invalid_argument if the backend is not the simulator or it has no mark.

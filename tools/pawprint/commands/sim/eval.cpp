@@ -15,6 +15,7 @@
 #include <cmath>
 #include <fstream>
 #include <iostream>
+#include <map>
 
 #include "command.hpp"
 #include "pawprint/core/clock.hpp"
@@ -24,6 +25,8 @@
 #include "pawprint/sim/eval/sampling.hpp"
 #include "pawprint/sim/eval/statistics.hpp"
 #include "pawprint/skills/reach_report.hpp"
+#include "pawprint/skills/reach_zone.hpp"
+#include "pawprint/vision/image_io.hpp"
 #include "progress_bar.hpp"
 
 namespace {
@@ -49,14 +52,60 @@ json region_json(const sim::SamplingRegion& r) {
   auto interval = [](const sim::Interval& i, double scale = 1.0) {
     return json{i.lo * scale, i.hi * scale};
   };
+  const json reachable =
+      r.zone
+          ? json{{"zone",
+                  {{"posture", r.zone->posture},
+                   {"cell_mm", r.zone->cell_m * 1e3},
+                   {"mark_size_m", r.zone->mark_size_m > 0 ? json(r.zone->mark_size_m) : json()}}}}
+          : json{{"x_m", interval(r.reach_x_m)}, {"abs_y_m", interval(r.reach_abs_y_m)}};
   return {{"file", r.source.string()},
-          {"reachable", {{"x_m", interval(r.reach_x_m)}, {"abs_y_m", interval(r.reach_abs_y_m)}}},
+          {"reachable", reachable},
+          {"near_miss", {{"share", r.near_miss_share}, {"within_m", r.near_miss_within_m}}},
           {"out_of_reach", {{"x_m", interval(r.far_x_m)}, {"abs_y_m", interval(r.far_abs_y_m)}}},
           {"mark_yaw_deg", interval(r.mark_yaw_rad, 180.0 / M_PI)},
           {"distractors",
            {{"x_m", interval(r.distractor_x_m)},
             {"abs_y_m", interval(r.distractor_abs_y_m)},
             {"clearance_m", r.distractor_clearance_m}}}};
+}
+
+/// The zone picture of each config with its marks coloured by outcome: eval.png for the first,
+/// eval_<config stem>.png for the others; the file names go into report["zones"].
+void draw_pictures(json& report, const std::map<std::string, sim::SamplingZone>& zones,
+                   const std::string& out) {
+  std::filesystem::create_directories(out);
+  bool first = true;
+  for (const auto& config : report["configs"]) {
+    const std::string name = config.get<std::string>();
+    const auto it = zones.find(name);
+    if (it == zones.end()) continue;
+    const std::string file =
+        first ? "eval.png" : "eval_" + std::filesystem::path(name).stem().string() + ".png";
+    first = false;
+    const sim::SamplingZone& z = it->second;
+    const auto markers = sim::outcome_markers(report, name, z.world_offset_m);
+    try {
+      pawprint::vision::write_image(std::filesystem::path(out) / file,
+                                    pawprint::skills::draw_reach_zone(z.zone, {}, markers));
+      report["zones"][name]["picture"] = file;
+    } catch (const std::exception& e) {
+      std::cerr << "eval: the zone picture " << file << " was not written: " << e.what() << "\n";
+    }
+  }
+}
+
+json zone_json(const sim::SamplingZone& z) {
+  json paws = json::array();
+  for (std::size_t k = 0; k < 2; ++k)
+    paws.push_back({{"leg", std::string(pawprint::leg_name(z.zone.paws[k].leg))},
+                    {"usable_cm2", z.zone.paws[k].usable_cm2},
+                    {"usable_cells", z.paws[k].usable.size()},
+                    {"median_x_m", z.paws[k].median_x_m},
+                    {"median_abs_y_m", z.paws[k].median_abs_y_m}});
+  return {{"posture", z.zone.posture},
+          {"world_offset_m", {z.world_offset_m.x(), z.world_offset_m.y()}},
+          {"paws", paws}};
 }
 
 void write_reports(const json& report, const std::string& out) {
@@ -87,13 +136,18 @@ void run_eval(const Options& o) {
   const auto region = sim::load_sampling_region(region_file, d);
   if (!region) throw pawprint::cli::CommandExit{2, d.to_string()};
 
-  sim::StartGeometry start;
-  try {
-    start = sim::start_geometry(o.configs.front());
-  } catch (const pawprint::ConfigError& err) {
-    throw pawprint::cli::CommandExit{2, err.what()};
-  } catch (const std::invalid_argument& err) {
-    throw pawprint::cli::CommandExit{2, err.what()};
+  // Per config: where its paws start and, with a zone reference, its zone (computed once).
+  std::map<std::string, sim::StartGeometry> starts;
+  std::map<std::string, sim::SamplingZone> zones;
+  for (const std::string& config : o.configs) {
+    try {
+      starts[config] = sim::start_geometry(config);
+      if (region->zone) zones[config] = sim::sampling_zone_for(config, *region, starts[config]);
+    } catch (const pawprint::ConfigError& err) {
+      throw pawprint::cli::CommandExit{2, err.what()};
+    } catch (const std::invalid_argument& err) {
+      throw pawprint::cli::CommandExit{2, config + ": " + err.what()};
+    }
   }
 
   std::vector<int> indices;
@@ -103,9 +157,12 @@ void run_eval(const Options& o) {
   long done = 0;
   json episodes = json::array();
   for (const int i : indices) {
-    const sim::EpisodeSpec spec = sim::sample_episode(o.seed, i, *region, o.unreachable_share,
-                                                      variations, start.feet_m, start.mark_size_m);
     for (const std::string& config : o.configs) {
+      const sim::StartGeometry& start = starts.at(config);
+      const auto zone = zones.find(config);
+      const sim::EpisodeSpec spec =
+          sim::sample_episode(o.seed, i, *region, o.unreachable_share, variations, start.feet_m,
+                              start.mark_size_m, zone == zones.end() ? nullptr : &zone->second);
       sim::EpisodeOptions e;
       e.probe = pawprint::skills::reach_report();
       e.max_time_s = o.max_time_s;
@@ -140,7 +197,9 @@ void run_eval(const Options& o) {
   report["world_variations"] = variations.to_string();
   report["region"] = region_json(*region);
   report["episodes"] = episodes;
+  for (const auto& [config, z] : zones) report["zones"][config] = zone_json(z);
   sim::complete_report(report);
+  draw_pictures(report, zones, o.out);
   write_reports(report, o.out);
 }
 

@@ -23,6 +23,7 @@
 
 #include "pawprint/core/diagnostics.hpp"
 #include "pawprint/sim/world.hpp"
+#include "pawprint/skills/reach_zone.hpp"
 
 namespace pawprint::sim {
 
@@ -32,12 +33,29 @@ struct Interval {
   double draw(double unit) const { return lo + unit * (hi - lo); }  ///< unit in [0, 1)
 };
 
+/// `reachable: {zone: {posture: P, cell_mm: C, mark_size_m: S}}`: the reachable marks are drawn
+/// from the reach zone (reach_zone.hpp) of posture P of the config's robot description, computed
+/// once per config at the start of the eval with that config's reach instances.
+struct ZoneReference {
+  std::string posture;
+  double cell_m = 0.0025;
+  double mark_size_m = 0.0;  ///< 0: the size of the world's first mark
+  /// Where `posture` is written (file, line, column, key path): errors about it point there.
+  Diagnostic where;
+};
+
 /// Where `pawprint eval` places marks and distractors (world frame, robot at the origin facing
 /// +x; |y| bands are mirrored to both sides).
 struct SamplingRegion {
-  std::filesystem::path source;      ///< the file it came from ("" for the defaults)
+  std::filesystem::path source;  ///< the file it came from ("" for the defaults)
+  /// Set: reachable marks come from the computed zone (and reach_x_m/reach_abs_y_m are unused).
+  std::optional<ZoneReference> zone;
   Interval reach_x_m{0.100, 0.106};  ///< reachable band (seen and reached by the reach stance)
   Interval reach_abs_y_m{0.042, 0.055};
+  /// Share of marks drawn just outside the usable zone of both paws (within near_miss_within_m
+  /// of a usable cell, in none): the hardest `unreachable` cases. Only with a zone (default 0.15).
+  double near_miss_share = 0.0;
+  double near_miss_within_m = 0.03;
   Interval far_x_m{0.28, 0.36};  ///< out-of-reach band: the right outcome there is `unreachable`
   Interval far_abs_y_m{0.0, 0.08};
   Interval mark_yaw_rad{0.0, 1.5707963267948966};
@@ -72,9 +90,51 @@ WorldVariations parse_world_variations(const std::string& list);
 const std::vector<std::pair<std::string, Floor>>& variation_floors();
 const std::vector<std::pair<std::string, Lighting>>& variation_lightings();
 
+/// What a mark is: inside the reachable region (zone or band; expected `succeeded`), just outside
+/// the zone (`near_miss`), or in the far band (`far`); both expected `unreachable`.
+enum class MarkKind { zone, near_miss, far };
+std::string mark_kind_name(MarkKind kind);
+
+/// A reach zone prepared for drawing marks: the zone (floor coordinates of its stance), the
+/// offset to the world frame, each paw's usable cells and the medians that split them into
+/// quarters, and the candidate cells of the near-miss band.
+struct SamplingZone {
+  skills::ReachZone zone;
+  /// world (x, y) = zone floor (x, y) + world_offset_m: the robot starts at the world origin and
+  /// the posture transition keeps the front paws planted (zone_world_offset).
+  Eigen::Vector2d world_offset_m = Eigen::Vector2d::Zero();
+  struct Paw {
+    std::vector<Eigen::Vector2d> usable;  ///< centres of the usable cells, floor coordinates
+    double median_x_m = 0.0;              ///< the quarters' split: front (x >= it) / back
+    double median_abs_y_m = 0.0;          ///< outer (|y| >= it) / inner
+  };
+  std::array<Paw, 2> paws;  ///< LF, RF
+  double near_miss_within_m = 0.03;
+  std::vector<Eigen::Vector2d> near_cells;  ///< grid cells (centres) that may hold near misses
+  double near_cell_m = 0.0;                 ///< their size
+  /// Usable by either paw (the cell the point falls in has kUsable).
+  bool usable(const Eigen::Vector2d& floor_m) const;
+  /// Distance from the point to the nearest usable cell (its square); infinity if none.
+  double distance_to_usable_m(const Eigen::Vector2d& floor_m) const;
+  /// The quarter of paw `paw` (0 LF, 1 RF) a floor point is in: "front_outer", "front_inner",
+  /// "back_outer" or "back_inner" (statistics.hpp: zone_quarter_names).
+  std::string quarter(std::size_t paw, const Eigen::Vector2d& floor_m) const;
+};
+/// Prepares a computed zone; throws std::invalid_argument if no cell of either paw is usable.
+SamplingZone prepare_sampling_zone(skills::ReachZone zone, const Eigen::Vector2d& world_offset_m,
+                                   double near_miss_within_m);
+/// The flags of the cell of `paw` a floor point falls in (0 outside its grid).
+std::uint8_t zone_cell_at(const skills::PawZone& paw, const Eigen::Vector2d& floor_m);
+/// world − floor: the mean of the front paws' world (x, y) at the start (`start_feet_m`, Leg
+/// order) minus the mean of the zone's two front contacts.
+Eigen::Vector2d zone_world_offset(const skills::ReachZone& zone,
+                                  const std::vector<Eigen::Vector2d>& start_feet_m);
+
 struct EpisodeSpec {
   int index = 0;
   bool reachable = true;  ///< expected outcome: succeeded (else unreachable)
+  MarkKind kind = MarkKind::zone;
+  std::string quarter;  ///< zone marks drawn from a zone: its quarter; else ""
   Eigen::Vector2d mark_m = Eigen::Vector2d::Zero();
   double mark_yaw_rad = 0.0;
   std::uint64_t sim_seed = 1;  ///< the simulator's noise seed for this episode
@@ -85,10 +145,14 @@ struct EpisodeSpec {
 };
 
 /// The episode `index` of a run with `seed`. `feet_m`: where the paws stand (world x, y) at the
-/// start, kept clear of distractors.
+/// start, kept clear of distractors. `unreachable_share`: the far marks' share; the region's
+/// near_miss_share is the near misses'. A region with a zone reference needs `zone` (its computed
+/// zone; std::invalid_argument otherwise): zone marks are uniform over the usable cells of both
+/// paws, near misses uniform over the band around them.
 EpisodeSpec sample_episode(std::uint64_t seed, int index, const SamplingRegion& region,
                            double unreachable_share, const WorldVariations& variations,
-                           const std::vector<Eigen::Vector2d>& feet_m, double mark_size_m);
+                           const std::vector<Eigen::Vector2d>& feet_m, double mark_size_m,
+                           const SamplingZone* zone = nullptr);
 
 /// Where the paws stand (world x, y) at the start of `config`'s world, and the size of its first
 /// mark: what sample_episode keeps distractors clear of. Throws ConfigError for a bad config and
@@ -99,6 +163,14 @@ struct StartGeometry {
   double mark_size_m = 0.04;
 };
 StartGeometry start_geometry(const std::filesystem::path& config);
+
+/// The region's zone for `config`: its robot description's posture `region.zone->posture`, its
+/// reach instances (solvers_of the loaded pipeline), the region's cell size and the mark size (the
+/// world's first mark unless given), offset to the world with `start`. Throws ConfigError
+/// (file:line:col of the reference, the postures that exist) if the description has no such
+/// posture, std::invalid_argument if the zone is empty or the region has no zone reference.
+SamplingZone sampling_zone_for(const std::filesystem::path& config, const SamplingRegion& region,
+                               const StartGeometry& start);
 
 /// Episode `index` belongs to shard I of N when index % N == I: the shards partition the run.
 bool in_shard(int index, int shard, int shards);

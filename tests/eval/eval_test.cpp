@@ -6,8 +6,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <functional>
 #include <set>
 
+#include <Eigen/Geometry>
+
+#include "pawprint/core/errors.hpp"
 #include "pawprint/sim/episode.hpp"
 #include "pawprint/sim/eval/report.hpp"
 #include "pawprint/sim/eval/sampling.hpp"
@@ -179,6 +184,13 @@ json record(int index, const std::string& config, bool reachable, const std::str
           {"world", {{"floor", floor}, {"lighting", json()}, {"distractors", json::array()}}}};
 }
 
+/// The target line named `name` of a targets array (null if none).
+json target_named(const json& targets, const std::string& name) {
+  for (const json& t : targets)
+    if (t["name"] == name) return t;
+  return json();
+}
+
 json report_of(const std::vector<json>& episodes, const std::string& shard) {
   json r = {{"configs", {"a.yaml", "b.yaml"}},
             {"seed", 1},
@@ -225,12 +237,14 @@ TEST(EvalReport, MergedShardsGiveTheBreakdownOfTheWholeRun) {
   const json& b = merged["by_config"]["b.yaml"];
   EXPECT_NEAR(b["summary"]["success_rate"].get<double>(), 2.0 / 3.0, 1e-12);
   EXPECT_DOUBLE_EQ(b["by_floor"]["wood"]["success_rate"].get<double>(), 0.5);
-  // b misses the success target (and a p95 of 11.1 mm the p95 one); a passes all of its own.
+  // b misses the success target (and a p95 of 11.1 mm the p95 one, and its 12 mm "success" is
+  // a claimed success that missed); a passes all of its own.
   EXPECT_FALSE(merged["targets_passed"].get<bool>());
   for (const json& t : a["targets"]) EXPECT_NE(t["pass"], false) << t.dump();
-  EXPECT_EQ(b["targets"][0]["pass"], false);
-  EXPECT_EQ(b["targets"][2]["pass"], false);
-  EXPECT_EQ(b["targets"][3]["pass"], true);  // falls
+  EXPECT_EQ(target_named(b["targets"], "success inside the zone")["pass"], false);
+  EXPECT_EQ(target_named(b["targets"], "error p95 (mm)")["pass"], false);
+  EXPECT_EQ(target_named(b["targets"], "claimed successes that missed")["value"], 1);
+  EXPECT_EQ(target_named(b["targets"], "falls")["pass"], true);
 
   // The merged report is the same as one run over all episodes.
   std::vector<json> all = shard0;
@@ -267,12 +281,181 @@ TEST(EvalReport, FallsAndClampsFailTheirTargets) {
   eps[1]["clamped_targets"] = 3;
   const json r = report_of(eps, "0/1");
   const json& t = r["by_config"]["a.yaml"]["targets"];
-  EXPECT_EQ(t[3]["name"], "falls");
-  EXPECT_EQ(t[3]["pass"], false);
-  EXPECT_EQ(t[5]["value"], 3);
-  EXPECT_EQ(t[5]["pass"], false);
-  EXPECT_TRUE(t[4]["pass"].is_null());  // no out-of-reach marks: n/a
+  EXPECT_EQ(target_named(t, "falls")["pass"], false);
+  EXPECT_EQ(target_named(t, "joint targets clamped by the backend")["value"], 3);
+  EXPECT_EQ(target_named(t, "joint targets clamped by the backend")["pass"], false);
+  // No near-miss or far marks: n/a.
+  EXPECT_TRUE(target_named(t, "correct `unreachable` far out of reach")["pass"].is_null());
+  EXPECT_TRUE(target_named(t, "correct `unreachable` just outside the zone (near miss)")["pass"]
+                  .is_null());
   EXPECT_DOUBLE_EQ(r["by_config"]["a.yaml"]["summary"]["success_rate"].get<double>(), 0.5);
+}
+
+/// A zone episode of config a.yaml in `quarter` (synthetic: outcome, paw error, times).
+json zone_record(int index, const std::string& outcome, double error_mm, const std::string& quarter,
+                 double sim_time_s = 20.0) {
+  json e = record(index, "a.yaml", true, outcome, error_mm, "grey");
+  e["kind"] = "zone";
+  e["quarter"] = quarter;
+  e["sim_time_s"] = sim_time_s;
+  return e;
+}
+json unreachable_record(int index, const std::string& kind, const std::string& outcome) {
+  json e = record(index, "a.yaml", false, outcome, 0.0, "grey");
+  e["kind"] = kind;
+  return e;
+}
+/// 100 zone episodes, 25 per quarter, all within 2 mm; a correct near miss and far mark.
+std::vector<json> passing_run() {
+  std::vector<json> eps;
+  for (int i = 0; i < 100; ++i)
+    eps.push_back(zone_record(i, "succeeded", 1.0 + 0.01 * i, zone_quarter_names()[i % 4]));
+  eps.push_back(unreachable_record(100, "near_miss", "unreachable"));
+  eps.push_back(unreachable_record(101, "far", "unreachable"));
+  return eps;
+}
+json targets_of(const std::vector<json>& eps) {
+  json r = report_of(eps, "0/1");
+  r["configs"] = {"a.yaml"};
+  complete_report(r);
+  return r["by_config"]["a.yaml"]["targets"];
+}
+
+// Every issue-14 target passes on a run that meets it and fails on one that breaks it (each
+// broken run differs from the passing one in one respect).
+TEST(EvalTargets, EachTargetPassesWhenMetAndFailsWhenBroken) {
+  const json pass = targets_of(passing_run());
+  ASSERT_EQ(pass.size(), 13u);
+  for (const json& t : pass) EXPECT_EQ(t["pass"], true) << t.dump();
+
+  const auto fails = [&](const std::string& name, const std::function<void(std::vector<json>&)>& f) {
+    std::vector<json> eps = passing_run();
+    f(eps);
+    const json t = targets_of(eps);
+    EXPECT_EQ(target_named(t, name)["pass"], false) << name << ": " << target_named(t, name).dump();
+    int failing = 0;
+    for (const json& line : t) failing += line["pass"] == false;
+    return failing;
+  };
+  // 2 of 100 `unreachable` inside the zone: 98 % < 99 %; both in front_outer (23/25 = 92 %).
+  fails("success inside the zone", [](auto& e) {
+    e[0] = zone_record(0, "unreachable", 0.0, "front_outer");
+    e[4] = zone_record(4, "unreachable", 0.0, "front_outer");
+  });
+  fails("success in quarter front_outer", [](auto& e) {
+    e[0] = zone_record(0, "unreachable", 0.0, "front_outer");
+  });
+  fails("success in quarter back_inner", [](auto& e) {
+    e[3] = zone_record(3, "time_limit", 0.0, "back_inner");
+  });
+  // Errors of 3.5 mm everywhere: median > 3 mm; a tail of 7 mm in 10 %: p95 > 6 mm.
+  fails("error median (mm)", [](auto& e) {
+    for (int i = 0; i < 100; ++i) e[i]["paw_to_mark_m"] = 0.0035;
+  });
+  fails("error p95 (mm)", [](auto& e) {
+    for (int i = 0; i < 10; ++i) e[i * 10]["paw_to_mark_m"] = 0.007;
+  });
+  // One near miss that "succeeded" with the paw 25 mm from the mark: a claimed success that
+  // missed (and a wrong near-miss outcome); the claim alone fails its own line.
+  EXPECT_EQ(fails("claimed successes that missed",
+                  [](auto& e) {
+                    e[100]["outcome"] = "succeeded";
+                    e[100]["paw_to_mark_m"] = 0.025;
+                  }),
+            2);
+  fails("correct `unreachable` just outside the zone (near miss)",
+        [](auto& e) { e[100]["outcome"] = "missed"; });
+  fails("correct `unreachable` far out of reach",
+        [](auto& e) { e[101]["outcome"] = "not_found"; });
+  fails("falls", [](auto& e) { e[101]["fell"] = true; });
+  fails("joint targets clamped by the backend", [](auto& e) { e[7]["clamped_targets"] = 1; });
+  fails("simulated time per episode, median (s)", [](auto& e) {
+    for (auto& x : e) x["sim_time_s"] = 26.0;
+  });
+}
+
+// A claimed success that missed is counted whatever the mark's kind; a true success, an honest
+// `missed` and an `unreachable` are not.
+TEST(EvalTargets, ClaimedSuccessesThatMissedAreCountedAndFail) {
+  std::vector<json> eps{zone_record(0, "succeeded", 4.0, "front_outer"),
+                        zone_record(1, "succeeded", 10.5, "front_inner"),  // claimed, missed
+                        zone_record(2, "missed", 12.0, "back_outer"),      // honest
+                        unreachable_record(3, "near_miss", "unreachable")};
+  const json r = report_of(eps, "0/1");
+  const json& s = r["by_config"]["a.yaml"]["summary"];
+  EXPECT_EQ(s["claimed_success_missed"], 1);
+  EXPECT_EQ(s["successes"], 1);
+  const json line = target_named(r["by_config"]["a.yaml"]["targets"], "claimed successes that missed");
+  EXPECT_EQ(line["pass"], false);
+  EXPECT_FALSE(r["targets_passed"].get<bool>());
+  const std::string md = report_markdown(r);
+  EXPECT_NE(md.find("| claimed successes that missed | 1 | <= 0 | **FAIL** |"), std::string::npos)
+      << md;
+  // Without it, that line passes.
+  eps.erase(eps.begin() + 1);
+  const json ok = report_of(eps, "0/1");
+  EXPECT_EQ(ok["by_config"]["a.yaml"]["summary"]["claimed_success_missed"], 0);
+  EXPECT_EQ(target_named(ok["by_config"]["a.yaml"]["targets"], "claimed successes that missed")["pass"],
+            true);
+}
+
+// The locate error distribution over the records that have one (any kind), in mm.
+TEST(EvalTargets, LocateErrorDistributionOfSyntheticRecords) {
+  std::vector<json> eps;
+  const double located_mm[] = {1.0, 2.0, 3.0, 4.0, 10.0};
+  for (int i = 0; i < 5; ++i) {
+    eps.push_back(zone_record(i, "succeeded", 2.0, "front_outer"));
+    eps.back()["locate_error_m"] = located_mm[i] / 1e3;
+  }
+  eps.push_back(unreachable_record(5, "far", "unreachable"));  // never located: no value
+  eps.back()["locate_error_m"] = json();
+  const json s = summarise(eps, 10.0);
+  EXPECT_EQ(s["locate_error_mm"]["episodes"], 5);
+  EXPECT_DOUBLE_EQ(s["locate_error_mm"]["median"].get<double>(), 3.0);
+  // p95 by linear interpolation between the 4th and 5th: 4 + 0.8 * 6.
+  EXPECT_NEAR(s["locate_error_mm"]["p95"].get<double>(), 8.8, 1e-9);
+  EXPECT_DOUBLE_EQ(s["locate_error_mm"]["max"].get<double>(), 10.0);
+}
+
+// The locate error puts the body-frame target in the world with the body's pose at locate time.
+TEST(EvalEpisode, LocateErrorUsesTheBodyPoseAtLocateTime) {
+  Pose body;
+  body.position_m = {0.30, -0.20, 0.11};
+  // Yawed 90° left and pitched 0.15 rad nose down: body x points along world +y, tilted down.
+  const double pitch = 0.15;
+  const Eigen::Matrix3d yaw = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Matrix3d tilt = Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  body.rotation = yaw * tilt;
+  // A floor point 0.12 m ahead of the body origin along the world direction of body x, 3 mm to
+  // the world's −x of the mark: the located target is that point in the body frame.
+  const Eigen::Vector2d mark(0.303, -0.08);
+  const Eigen::Vector3d located_world(0.300, -0.08, 0.0);
+  const Eigen::Vector3d target_body = body.rotation.transpose() * (located_world - body.position_m);
+  EXPECT_NEAR(locate_error_m(body, target_body, mark), 0.003, 1e-12);
+  // The same target read with the body unrotated would be wrong by centimetres.
+  Pose upright = body;
+  upright.rotation.setIdentity();
+  EXPECT_GT(locate_error_m(upright, target_body, mark), 0.05);
+}
+
+TEST(EvalReport, OutcomeColoursOnTheZonePicture) {
+  const std::array<std::uint8_t, 3> green{0, 200, 0}, red{230, 0, 0}, blue{40, 90, 255},
+      orange{255, 150, 0};
+  EXPECT_EQ(outcome_colour(zone_record(0, "succeeded", 3.0, "front_outer"), 10.0), green);
+  EXPECT_EQ(outcome_colour(zone_record(0, "succeeded", 11.0, "front_outer"), 10.0), red);
+  EXPECT_EQ(outcome_colour(zone_record(0, "missed", 11.0, "front_outer"), 10.0), red);
+  EXPECT_EQ(outcome_colour(zone_record(0, "unreachable", 0.0, "front_outer"), 10.0), orange);
+  EXPECT_EQ(outcome_colour(unreachable_record(0, "near_miss", "unreachable"), 10.0), blue);
+  EXPECT_EQ(outcome_colour(unreachable_record(0, "far", "unreachable"), 10.0), blue);
+  EXPECT_EQ(outcome_colour(unreachable_record(0, "far", "time_limit"), 10.0), red);
+  // The markers move from the world to the zone's floor coordinates.
+  json r = report_of({zone_record(0, "succeeded", 3.0, "front_outer")}, "0/1");
+  r["episodes"][0]["mark_m"] = {0.15, 0.06};
+  const auto markers = outcome_markers(r, "a.yaml", Eigen::Vector2d(0.01, -0.002));
+  ASSERT_EQ(markers.size(), 1u);
+  EXPECT_NEAR(markers[0].floor_m.x(), 0.14, 1e-12);
+  EXPECT_NEAR(markers[0].floor_m.y(), 0.062, 1e-12);
+  EXPECT_EQ(markers[0].rgb, green);
 }
 
 TEST(EvalVariations, WorldVariantReplacesFloorAndLightingAndAddsDistractors) {
@@ -341,6 +524,238 @@ TEST(EvalEpisode, FloorVariationChangesWhatTheHeadSees) {
   EXPECT_GT(green[1], green[0] + 25.0) << green.transpose();
   EXPECT_GT(green[1], green[2] + 25.0) << green.transpose();
   EXPECT_EQ(varied.clamped_targets, 0u);
+}
+
+}  // namespace
+}  // namespace pawprint::sim
+
+namespace pawprint::sim {
+namespace {
+
+// --- Sampling from a zone (a hand-built one: the computation is tested with the zone) ---------
+
+/// A paw's zone on a 5 mm grid of 12 × 10 cells from `origin`: usable where `usable(ix, iy)`,
+/// reachable only (not seen) in the column before, so that flags other than usable exist.
+skills::PawZone paw_zone(Leg leg, const Eigen::Vector2d& origin,
+                         const std::function<bool(int, int)>& usable) {
+  skills::PawZone z;
+  z.leg = leg;
+  z.origin_m = origin;
+  z.cell_m = 0.005;
+  z.nx = 12;
+  z.ny = 10;
+  z.cells.assign(static_cast<std::size_t>(z.nx * z.ny), 0);
+  for (int iy = 0; iy < z.ny; ++iy)
+    for (int ix = 0; ix < z.nx; ++ix) {
+      const std::size_t i = static_cast<std::size_t>(iy * z.nx + ix);
+      if (usable(ix, iy))
+        z.cells[i] = skills::kUsable;
+      else if (ix + 1 < z.nx && usable(ix + 1, iy))
+        z.cells[i] = skills::kReachable;
+    }
+  return z;
+}
+
+/// LF: an L of usable cells left of the body line; RF: a block on the right. Contacts at
+/// (0.06, ±0.05) in floor coordinates.
+skills::ReachZone hand_zone() {
+  skills::ReachZone zone;
+  zone.posture = "hand_built";
+  zone.paws[0] = paw_zone(Leg::LF, {0.05, 0.04}, [](int ix, int iy) {
+    return (ix >= 2 && ix <= 9 && iy >= 1 && iy <= 3) || (ix >= 2 && ix <= 4 && iy <= 8);
+  });
+  zone.paws[0].contact_m = {0.06, 0.05};
+  zone.paws[1] = paw_zone(Leg::RF, {0.05, -0.09}, [](int ix, int iy) {
+    return ix >= 3 && ix <= 8 && iy >= 2 && iy <= 7;
+  });
+  zone.paws[1].contact_m = {0.06, -0.05};
+  return zone;
+}
+
+/// The flags of the cell a floor point falls in, computed here from the grid's definition
+/// (cell (ix, iy) spans its centre ± half a cell).
+std::uint8_t flags_at(const skills::PawZone& z, const Eigen::Vector2d& p) {
+  const int ix = static_cast<int>(std::floor((p.x() - z.origin_m.x()) / z.cell_m + 0.5));
+  const int iy = static_cast<int>(std::floor((p.y() - z.origin_m.y()) / z.cell_m + 0.5));
+  if (ix < 0 || iy < 0 || ix >= z.nx || iy >= z.ny) return 0;
+  return z.cells[static_cast<std::size_t>(iy * z.nx + ix)];
+}
+bool usable_here(const skills::ReachZone& zone, const Eigen::Vector2d& p) {
+  return flags_at(zone.paws[0], p) == skills::kUsable || flags_at(zone.paws[1], p) == skills::kUsable;
+}
+
+SamplingRegion zone_region() {
+  SamplingRegion r;
+  r.zone = ZoneReference{"hand_built", 0.005, 0.04, {}};
+  r.near_miss_share = 0.3;
+  r.near_miss_within_m = 0.03;
+  return r;
+}
+
+// The robot's front paws start at world (0.09, ±0.07): the offset is that minus the zone's.
+const std::vector<Eigen::Vector2d> kStartFeet{
+    {0.09, 0.07}, {0.09, -0.07}, {-0.1, 0.07}, {-0.1, -0.07}};
+
+TEST(EvalZoneSampling, ZoneMarksLieInUsableCellsAndNearMissesInTheBandAroundThem) {
+  const skills::ReachZone zone = hand_zone();
+  const Eigen::Vector2d offset = zone_world_offset(zone, kStartFeet);
+  EXPECT_NEAR(offset.x(), 0.03, 1e-12);
+  EXPECT_NEAR(offset.y(), 0.0, 1e-12);
+  const SamplingZone z = prepare_sampling_zone(zone, offset, 0.03);
+  EXPECT_EQ(z.paws[0].usable.size(), 24u + 18u);  // 8 × 3, and 3 × 6 more rows
+  EXPECT_EQ(z.paws[1].usable.size(), 36u);
+  const SamplingRegion region = zone_region();
+  std::map<std::string, int> kinds, quarters;
+  int near_far = 0;
+  const int n = 600;
+  for (int i = 0; i < n; ++i) {
+    const EpisodeSpec s = sample_episode(5, i, region, 0.1, {}, kStartFeet, 0.04, &z);
+    ++kinds[mark_kind_name(s.kind)];
+    const Eigen::Vector2d floor = s.mark_m - offset;  // world → zone floor coordinates
+    if (s.kind == MarkKind::zone) {
+      EXPECT_TRUE(s.reachable);
+      EXPECT_TRUE(usable_here(zone, floor)) << i << ": " << floor.transpose();
+      ++quarters[s.quarter];
+    } else if (s.kind == MarkKind::near_miss) {
+      EXPECT_FALSE(s.reachable);
+      EXPECT_FALSE(usable_here(zone, floor)) << i << ": " << floor.transpose();
+      // Within 3 cm of a usable cell (its square), checked over every cell of both grids.
+      double nearest = 1.0;
+      for (const skills::PawZone& pz : zone.paws)
+        for (int iy = 0; iy < pz.ny; ++iy)
+          for (int ix = 0; ix < pz.nx; ++ix) {
+            if (pz.cells[static_cast<std::size_t>(iy * pz.nx + ix)] != skills::kUsable) continue;
+            const Eigen::Vector2d c = pz.origin_m + pz.cell_m * Eigen::Vector2d(ix, iy);
+            const double dx = std::max(0.0, std::abs(floor.x() - c.x()) - 0.0025);
+            const double dy = std::max(0.0, std::abs(floor.y() - c.y()) - 0.0025);
+            nearest = std::min(nearest, std::hypot(dx, dy));
+          }
+      EXPECT_LE(nearest, 0.03 + 1e-12) << i << ": " << floor.transpose();
+      near_far += nearest > 0.02;
+      EXPECT_TRUE(s.quarter.empty());
+    } else {
+      EXPECT_GE(s.mark_m.x(), region.far_x_m.lo);
+    }
+  }
+  // The shares asked for: 10 % far, 30 % near miss, 60 % zone (binomial, 600 draws, sd <= 2 %).
+  EXPECT_NEAR(kinds["far"] / double(n), 0.1, 0.05);
+  EXPECT_NEAR(kinds["near_miss"] / double(n), 0.3, 0.06);
+  EXPECT_NEAR(kinds["zone"] / double(n), 0.6, 0.06);
+  // Near misses spread over the band, not only next to the edge.
+  EXPECT_GT(near_far, 10);
+  // Every quarter is drawn.
+  for (const std::string& q : zone_quarter_names()) EXPECT_GT(quarters[q], 20) << q;
+}
+
+TEST(EvalZoneSampling, ZoneMarksAreUniformOverTheUsableArea) {
+  // Both paws' usable areas (42 and 36 cells): their shares of the zone marks follow the areas.
+  const skills::ReachZone zone = hand_zone();
+  const SamplingZone z = prepare_sampling_zone(zone, zone_world_offset(zone, kStartFeet), 0.03);
+  SamplingRegion region = zone_region();
+  region.near_miss_share = 0.0;
+  int left = 0;
+  const int n = 1500;
+  for (int i = 0; i < n; ++i)
+    left += sample_episode(9, i, region, 0.0, {}, kStartFeet, 0.04, &z).mark_m.y() > 0.0;
+  EXPECT_NEAR(left / double(n), 42.0 / 78.0, 0.04);
+}
+
+TEST(EvalZoneSampling, QuartersSplitEachPawAtItsMedians) {
+  const skills::ReachZone zone = hand_zone();
+  const SamplingZone z = prepare_sampling_zone(zone, Eigen::Vector2d::Zero(), 0.03);
+  // RF's block: x centres 0.065..0.09 (6 columns), median 0.0775; |y| centres 0.055..0.08,
+  // median 0.0675.
+  EXPECT_NEAR(z.paws[1].median_x_m, 0.0775, 1e-12);
+  EXPECT_NEAR(z.paws[1].median_abs_y_m, 0.0675, 1e-12);
+  EXPECT_EQ(z.quarter(1, {0.08, -0.07}), "front_outer");
+  EXPECT_EQ(z.quarter(1, {0.07, -0.05}), "back_inner");
+  EXPECT_EQ(z.quarter(1, {0.08, -0.05}), "front_inner");
+  EXPECT_EQ(z.quarter(1, {0.07, -0.07}), "back_outer");
+}
+
+TEST(EvalZoneSampling, SameSeedAndIndexGiveTheSameSpec) {
+  const skills::ReachZone zone = hand_zone();
+  const SamplingZone z = prepare_sampling_zone(zone, zone_world_offset(zone, kStartFeet), 0.03);
+  const SamplingRegion region = zone_region();
+  int moved = 0;
+  for (int i = 0; i < 30; ++i) {
+    const EpisodeSpec a = sample_episode(4, i, region, 0.2, kAll, kStartFeet, 0.04, &z);
+    const EpisodeSpec b = sample_episode(4, i, region, 0.2, kAll, kStartFeet, 0.04, &z);
+    expect_same(a, b);
+    EXPECT_EQ(a.kind, b.kind);
+    EXPECT_EQ(a.quarter, b.quarter);
+    // The same zone prepared again gives the same draws too.
+    const SamplingZone again = prepare_sampling_zone(zone, zone_world_offset(zone, kStartFeet), 0.03);
+    expect_same(a, sample_episode(4, i, region, 0.2, kAll, kStartFeet, 0.04, &again));
+    moved += a.mark_m != sample_episode(5, i, region, 0.2, kAll, kStartFeet, 0.04, &z).mark_m;
+  }
+  EXPECT_GE(moved, 29);
+  // A zone region without its zone is an error, not a silent band.
+  EXPECT_THROW(sample_episode(4, 0, region, 0.2, {}, kStartFeet, 0.04), std::invalid_argument);
+  // An empty zone is refused.
+  skills::ReachZone empty = hand_zone();
+  for (auto& p : empty.paws) std::fill(p.cells.begin(), p.cells.end(), skills::kReachable);
+  EXPECT_THROW(prepare_sampling_zone(empty, Eigen::Vector2d::Zero(), 0.03), std::invalid_argument);
+}
+
+TEST(EvalRegion, ZoneReferenceLoadsAndABadOneIsAnError) {
+  Diagnostics d;
+  const auto r = load_sampling_region_text(
+      "schema_version: 1\n"
+      "reachable: {zone: {posture: reach_crouch, cell_mm: 2}}\n"
+      "near_miss: {share: 0.2, within_m: 0.03}\n"
+      "out_of_reach: {x_m: [0.28, 0.36], abs_y_m: [0.0, 0.08]}\n",
+      "zone.yaml", d);
+  ASSERT_TRUE(r) << d.to_string();
+  ASSERT_TRUE(r->zone);
+  EXPECT_EQ(r->zone->posture, "reach_crouch");
+  EXPECT_DOUBLE_EQ(r->zone->cell_m, 0.002);
+  EXPECT_DOUBLE_EQ(r->near_miss_share, 0.2);
+  EXPECT_EQ(r->zone->where.line, 2);
+  EXPECT_GT(r->zone->where.column, 1);
+
+  Diagnostics bad;
+  EXPECT_FALSE(load_sampling_region_text(
+      "schema_version: 1\n"
+      "reachable: {zone: {posture: reach_crouch, cell_mm: 50, colour: red}}\n"
+      "out_of_reach: {x_m: [0.28, 0.36], abs_y_m: [0.0, 0.08]}\n",
+      "zone.yaml", bad));
+  EXPECT_NE(bad.to_string().find("reachable.zone.cell_mm: must be a number in [0.5, 20]"),
+            std::string::npos)
+      << bad.to_string();
+  EXPECT_NE(bad.to_string().find("colour"), std::string::npos) << bad.to_string();
+  Diagnostics band;
+  EXPECT_FALSE(load_sampling_region_text(
+      "schema_version: 1\n"
+      "reachable: {x_m: [0.1, 0.11], abs_y_m: [0.04, 0.05]}\n"
+      "near_miss: {share: 0.2}\n"
+      "out_of_reach: {x_m: [0.28, 0.36], abs_y_m: [0.0, 0.08]}\n",
+      "band.yaml", band));
+  EXPECT_NE(band.to_string().find("band.yaml:3"), std::string::npos) << band.to_string();
+}
+
+// A zone reference naming no posture of the config's robot description: file:line:col of the
+// reference and the postures that exist.
+TEST(EvalRegion, UnknownPostureNamesTheReferenceAndThePosturesThatExist) {
+  Diagnostics d;
+  const auto r = load_sampling_region_text(
+      "schema_version: 1\n"
+      "reachable:\n"
+      "  zone: {posture: reach_crotch}\n"
+      "out_of_reach: {x_m: [0.28, 0.36], abs_y_m: [0.0, 0.08]}\n",
+      "region.yaml", d);
+  ASSERT_TRUE(r) << d.to_string();
+  const std::string config = kSource + "/configs/reach_mark.yaml";
+  try {
+    (void)sampling_zone_for(config, *r, start_geometry(config));
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("region.yaml:3:"), std::string::npos) << what;
+    EXPECT_NE(what.find("'reach_crotch' is not a posture"), std::string::npos) << what;
+    EXPECT_NE(what.find("reach_crouch"), std::string::npos) << what;  // listed and suggested
+    EXPECT_NE(what.find("did you mean 'reach_crouch'"), std::string::npos) << what;
+  }
 }
 
 }  // namespace

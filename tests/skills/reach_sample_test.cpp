@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
 // The reach mission's CI sample (docs/background.md §10): a deterministic batch of the main job
 // (configs/reach_mark.yaml) on the simulator, judged by the simulator's ground truth, against the
-// mission's bounds: every reachable mark within 10 mm (≥ 98 % of 10 is all 10), median ≤ 4 mm,
-// p95 ≤ 8 mm, no falls, every out-of-reach mark ends `unreachable`.
+// issue-14 bounds (statistics.hpp Targets): every mark inside the reach zone within 10 mm (≥ 99 %
+// of 10 is all 10), median ≤ 3 mm, p95 ≤ 6 mm, no claimed success that missed, every near-miss
+// and far mark `unreachable`, no falls, no clamps, simulated time median ≤ 25 s, every quarter of
+// the zone drawn at ≥ 97 %. The marks are drawn from the zone of configs/eval/reach_mark.yaml.
 //
 // The episodes are `pawprint eval`'s (evaluation.hpp: the same region file, draw per (seed,
 // index), episode records and target checks), so this is `pawprint eval --config
@@ -27,6 +29,8 @@ TEST(Issue7CiSample, TenEpisodesOfTheMainJobMeetTheIssueBounds) {
   const auto region = load_sampling_region(default_sampling_region_path(), d);
   ASSERT_TRUE(region) << d.to_string();
   const StartGeometry start = start_geometry(config);
+  ASSERT_TRUE(region->zone) << "the shipped region draws from the reach zone";
+  const SamplingZone zone = sampling_zone_for(config, *region, start);
   nlohmann::json report;
   report["configs"] = {config};
   report["success_mm"] = 10.0;
@@ -34,7 +38,8 @@ TEST(Issue7CiSample, TenEpisodesOfTheMainJobMeetTheIssueBounds) {
   int reachable = 0, far = 0;
   for (int i = 0; i < 10; ++i) {
     const EpisodeSpec spec =
-        sample_episode(seed, i, *region, 0.2, WorldVariations{}, start.feet_m, start.mark_size_m);
+        sample_episode(seed, i, *region, 0.2, WorldVariations{}, start.feet_m, start.mark_size_m,
+                       &zone);
     EpisodeOptions o;
     o.probe = skills::reach_report();
     o.max_time_s = 40.0;
@@ -44,9 +49,9 @@ TEST(Issue7CiSample, TenEpisodesOfTheMainJobMeetTheIssueBounds) {
     const EpisodeResult r = run_episode(config, o);
     report["episodes"].push_back(episode_record(spec, config, r));
     (spec.reachable ? reachable : far)++;
-    std::printf("[ episode  ] %d: mark (%.3f, %.3f) %s: %s, %.1f mm\n", i, spec.mark_m.x(),
-                spec.mark_m.y(), spec.reachable ? "reachable" : "out of reach", r.outcome.c_str(),
-                r.paw_to_mark_m.value_or(-1e-3) * 1e3);
+    std::printf("[ episode  ] %d: mark (%.3f, %.3f) %s %s: %s, %.1f mm\n", i, spec.mark_m.x(),
+                spec.mark_m.y(), mark_kind_name(spec.kind).c_str(), spec.quarter.c_str(),
+                r.outcome.c_str(), r.paw_to_mark_m.value_or(-1e-3) * 1e3);
   }
   ASSERT_GE(reachable, 5) << "the draw must give reachable marks";
   ASSERT_GE(far, 1) << "the draw must give an out-of-reach mark";
@@ -56,8 +61,8 @@ TEST(Issue7CiSample, TenEpisodesOfTheMainJobMeetTheIssueBounds) {
   const nlohmann::json& mine = report["by_config"][config];
   std::printf("%s\n", mine["summary"].dump(2).c_str());
   for (const nlohmann::json& t : mine["targets"]) {
-    ASSERT_TRUE(t["pass"].is_boolean()) << t.dump();  // every target applies to this sample
-    EXPECT_TRUE(t["pass"].get<bool>()) << t.dump();
+    // A quarter or kind the 10 draws did not reach is n/a; every judged target must pass.
+    EXPECT_NE(t["pass"], false) << t.dump();
   }
   EXPECT_TRUE(report["targets_passed"].get<bool>());
 }

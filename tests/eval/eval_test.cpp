@@ -139,7 +139,11 @@ TEST(EvalRegion, ShippedFileLoads) {
   const auto r = load_sampling_region(kSource + "/configs/eval/reach_mark.yaml", d);
   ASSERT_TRUE(r) << d.to_string();
   EXPECT_FALSE(d.has_errors()) << d.to_string();
-  EXPECT_DOUBLE_EQ(r->reach_x_m.lo, 0.10);
+  ASSERT_TRUE(r->zone);  // the reachable marks come from the reach zone
+  EXPECT_EQ(r->zone->posture, "reach_crouch");
+  EXPECT_DOUBLE_EQ(r->zone->cell_m, 0.0025);
+  EXPECT_DOUBLE_EQ(r->near_miss_share, 0.15);
+  EXPECT_DOUBLE_EQ(r->near_miss_within_m, 0.03);
   EXPECT_DOUBLE_EQ(r->far_abs_y_m.hi, 0.08);
   EXPECT_NEAR(r->mark_yaw_rad.hi, M_PI / 2, 1e-12);
 }
@@ -286,8 +290,8 @@ TEST(EvalReport, FallsAndClampsFailTheirTargets) {
   EXPECT_EQ(target_named(t, "joint targets clamped by the backend")["pass"], false);
   // No near-miss or far marks: n/a.
   EXPECT_TRUE(target_named(t, "correct `unreachable` far out of reach")["pass"].is_null());
-  EXPECT_TRUE(target_named(t, "correct `unreachable` just outside the zone (near miss)")["pass"]
-                  .is_null());
+  EXPECT_TRUE(
+      target_named(t, "correct `unreachable` just outside the zone (near miss)")["pass"].is_null());
   EXPECT_DOUBLE_EQ(r["by_config"]["a.yaml"]["summary"]["success_rate"].get<double>(), 0.5);
 }
 
@@ -328,7 +332,8 @@ TEST(EvalTargets, EachTargetPassesWhenMetAndFailsWhenBroken) {
   ASSERT_EQ(pass.size(), 13u);
   for (const json& t : pass) EXPECT_EQ(t["pass"], true) << t.dump();
 
-  const auto fails = [&](const std::string& name, const std::function<void(std::vector<json>&)>& f) {
+  const auto fails = [&](const std::string& name,
+                         const std::function<void(std::vector<json>&)>& f) {
     std::vector<json> eps = passing_run();
     f(eps);
     const json t = targets_of(eps);
@@ -342,12 +347,10 @@ TEST(EvalTargets, EachTargetPassesWhenMetAndFailsWhenBroken) {
     e[0] = zone_record(0, "unreachable", 0.0, "front_outer");
     e[4] = zone_record(4, "unreachable", 0.0, "front_outer");
   });
-  fails("success in quarter front_outer", [](auto& e) {
-    e[0] = zone_record(0, "unreachable", 0.0, "front_outer");
-  });
-  fails("success in quarter back_inner", [](auto& e) {
-    e[3] = zone_record(3, "time_limit", 0.0, "back_inner");
-  });
+  fails("success in quarter front_outer",
+        [](auto& e) { e[0] = zone_record(0, "unreachable", 0.0, "front_outer"); });
+  fails("success in quarter back_inner",
+        [](auto& e) { e[3] = zone_record(3, "time_limit", 0.0, "back_inner"); });
   // Errors of 3.5 mm everywhere: median > 3 mm; a tail of 7 mm in 10 %: p95 > 6 mm.
   fails("error median (mm)", [](auto& e) {
     for (int i = 0; i < 100; ++i) e[i]["paw_to_mark_m"] = 0.0035;
@@ -365,8 +368,7 @@ TEST(EvalTargets, EachTargetPassesWhenMetAndFailsWhenBroken) {
             2);
   fails("correct `unreachable` just outside the zone (near miss)",
         [](auto& e) { e[100]["outcome"] = "missed"; });
-  fails("correct `unreachable` far out of reach",
-        [](auto& e) { e[101]["outcome"] = "not_found"; });
+  fails("correct `unreachable` far out of reach", [](auto& e) { e[101]["outcome"] = "not_found"; });
   fails("falls", [](auto& e) { e[101]["fell"] = true; });
   fails("joint targets clamped by the backend", [](auto& e) { e[7]["clamped_targets"] = 1; });
   fails("simulated time per episode, median (s)", [](auto& e) {
@@ -385,7 +387,8 @@ TEST(EvalTargets, ClaimedSuccessesThatMissedAreCountedAndFail) {
   const json& s = r["by_config"]["a.yaml"]["summary"];
   EXPECT_EQ(s["claimed_success_missed"], 1);
   EXPECT_EQ(s["successes"], 1);
-  const json line = target_named(r["by_config"]["a.yaml"]["targets"], "claimed successes that missed");
+  const json line =
+      target_named(r["by_config"]["a.yaml"]["targets"], "claimed successes that missed");
   EXPECT_EQ(line["pass"], false);
   EXPECT_FALSE(r["targets_passed"].get<bool>());
   const std::string md = report_markdown(r);
@@ -395,8 +398,9 @@ TEST(EvalTargets, ClaimedSuccessesThatMissedAreCountedAndFail) {
   eps.erase(eps.begin() + 1);
   const json ok = report_of(eps, "0/1");
   EXPECT_EQ(ok["by_config"]["a.yaml"]["summary"]["claimed_success_missed"], 0);
-  EXPECT_EQ(target_named(ok["by_config"]["a.yaml"]["targets"], "claimed successes that missed")["pass"],
-            true);
+  EXPECT_EQ(
+      target_named(ok["by_config"]["a.yaml"]["targets"], "claimed successes that missed")["pass"],
+      true);
 }
 
 // The locate error distribution over the records that have one (any kind), in mm.
@@ -423,8 +427,10 @@ TEST(EvalEpisode, LocateErrorUsesTheBodyPoseAtLocateTime) {
   body.position_m = {0.30, -0.20, 0.11};
   // Yawed 90° left and pitched 0.15 rad nose down: body x points along world +y, tilted down.
   const double pitch = 0.15;
-  const Eigen::Matrix3d yaw = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  const Eigen::Matrix3d tilt = Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  const Eigen::Matrix3d yaw =
+      Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Matrix3d tilt =
+      Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()).toRotationMatrix();
   body.rotation = yaw * tilt;
   // A floor point 0.12 m ahead of the body origin along the world direction of body x, 3 mm to
   // the world's −x of the mark: the located target is that point in the body frame.
@@ -565,9 +571,8 @@ skills::ReachZone hand_zone() {
     return (ix >= 2 && ix <= 9 && iy >= 1 && iy <= 3) || (ix >= 2 && ix <= 4 && iy <= 8);
   });
   zone.paws[0].contact_m = {0.06, 0.05};
-  zone.paws[1] = paw_zone(Leg::RF, {0.05, -0.09}, [](int ix, int iy) {
-    return ix >= 3 && ix <= 8 && iy >= 2 && iy <= 7;
-  });
+  zone.paws[1] = paw_zone(Leg::RF, {0.05, -0.09},
+                          [](int ix, int iy) { return ix >= 3 && ix <= 8 && iy >= 2 && iy <= 7; });
   zone.paws[1].contact_m = {0.06, -0.05};
   return zone;
 }
@@ -581,7 +586,8 @@ std::uint8_t flags_at(const skills::PawZone& z, const Eigen::Vector2d& p) {
   return z.cells[static_cast<std::size_t>(iy * z.nx + ix)];
 }
 bool usable_here(const skills::ReachZone& zone, const Eigen::Vector2d& p) {
-  return flags_at(zone.paws[0], p) == skills::kUsable || flags_at(zone.paws[1], p) == skills::kUsable;
+  return flags_at(zone.paws[0], p) == skills::kUsable ||
+         flags_at(zone.paws[1], p) == skills::kUsable;
 }
 
 SamplingRegion zone_region() {
@@ -685,7 +691,8 @@ TEST(EvalZoneSampling, SameSeedAndIndexGiveTheSameSpec) {
     EXPECT_EQ(a.kind, b.kind);
     EXPECT_EQ(a.quarter, b.quarter);
     // The same zone prepared again gives the same draws too.
-    const SamplingZone again = prepare_sampling_zone(zone, zone_world_offset(zone, kStartFeet), 0.03);
+    const SamplingZone again =
+        prepare_sampling_zone(zone, zone_world_offset(zone, kStartFeet), 0.03);
     expect_same(a, sample_episode(4, i, region, 0.2, kAll, kStartFeet, 0.04, &again));
     moved += a.mark_m != sample_episode(5, i, region, 0.2, kAll, kStartFeet, 0.04, &z).mark_m;
   }
@@ -725,12 +732,12 @@ TEST(EvalRegion, ZoneReferenceLoadsAndABadOneIsAnError) {
       << bad.to_string();
   EXPECT_NE(bad.to_string().find("colour"), std::string::npos) << bad.to_string();
   Diagnostics band;
-  EXPECT_FALSE(load_sampling_region_text(
-      "schema_version: 1\n"
-      "reachable: {x_m: [0.1, 0.11], abs_y_m: [0.04, 0.05]}\n"
-      "near_miss: {share: 0.2}\n"
-      "out_of_reach: {x_m: [0.28, 0.36], abs_y_m: [0.0, 0.08]}\n",
-      "band.yaml", band));
+  EXPECT_FALSE(
+      load_sampling_region_text("schema_version: 1\n"
+                                "reachable: {x_m: [0.1, 0.11], abs_y_m: [0.04, 0.05]}\n"
+                                "near_miss: {share: 0.2}\n"
+                                "out_of_reach: {x_m: [0.28, 0.36], abs_y_m: [0.0, 0.08]}\n",
+                                "band.yaml", band));
   EXPECT_NE(band.to_string().find("band.yaml:3"), std::string::npos) << band.to_string();
 }
 

@@ -37,9 +37,8 @@ TEST(Issue7CiSample, TenEpisodesOfTheMainJobMeetTheIssueBounds) {
   report["episodes"] = nlohmann::json::array();
   int reachable = 0, far = 0;
   for (int i = 0; i < 10; ++i) {
-    const EpisodeSpec spec =
-        sample_episode(seed, i, *region, 0.2, WorldVariations{}, start.feet_m, start.mark_size_m,
-                       &zone);
+    const EpisodeSpec spec = sample_episode(seed, i, *region, 0.2, WorldVariations{}, start.feet_m,
+                                            start.mark_size_m, &zone);
     EpisodeOptions o;
     o.probe = skills::reach_report();
     o.max_time_s = 40.0;

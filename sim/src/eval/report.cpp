@@ -25,6 +25,11 @@ json episode_record(const EpisodeSpec& spec, const std::string& config, const Ep
   j["paw"] = r.leg ? json(std::string(leg_name(*r.leg))) : json();
   j["paw_to_mark_m"] = r.paw_to_mark_m ? json(*r.paw_to_mark_m) : json();
   j["locate_error_m"] = r.locate_error_m ? json(*r.locate_error_m) : json();
+  j["front_paws_at_locate_m"] =
+      r.front_paws_at_locate_m
+          ? json{{(*r.front_paws_at_locate_m)[0].x(), (*r.front_paws_at_locate_m)[0].y()},
+                 {(*r.front_paws_at_locate_m)[1].x(), (*r.front_paws_at_locate_m)[1].y()}}
+          : json();
   j["fell"] = r.fell;
   j["clamped_targets"] = r.clamped_targets;
   j["sim_time_s"] = r.sim_time_s;

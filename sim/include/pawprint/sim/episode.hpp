@@ -6,6 +6,7 @@
 // (evaluation.hpp).
 #pragma once
 
+#include <array>
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -90,6 +91,9 @@ struct EpisodeResult {
   /// Located target (EpisodeOptions::probe) to the true mark centre (locate_error_m), with the
   /// body's pose when the state that located it was left: the perception error alone.
   std::optional<double> locate_error_m;
+  /// Ground truth then: the front paws' (LF, RF) floor contacts, world x, y (where the zone's
+  /// world offset, sampling.hpp zone_world_offset, can be checked against).
+  std::optional<std::array<Eigen::Vector2d, 2>> front_paws_at_locate_m;
   bool paw_in_contact = false;  ///< the chosen paw touches the floor at the end
   bool fell = false;            ///< fallen() was true at any tick
   /// The backend's clamp report: commanded joint targets outside the limits (joint × command).

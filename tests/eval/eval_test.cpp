@@ -767,3 +767,25 @@ TEST(EvalRegion, UnknownPostureNamesTheReferenceAndThePosturesThatExist) {
 
 }  // namespace
 }  // namespace pawprint::sim
+
+namespace pawprint::sim {
+namespace {
+
+// The zone's world offset is checked against the ground truth of the records: the front paws'
+// contacts when the mark was located, minus the zone's.
+TEST(EvalReport, ZoneOffsetIsCheckedAgainstTheFrontPawsAtLocate) {
+  json e0 = record(0, "a.yaml", true, "succeeded", 2.0, "grey");
+  e0["front_paws_at_locate_m"] = {{0.092, 0.067}, {0.092, -0.067}};
+  json e1 = record(1, "a.yaml", true, "succeeded", 2.0, "grey");
+  e1["front_paws_at_locate_m"] = {{0.094, 0.067}, {0.094, -0.067}};
+  json r = {{"configs", {"a.yaml"}}, {"success_mm", 10.0}, {"episodes", {e0, e1}}};
+  r["zones"]["a.yaml"] = {{"world_offset_m", {-0.02, 0.0}}, {"front_contacts_mean_m", {0.12, 0.0}}};
+  complete_report(r);
+  const json& k = r["by_config"]["a.yaml"]["zone_offset_check"];
+  EXPECT_NEAR(k["measured_median_m"][0].get<double>(), -0.027, 1e-12);  // 0.093 − 0.12
+  EXPECT_NEAR(k["measured_median_m"][1].get<double>(), 0.0, 1e-12);
+  EXPECT_NEAR(k["difference_mm"].get<double>(), 7.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace pawprint::sim

@@ -167,6 +167,18 @@ std::string report_markdown(const json& report) {
            << format_number("%.3f", number_or_nan(p["median_x_m"])) << " | "
            << format_number("%.3f", number_or_nan(p["median_abs_y_m"])) << " |\n";
     }
+    if (c.contains("zone_offset_check")) {
+      const json& k = c["zone_offset_check"];
+      md << "\nZone → world offset: used (" << format_number("%.4f", k["used_m"][0].get<double>())
+         << ", " << format_number("%.4f", k["used_m"][1].get<double>())
+         << ") m (front paws planted from the start); measured when the mark was located (front "
+            "paws' ground-truth contacts − the zone's, median of "
+         << k["episodes"].get<int>() << ") ("
+         << format_number("%.4f", k["measured_median_m"][0].get<double>()) << ", "
+         << format_number("%.4f", k["measured_median_m"][1].get<double>())
+         << ") m: " << format_number("%.1f", k["difference_mm"].get<double>())
+         << " mm apart (the marks are that far from where the zone puts them).\n";
+    }
     if (c.contains("by_quarter") && !c["by_quarter"].empty())
       md << breakdown_table("quarter of the zone", c["by_quarter"]);
     md << breakdown_table("floor", c["by_floor"]) << breakdown_table("lighting", c["by_lighting"])

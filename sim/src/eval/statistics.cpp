@@ -222,6 +222,29 @@ void complete_report(json& report, const Targets& targets) {
     c["targets"] = check_targets(c["summary"], targets, c["by_quarter"]);
     for (const auto& t : c["targets"])
       if (t["pass"].is_boolean() && !t["pass"].get<bool>()) all_pass = false;
+    // The zone's world offset against the ground truth: the front paws' contacts when the mark
+    // was located minus the zone's (median over the episodes), beside the offset the marks used.
+    if (report.contains("zones") && report["zones"].contains(config.get<std::string>())) {
+      const json& z = report["zones"][config.get<std::string>()];
+      std::vector<double> dx, dy;
+      for (const json& e : mine) {
+        const json f = field(e, "front_paws_at_locate_m");
+        if (!f.is_array() || !z.contains("front_contacts_mean_m")) continue;
+        dx.push_back(0.5 * (f[0][0].get<double>() + f[1][0].get<double>()) -
+                     z["front_contacts_mean_m"][0].get<double>());
+        dy.push_back(0.5 * (f[0][1].get<double>() + f[1][1].get<double>()) -
+                     z["front_contacts_mean_m"][1].get<double>());
+      }
+      if (!dx.empty()) {
+        const double mx = percentile(dx, 0.5).get<double>(), my = percentile(dy, 0.5).get<double>();
+        const double ux = z["world_offset_m"][0].get<double>(),
+                     uy = z["world_offset_m"][1].get<double>();
+        c["zone_offset_check"] = {{"used_m", {ux, uy}},
+                                  {"measured_median_m", {mx, my}},
+                                  {"episodes", dx.size()},
+                                  {"difference_mm", std::hypot(mx - ux, my - uy) * 1e3}};
+      }
+    }
     c["by_floor"] = breakdown(mine, success_mm, floor_key);
     c["by_lighting"] = breakdown(mine, success_mm, lighting_key);
     c["by_distractors"] = breakdown(mine, success_mm, distractors_key);

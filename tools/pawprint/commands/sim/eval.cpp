@@ -103,8 +103,10 @@ json zone_json(const sim::SamplingZone& z) {
                     {"usable_cells", z.paws[k].usable.size()},
                     {"median_x_m", z.paws[k].median_x_m},
                     {"median_abs_y_m", z.paws[k].median_abs_y_m}});
+  const Eigen::Vector2d contacts = 0.5 * (z.zone.paws[0].contact_m + z.zone.paws[1].contact_m);
   return {{"posture", z.zone.posture},
           {"world_offset_m", {z.world_offset_m.x(), z.world_offset_m.y()}},
+          {"front_contacts_mean_m", {contacts.x(), contacts.y()}},
           {"paws", paws}};
 }
 

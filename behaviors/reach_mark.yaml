@@ -6,19 +6,13 @@ description: stand, search with the head, locate the mark, shift the weight, put
 initial: initialise
 states:
   - name: initialise
-    skill: go_to_posture            # a crouched stance (longer reach), head at the first search tilt
+    skill: go_to_posture            # the reach stance, head at the first search tilt
     params:
-      posture: reach_crouch         # configs/robots/ers7.yaml: front paws 12 cm ahead, 11 cm below the body origin
+      posture: reach_stance         # configs/robots/ers7.yaml: the stance search's widest reach zone (docs/reach_mark.md)
       head_rad: [-0.35, 0.0, -0.2]
-      max_speed_rad_s: 1.0
-      # joints: the joint trajectory this behaviour's eval band and tables were measured with (it
-      # drags the paws: go_to_posture logs "LH 13.4 mm, RH 13.4 mm"). `transition: planted`
-      # steps the hind paws instead (docs/reach_mark.md) but moves where the robot stands
-      # relative to the band: CI sample median 3.9 → 4.5 mm, over its 4.0 mm bound, and +4 s;
-      # switch once the band comes from the computed zone (issue 14). Planted needs
-      # max_speed_rad_s 2.0 and timeout_s 15 here.
-      transition: joints
-    timeout_s: 10
+      max_speed_rad_s: 2.0
+      transition: planted           # the front paws stay put, the hind paws step (no foot dragged)
+    timeout_s: 15
     transitions:
       - { on: succeeded, to: search }
       - { on: timeout, finish: timed_out }

@@ -2,11 +2,11 @@
 # robot at the origin facing +x, metres; |y| bands are used on both sides); docs/evaluation.md.
 schema_version: 1
 # Reachable marks: uniform over the usable cells (reachable by a front paw with the whole reach
-# path, and seen whole) of the reach zone of posture reach_crouch (configs/robots/ers7.yaml, the
+# path, and seen whole) of the reach zone of posture reach_stance (configs/robots/ers7.yaml, the
 # stance behaviors/reach_mark.yaml goes to), computed once per config at the start of the eval
 # with that config's reach instances (plugins/skills/support/include/pawprint/skills/reach_zone.hpp).
 # The mark size is the world's mark unless mark_size_m is given.
-reachable: {zone: {posture: reach_crouch, cell_mm: 2.5}}
+reachable: {zone: {posture: reach_stance, cell_mm: 2.5}}
 # Just outside the zone: within 3 cm of a usable cell, in no paw's zone (the right outcome there
 # is `unreachable`).
 near_miss: {share: 0.15, within_m: 0.03}

@@ -140,7 +140,7 @@ TEST(EvalRegion, ShippedFileLoads) {
   ASSERT_TRUE(r) << d.to_string();
   EXPECT_FALSE(d.has_errors()) << d.to_string();
   ASSERT_TRUE(r->zone);  // the reachable marks come from the reach zone
-  EXPECT_EQ(r->zone->posture, "reach_crouch");
+  EXPECT_EQ(r->zone->posture, "reach_stance");
   EXPECT_DOUBLE_EQ(r->zone->cell_m, 0.0025);
   EXPECT_DOUBLE_EQ(r->near_miss_share, 0.15);
   EXPECT_DOUBLE_EQ(r->near_miss_within_m, 0.03);

@@ -335,7 +335,7 @@ TEST(ReachZoneCli, JsonGridsAreTheAreasAndThePostureIsTheBehavioursOwn) {
       test::run_tool("reach-zone --config " + temp_config() + " --cell-mm 5 --json --png " + png);
   ASSERT_EQ(r.code, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
-  EXPECT_EQ(j["posture"], "reach_crouch");  // behaviors/reach_mark.yaml's initialise state
+  EXPECT_EQ(j["posture"], "reach_stance");  // behaviors/reach_mark.yaml's initialise state
   ASSERT_EQ(j["paws"].size(), 2u);
   for (const auto& p : j["paws"]) {
     const double cell = p["grid"]["cell_m"].get<double>();

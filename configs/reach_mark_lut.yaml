@@ -1,11 +1,13 @@
 # The reach_mark behaviour with lookup-table mapping (color_mask detection): only the `mapping:` lines
-# differ from configs/reach_mark.yaml. `pawprint run configs/reach_mark_lut.yaml`. The tables were built
-# in the reach stance (posture reach_crouch) at the behaviour's two locate poses
-# (behaviors/reach_mark.yaml, locate_poses_rad) by
-#   pawprint build-lut --world configs/worlds/reach_mark.yaml --posture reach_crouch \
-#     --head=-1.30,0.33,-0.2 --out configs/tables/ers7_reach_crouch_head_-1.30_0.33_-0.2.lut
-# (and --head=-1.30,-0.33,-0.2 for the other). After the weight shift the body is lower than the
-# tables were built at, so the `relocate` state finds no table and the first location is used.
+# differ from configs/reach_mark.yaml. `pawprint run configs/reach_mark_lut.yaml`. The tables were built in the reach
+# stance (posture reach_stance) at the behaviour's eight locate poses (behaviors/reach_mark.yaml,
+# locate_poses_rad: four per front paw, chosen with `pawprint reach-zone --head` to cover as much of
+# the usable zone as four fixed views can) by
+#   pawprint build-lut --world configs/worlds/reach_mark.yaml --posture reach_stance \
+#     --head=-1.30,0.80,-0.26 --out configs/tables/ers7_reach_stance_head_-1.30_0.80_-0.26.lut
+# (and likewise for the other poses). A table is used only at its head pose, body height and
+# attitude, so `pawprint reach-zone --config configs/reach_mark_lut.yaml` computes this config's zone from these
+# poses alone (smaller than with calibration, which maps from any pose).
 schema_version: 1
 robot:
   description: robots/ers7.yaml
@@ -21,7 +23,15 @@ pipeline:
   mapping:
     plugin: lookup_table
     params:
-      tables: [tables/ers7_reach_crouch_head_-1.30_0.33_-0.2.lut, tables/ers7_reach_crouch_head_-1.30_-0.33_-0.2.lut]
+      tables:
+        - tables/ers7_reach_stance_head_-1.30_0.80_-0.26.lut
+        - tables/ers7_reach_stance_head_-1.30_-0.80_-0.26.lut
+        - tables/ers7_reach_stance_head_-1.15_0.60_-0.26.lut
+        - tables/ers7_reach_stance_head_-1.15_-0.60_-0.26.lut
+        - tables/ers7_reach_stance_head_-1.25_1.00_-0.26.lut
+        - tables/ers7_reach_stance_head_-1.25_-1.00_-0.26.lut
+        - tables/ers7_reach_stance_head_-1.00_0.80_-0.26.lut
+        - tables/ers7_reach_stance_head_-1.00_-0.80_-0.26.lut
       head_tolerance_rad: 0.02
   reach:
     left_front: { plugin: ers7_leg_ik, params: { leg: LF } }

@@ -43,8 +43,9 @@ const char* kSequence = R"(behavior:
     skills: [go_to_posture, head_sweep, locate_mark, shift_weight, reach_paw]
     params:
       go_to_posture:
-        posture: reach_crouch
+        posture: reach_stance
         head_rad: [-0.35, 0.0, -0.2]
+        max_speed_rad_s: 2.0
 )";
 
 struct Case {
@@ -79,8 +80,8 @@ TEST_P(ReachEpisode, PawLandsOnTheMarkWithoutFalling) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Marks, ReachEpisode,
-                         ::testing::Values(Case{0.11, 0.045, Leg::LF},
-                                           Case{0.11, -0.045, Leg::RF}));
+                         ::testing::Values(Case{0.135, 0.105, Leg::LF},
+                                           Case{0.135, -0.105, Leg::RF}));
 
 TEST(ReachEpisodeUnreachable, FarMarkEndsUnreachableStanding) {
   EpisodeOptions o;

@@ -25,6 +25,7 @@ struct LookupTableSettings {
   std::vector<std::string> tables;  ///< required
   double head_tolerance_rad = 0.01;
   double body_height_tolerance_m = 0.005;
+  double attitude_tolerance_rad = 0.02;
   double max_range_m = 1.0;
   Interpolation interpolation = Interpolation::bilinear;
 };
@@ -43,6 +44,10 @@ class LookupTableMapper final : public FloorMapper {
     s.number("body_height_tolerance_m", &S::body_height_tolerance_m,
              "... and the floor plane's offset is within this of the table's")
         .range(0.0, 1.0);
+    s.number("attitude_tolerance_rad", &S::attitude_tolerance_rad,
+             "... and the floor normal (the body's pitch and roll) within this angle of the "
+             "table's")
+        .range(0.0, 0.5);
     s.number("max_range_m", &S::max_range_m,
              "floor points farther than this from the body are not mapped")
         .range(0.01, 100.0);
@@ -65,7 +70,7 @@ class LookupTableMapper final : public FloorMapper {
       out.status = MappingStatus::pose_not_calibrated;
       out.reason = "no lookup table for head (" + std::to_string(view.head.tilt_rad) + ", " +
                    std::to_string(view.head.pan_rad) + ", " + std::to_string(view.head.nod_rad) +
-                   ") rad at this body height";
+                   ") rad at this body height and attitude";
       return out;
     }
     out.status = nearest_ ? map_pixel<true>(*table, pixel, out.point_m)
@@ -156,15 +161,25 @@ class LookupTableMapper final : public FloorMapper {
             -f.normal.y() / f.normal.z()};
   }
 
-  // The table whose head pose and body height match the view's, or null.
+  std::vector<HeadAngles> fixed_head_poses() const override {
+    std::vector<HeadAngles> poses;
+    for (const Table& t : tables_) poses.push_back(t.cells.header().head);
+    return poses;
+  }
+
+  // The table whose head pose, body height and body attitude (floor normal) match the view's, or
+  // null. The attitude matters: two stances of the same height but another pitch see the floor
+  // differently (reach_crouch and reach_stance are both 110 mm high).
   const Table* table_for(const ViewGeometry& view) const {
     for (const Table& t : tables_) {
       const TableHeader& h = t.cells.header();
       const double head_tolerance = settings_.head_tolerance_rad;
+      const double normal_cos = h.floor.normal.normalized().dot(view.floor.normal.normalized());
       if (std::abs(h.head.tilt_rad - view.head.tilt_rad) <= head_tolerance &&
           std::abs(h.head.pan_rad - view.head.pan_rad) <= head_tolerance &&
           std::abs(h.head.nod_rad - view.head.nod_rad) <= head_tolerance &&
-          std::abs(h.floor.offset_m - view.floor.offset_m) <= settings_.body_height_tolerance_m) {
+          std::abs(h.floor.offset_m - view.floor.offset_m) <= settings_.body_height_tolerance_m &&
+          normal_cos >= std::cos(settings_.attitude_tolerance_rad)) {
         return &t;
       }
     }

@@ -569,6 +569,7 @@ SamplingZone sampling_zone_for(const std::filesystem::path& config, const Sampli
   skills::ReachZoneOptions options;
   options.cell_m = ref.cell_m;
   options.mark_size_m = ref.mark_size_m > 0.0 ? ref.mark_size_m : start.mark_size_m;
+  options.head_poses = skills::mapper_head_poses(*pipeline);  // lookup tables: their poses only
   skills::ReachZone zone = skills::compute_reach_zone(*robot, robot->posture(ref.posture),
                                                       skills::solvers_of(*pipeline), options);
   zone.posture = ref.posture;

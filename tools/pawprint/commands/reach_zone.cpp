@@ -348,6 +348,8 @@ void run(const Options& o) {
     }
     zo.head_poses.push_back(a);
   }
+  // Without --head: the poses the config's mapper maps from (lookup tables), or any pose.
+  if (zo.head_poses.empty()) zo.head_poses = skills::mapper_head_poses(*pipeline);
   if (o.search) {
     run_search(o, *robot, solvers, zo);
     return;

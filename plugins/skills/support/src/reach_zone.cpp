@@ -8,6 +8,7 @@
 
 #include <Eigen/LU>
 
+#include "pawprint/core/floor_mapper.hpp"
 #include "pawprint/kinematics/body_shapes.hpp"
 #include "pawprint/kinematics/camera_geometry.hpp"
 
@@ -103,6 +104,11 @@ void check_target(const RobotModel& model, const LegSolver& solver, const JointV
 }
 
 }  // namespace
+
+std::vector<HeadAngles> mapper_head_poses(const StageAccess& stages) {
+  const FloorMapper* mapper = stages.mapper();
+  return mapper != nullptr ? mapper->fixed_head_poses() : std::vector<HeadAngles>{};
+}
 
 SolverLookup solvers_of(const StageAccess& stages) {
   std::array<const LegSolver*, 4> by_leg{};

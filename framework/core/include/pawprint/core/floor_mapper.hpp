@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -58,6 +59,11 @@ class FloorMapper : public Plugin {
       out[i].point_m = p.point_m;
     }
   }
+
+  /// The only head poses this mapper maps from (a table-based mapper: its tables' poses), or
+  /// empty if it maps from any pose. The reach zone sees only from these, and locate_mark goes
+  /// to them instead of centring the head.
+  virtual std::vector<HeadAngles> fixed_head_poses() const { return {}; }
 };
 
 }  // namespace pawprint

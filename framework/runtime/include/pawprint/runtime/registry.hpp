@@ -31,7 +31,8 @@
 namespace pawprint {
 
 /// Bumped whenever a change to a public header breaks plugins built against the old one.
-inline constexpr int kPluginApiVersion = 2;  // 2: typed blackboard keys, skill ports
+inline constexpr int kPluginApiVersion = 3;  // 2: typed blackboard keys, skill ports;
+                                             // 3: FloorMapper::fixed_head_poses
 
 struct PluginInfo {
   std::string stage;        ///< "detection", "mapping", "reach", "behavior", "backend", ...

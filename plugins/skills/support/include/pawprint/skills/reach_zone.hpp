@@ -30,6 +30,10 @@ namespace pawprint::skills {
 using SolverLookup = std::function<const LegSolver*(Leg)>;
 /// The configured reach instances of a pipeline, by leg (the first instance for each leg).
 SolverLookup solvers_of(const StageAccess& stages);
+/// The head poses the configured mapper maps from (FloorMapper::fixed_head_poses: a lookup
+/// table's poses), empty if it maps from any pose or there is no mapper: what
+/// ReachZoneOptions::head_poses must be for the zone of that pipeline.
+std::vector<HeadAngles> mapper_head_poses(const StageAccess& stages);
 
 /// Can `leg` put its contact point on `target_m` (a floor point, body frame, `joints` now)?
 /// The one test behind the paw decision and the zone: the balance shift for lifting it

@@ -246,12 +246,13 @@ TEST(GoToPosture, NoFootNamedWhenTheLegsDoNotMove) {
 /// is off the floor (one step each), and the end on the goal.
 void expect_planted_transition(const JointVector& goal,
                                const std::map<std::string, ParamValue>& params,
-                               const std::vector<Leg>& expected_steppers) {
+                               const std::vector<Leg>& expected_steppers, int steps_each = 1) {
   const JointVector start = model()->default_posture();
   Harness h(start);
   auto skill = make_skill("go_to_posture", params);
   const SkillResult r = h.run(*skill, 4000);
   ASSERT_EQ(r.status, BehaviorStatus::succeeded) << r.reason;
+  EXPECT_EQ(r.reason.find("impossible"), std::string::npos) << r.reason;
   for (Leg l : expected_steppers) {
     EXPECT_NE(r.reason.find(std::string(leg_name(l)) + " "), std::string::npos) << r.reason;
   }
@@ -297,7 +298,7 @@ void expect_planted_transition(const JointVector& goal,
     const auto i = static_cast<std::size_t>(l);
     const bool steps =
         std::find(expected_steppers.begin(), expected_steppers.end(), l) != expected_steppers.end();
-    EXPECT_EQ(lifts[i], steps ? 1 : 0) << leg_name(l);
+    EXPECT_EQ(lifts[i], steps ? steps_each : 0) << leg_name(l);
     // Between ticks on the floor a foot moves at most what the last body move absorbs (< 3 mm
     // in total, spread over the move), never by a slide of its own.
     EXPECT_LT(drift[i], 0.0005) << leg_name(l);
@@ -324,6 +325,22 @@ TEST(GoToPosture, PlantedStepsTheHindFeetIntoATuckedStance) {
   const std::vector<double> hind(tucked.hind.data(), tucked.hind.data() + 3);
   expect_planted_transition(goal, {{"front_leg_rad", front}, {"hind_leg_rad", hind}},
                             {Leg::LH, Leg::RH});
+}
+
+// The hind paws must move 94 mm forward relative to the front paws: too far for one step, so the
+// plan splits the move into stages (the smallest k that checks), each hind paw stepping k times;
+// every commanded tick checked by the forward kinematics as above (planted feet on the floor and
+// still, at most one foot up, COM margin > 10 mm while one is).
+TEST(GoToPosture, PlantedStepsTheHindFeetIntoTheReachStanceInSeveralSteps) {
+  const JointVector goal = model()->posture("reach_stance");
+  const skills::PostureTransition t =
+      skills::plan_posture_transition(*model(), model()->default_posture(), goal);
+  ASSERT_TRUE(t.ok()) << t.failure;
+  EXPECT_GE(t.stages, 2);
+  EXPECT_LE(t.stages, 6);
+  std::printf("[ planted  ] reach_stance: %s, k = %d\n", t.summary().c_str(), t.stages);
+  expect_planted_transition(goal, {{"posture", std::string("reach_stance")}}, {Leg::LH, Leg::RH},
+                            t.stages);
 }
 
 TEST(PostureTransition, AnUnevenTargetIsAClearError) {

@@ -134,26 +134,27 @@ JointVector with_non_leg(const JointVector& legs, const JointVector& others) {
   return q;
 }
 
-/// The plan with the steps made at `step_body` (world_from_body). Appends to t.phases.
-bool plan_with_step_pose(const RobotModel& model, PostureTransition& t, const JointVector& from,
-                         const JointVector& to, const Eigen::Isometry3d& step_body,
-                         const TransitionOptions& o, std::string& failure) {
-  t.phases.clear();
-  const double r = model.ball_radius_m();
+/// Builds the plan phase by phase; a stage that fails leaves the state as it was.
+struct Planner {
+  const RobotModel& model;
+  PostureTransition& t;
+  const TransitionOptions& o;
+  JointVector q;
+  Eigen::Isometry3d body;
   std::array<Eigen::Vector3d, 4> balls;
-  for (Leg leg : kAllLegs) balls[idx(leg)] = t.feet[idx(leg)].from_m + r * Eigen::Vector3d::UnitZ();
-  JointVector q = with_non_leg(from, to);
-  Eigen::Isometry3d body = t.body_start;
-  const auto add = [&](TransitionPhase p) {
+  std::string failure;
+
+  bool add(TransitionPhase p) {
     if (!check_phase(model, p, q, o, failure)) return false;
     q = p.joints_to;
     body = p.body_to;
     balls = p.balls_to;
     t.phases.push_back(std::move(p));
     return true;
-  };
-  const auto body_move = [&](const std::string& label, const Eigen::Isometry3d& to_body,
-                             const std::array<Eigen::Vector3d, 4>& to_balls) {
+  }
+
+  bool body_move(const std::string& label, const Eigen::Isometry3d& to_body,
+                 const std::array<Eigen::Vector3d, 4>& to_balls) {
     if ((to_body.translation() - body.translation()).norm() < 1e-9 &&
         to_body.linear().isApprox(body.linear(), 1e-12)) {
       bool same = true;
@@ -168,58 +169,127 @@ bool plan_with_step_pose(const RobotModel& model, PostureTransition& t, const Jo
     p.balls_to = to_balls;
     p.moves_body = true;
     return add(std::move(p));
-  };
+  }
 
-  if (!body_move("body to the step pose", step_body, balls)) return false;
-  for (Leg leg : kAllLegs) {
-    const FootTarget& foot = t.feet[idx(leg)];
-    if (!foot.steps) continue;
-    const std::string name(leg_name(leg));
-    // Weight off the foot: the body translation shift_for_lift finds from here.
-    const LiftShift shift = shift_for_lift(model, q, leg, o.margin_m, o.max_lower_m);
-    if (!shift.ok()) {
-      failure = name + " cannot be lifted: " + shift.reason;
+  /// Body to `step_body` (feet planted), then every foot in `targets` (floor points) steps there,
+  /// one at a time: weight shift, lift → carry → place, shift back.
+  bool stage(const std::string& suffix, const Eigen::Isometry3d& step_body,
+             const std::array<Eigen::Vector3d, 4>& targets, const std::array<bool, 4>& steps) {
+    const double r = model.ball_radius_m();
+    if (!body_move("body to the step pose" + suffix, step_body, balls)) return false;
+    for (Leg leg : kAllLegs) {
+      if (!steps[idx(leg)]) continue;
+      const std::string name(leg_name(leg));
+      // Weight off the foot: the body translation shift_for_lift finds from here.
+      const LiftShift shift = shift_for_lift(model, q, leg, o.margin_m, o.max_lower_m);
+      if (!shift.ok()) {
+        failure = name + " cannot be lifted: " + shift.reason;
+        return false;
+      }
+      double& m = t.min_margin_m[idx(leg)];
+      m = m > 0.0 ? std::min(m, shift.margin_after_m) : shift.margin_after_m;
+      const Eigen::Isometry3d before = body;
+      Eigen::Isometry3d shifted = body;
+      shifted.translation() += body.linear() * shift.shift_m;
+      if (!body_move("shift off " + name + suffix, shifted, balls)) return false;
+      // Lift, carry, place: the reach path of that leg (its exact IK), no press.
+      const ModelLegSolver solver(model, leg);
+      ReachPathRequest request;
+      request.start_rad = leg_angles(q, leg);
+      const Eigen::Isometry3d body_from_world = body.inverse();
+      request.floor_normal = body_from_world.linear() * Eigen::Vector3d::UnitZ();
+      request.target_m = body_from_world * targets[idx(leg)];
+      request.ball_radius_m = r;
+      request.lift_m = o.lift_m;
+      request.min_lift_m = o.min_lift_m;
+      request.press_m = 0.0;
+      request.check_step_m = o.check_step_m;
+      const ReachPath path = plan_reach_path(solver, request);
+      if (!path.ok()) {
+        failure = name + " cannot step: " + path.failure;
+        return false;
+      }
+      for (std::size_t k = 0; k < path.waypoints_m.size(); ++k) {
+        TransitionPhase p;
+        p.label = std::string(reach_segment_name(k)) + " " + name + suffix;
+        p.body_from = p.body_to = body;
+        p.balls_from = p.balls_to = balls;
+        p.balls_to[idx(leg)] = body * path.waypoints_m[k];
+        if (!add(std::move(p))) return false;
+      }
+      if (!body_move("shift back onto " + name + suffix, before, balls)) return false;
+    }
+    return true;
+  }
+};
+
+/// The plan in `stages` stages (1: the single-step plan). Stage j (1..k) makes its steps at a
+/// body pose between the stage poses (j-1)/k and j/k of start → target (tried at 1, 3/4, 1/2, 1/4,
+/// 0 of that interval, the first that works), each stepping foot going to the point j/k of its
+/// way; then the body moves to the target pose with all feet planted. Fills t.phases and
+/// t.step_pose_fraction (of the last stage, as a fraction of the whole way).
+bool plan_in_stages(const RobotModel& model, PostureTransition& t, const JointVector& from,
+                    const JointVector& to, int stages, const TransitionOptions& o,
+                    std::string& failure) {
+  t.phases.clear();
+  t.min_margin_m = {};
+  t.stages = stages;
+  const double r = model.ball_radius_m();
+  Planner pl{model, t, o, with_non_leg(from, to), t.body_start, {}, {}};
+  for (Leg leg : kAllLegs)
+    pl.balls[idx(leg)] = t.feet[idx(leg)].from_m + r * Eigen::Vector3d::UnitZ();
+  std::array<bool, 4> steps{};
+  for (Leg leg : kAllLegs) steps[idx(leg)] = t.feet[idx(leg)].steps;
+  for (int j = 1; j <= stages; ++j) {
+    std::array<Eigen::Vector3d, 4> targets;
+    const double f = static_cast<double>(j) / stages;
+    for (Leg leg : kAllLegs) {
+      const FootTarget& foot = t.feet[idx(leg)];
+      targets[idx(leg)] = foot.from_m + f * (foot.to_m - foot.from_m);
+    }
+    char suffix[32] = "";
+    if (stages > 1) std::snprintf(suffix, sizeof suffix, " (stage %d/%d)", j, stages);
+    std::string failures;
+    bool done = false;
+    for (const double lambda : {1.0, 0.75, 0.5, 0.25, 0.0}) {
+      const double along = (j - 1 + lambda) / stages;
+      const std::size_t n_phases = t.phases.size();
+      const JointVector q = pl.q;
+      const Eigen::Isometry3d body = pl.body;
+      const auto balls = pl.balls;
+      const auto margins = t.min_margin_m;
+      pl.failure.clear();
+      if (pl.stage(suffix, interpolate(t.body_start, t.body_target, along), targets, steps)) {
+        t.step_pose_fraction = along;
+        done = true;
+        break;
+      }
+      char buf[48];
+      std::snprintf(buf, sizeof buf, "%s%.0f %% of the way: ", failures.empty() ? "" : "; ",
+                    along * 100.0);
+      failures += buf + pl.failure;
+      t.phases.resize(n_phases);
+      pl.q = q;
+      pl.body = body;
+      pl.balls = balls;
+      t.min_margin_m = margins;
+    }
+    if (!done) {
+      failure = stages > 1 ? "stage " + std::to_string(j) + ": " + failures : failures;
       return false;
     }
-    t.min_margin_m[idx(leg)] = shift.margin_after_m;
-    const Eigen::Isometry3d before = body;
-    Eigen::Isometry3d shifted = body;
-    shifted.translation() += body.linear() * shift.shift_m;
-    if (!body_move("shift off " + name, shifted, balls)) return false;
-    // Lift, carry, place: the reach path of that leg (its exact IK), no press.
-    const ModelLegSolver solver(model, leg);
-    ReachPathRequest request;
-    request.start_rad = leg_angles(q, leg);
-    const Eigen::Isometry3d body_from_world = body.inverse();
-    request.floor_normal = body_from_world.linear() * Eigen::Vector3d::UnitZ();
-    request.target_m = body_from_world * foot.to_m;
-    request.ball_radius_m = r;
-    request.lift_m = o.lift_m;
-    request.min_lift_m = o.min_lift_m;
-    request.press_m = 0.0;
-    request.check_step_m = o.check_step_m;
-    const ReachPath path = plan_reach_path(solver, request);
-    if (!path.ok()) {
-      failure = name + " cannot step: " + path.failure;
-      return false;
-    }
-    for (std::size_t k = 0; k < path.waypoints_m.size(); ++k) {
-      TransitionPhase p;
-      p.label = std::string(reach_segment_name(k)) + " " + name;
-      p.body_from = p.body_to = body;
-      p.balls_from = p.balls_to = balls;
-      p.balls_to[idx(leg)] = body * path.waypoints_m[k];
-      if (!add(std::move(p))) return false;
-    }
-    if (!body_move("shift back onto " + name, before, balls)) return false;
   }
   std::array<Eigen::Vector3d, 4> goal;
   for (Leg leg : kAllLegs) goal[idx(leg)] = t.feet[idx(leg)].to_m + r * Eigen::Vector3d::UnitZ();
-  if (!body_move("body to the target pose", t.body_target, goal)) return false;
+  pl.failure.clear();
+  if (!pl.body_move("body to the target pose", t.body_target, goal)) {
+    failure = pl.failure;
+    return false;
+  }
   // The last point is the target posture itself (the IK may differ from it by rounding only).
   double off = 0.0;
-  for (std::size_t j = 0; j < kJointCount; ++j) {
-    if (leg_joints()[j]) off = std::max(off, std::fabs(q[j] - to[j]));
+  for (std::size_t jj = 0; jj < kJointCount; ++jj) {
+    if (leg_joints()[jj]) off = std::max(off, std::fabs(pl.q[jj] - to[jj]));
   }
   if (off > 1e-6) {
     char buf[96];
@@ -294,7 +364,9 @@ std::string PostureTransition::summary() const {
     std::string& list = f.steps ? steps : planted;
     list += (list.empty() ? "" : ", ") + fmt_mm(f.leg, f.distance_m);
   }
-  return (steps.empty() ? std::string("no step") : "steps " + steps) +
+  std::string each;
+  if (stages > 1) each = " in " + std::to_string(stages) + " steps each";
+  return (steps.empty() ? std::string("no step") : "steps " + steps + each) +
          (planted.empty() ? "" : " (planted: " + planted + ")");
 }
 
@@ -338,25 +410,24 @@ PostureTransition plan_posture_transition(const RobotModel& model, const JointVe
     f.distance_m = (f.to_m - f.from_m).head<2>().norm();
     f.steps = f.distance_m > o.planted_tolerance_m;
   }
+  // k = 1 first (the single-step plan, steps at the target pose first: the less the body moves
+  // after a foot is placed, the less that foot creeps; a planted paw whose shank turns under load
+  // tends to roll, which the simulator shows as a few millimetres; docs/reach_mark.md), then the
+  // long moves split into 2..max_stages stages; the smallest k that checks is used.
   std::string failures;
-  // Steps at the target pose first: the less the body moves after a foot is placed, the less
-  // that foot creeps (a planted paw whose shank turns under load tends to roll, which the
-  // simulator shows as a few millimetres; docs/reach_mark.md).
-  for (const double lambda : {1.0, 0.75, 0.5, 0.25, 0.0}) {
+  const bool any_step =
+      std::any_of(t.feet.begin(), t.feet.end(), [](const FootTarget& f) { return f.steps; });
+  const int max_stages = any_step ? std::max(1, o.max_stages) : 1;
+  for (int k = 1; k <= max_stages; ++k) {
     std::string failure;
-    if (plan_with_step_pose(model, t, from, to, interpolate(t.body_start, t.body_target, lambda), o,
-                            failure)) {
-      t.step_pose_fraction = lambda;
-      return t;
-    }
-    char buf[48];
-    std::snprintf(buf, sizeof buf, "%s%.0f %% of the way: ", failures.empty() ? "" : "; ",
-                  lambda * 100.0);
-    failures += buf + failure;
-    t.min_margin_m = {};
+    if (plan_in_stages(model, t, from, to, k, o, failure)) return t;
+    failures += (failures.empty() ? "" : "; ") +
+                (k == 1 ? std::string("the steps made at ") : std::to_string(k) + " stages: ") +
+                failure;
   }
   t.phases.clear();
-  t.failure = "no planted-feet transition with the steps made at " + failures;
+  t.min_margin_m = {};
+  t.failure = "no planted-feet transition with " + failures;
   return t;
 }
 

@@ -22,9 +22,14 @@
 //   3. body to the target pose (all feet planted): the last point is the target posture.
 // The step pose is the target pose, or if the steps cannot be made there, a pose part of the way
 // (tried in order: 1, 3/4, 1/2, 1/4, 0 of the way from the start); the first with every phase
-// inside the limits along its whole length is used. The target pose first because a planted foot
-// creeps a little while its shank turns under load (the ball tends to roll): the less the body
-// moves after a foot is placed, the better it stays there.
+// inside the limits along its whole length is used. MULTI-STEP: if no step pose works (a foot
+// must move too far for one step), the move is split into k = 2..max_stages stages: stage j
+// makes phases 1-2 at a body pose between the poses (j-1)/k and j/k of start → target (body
+// height, pitch and position interpolated; tried at 1, 3/4, 1/2, 1/4, 0 of that interval), each
+// stepping foot stepping to the point j/k of its floor way; phase 3 follows the last stage. The
+// smallest k whose whole plan checks is used (k = 1 is the single-step plan). The target pose first
+// because a planted foot creeps a little while its shank turns under load (the ball tends to roll):
+// the less the body moves after a foot is placed, the better it stays there.
 #pragma once
 
 #include <array>
@@ -87,6 +92,7 @@ struct TransitionOptions {
   double lift_m = 0.02;                ///< step height of the ball (lowered to min_lift_m)
   double min_lift_m = 0.01;
   double check_step_m = 0.002;  ///< every phase is checked at points this far apart (and 0.02 rad)
+  int max_stages = 6;           ///< a long foot move is split into at most this many steps
 };
 
 /// One foot: where it stands and where it must stand (world floor, contact points).
@@ -116,8 +122,9 @@ struct PostureTransition {
   std::vector<TransitionPhase> phases;
   Eigen::Isometry3d body_start = Eigen::Isometry3d::Identity();   ///< world_from_body
   Eigen::Isometry3d body_target = Eigen::Isometry3d::Identity();  ///< with the anchor
-  double step_pose_fraction = 0.0;       ///< where along start → target the steps are made
-  std::array<double, 4> min_margin_m{};  ///< per Leg stepped: COM margin after the shift
+  int stages = 1;  ///< k: each stepping foot steps k times, 1/k of its way each (1: one step)
+  double step_pose_fraction = 0.0;       ///< where along start → target the (last) steps are made
+  std::array<double, 4> min_margin_m{};  ///< per Leg stepped: least COM margin after a shift
   bool ok() const { return failure.empty(); }
   /// The joints at fraction `s` (0..1) of `phase`, every leg solved by the exact IK seeded with
   /// `seed` (a leg whose IK fails keeps its seed angles). Non-leg joints from joints_to.

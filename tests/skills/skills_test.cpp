@@ -338,7 +338,9 @@ TEST(GoToPosture, PlantedStepsTheHindFeetIntoTheReachStanceInSeveralSteps) {
   ASSERT_TRUE(t.ok()) << t.failure;
   EXPECT_GE(t.stages, 2);
   EXPECT_LE(t.stages, 6);
-  std::printf("[ planted  ] reach_stance: %s, k = %d\n", t.summary().c_str(), t.stages);
+  std::printf("[ planted  ] reach_stance: %s, k = %d, last steps at %.0f %% of the way\n",
+              t.summary().c_str(), t.stages, 100.0 * t.step_pose_fraction);
+  for (const auto& p : t.phases) std::printf("[ planted  ]   %s\n", p.label.c_str());
   expect_planted_transition(goal, {{"posture", std::string("reach_stance")}}, {Leg::LH, Leg::RH},
                             t.stages);
 }

@@ -94,17 +94,20 @@ TEST(ReachEpisodeUnreachable, FarMarkEndsUnreachableStanding) {
   EXPECT_FALSE(r.leg);
 }
 
-// A mark just inside the paw's line (eval seed 1's old failure): the final ball position is
-// reachable, but lifting and hovering there needs the elevator (J2) past its limit. locate_mark
-// checks the whole path, so the episode ends `unreachable` before the weight shift, standing.
-TEST(ReachEpisodeUnreachable, MarkInsideThePawLineIsRejectedBeforeTheShift) {
+// A mark the camera sees whole but no paw reaches: 7.5 cm ahead of the left front paw and 3.7 cm
+// inside its line (world (0.174, 0.030); `pawprint reach-zone` puts it in LF's visible but not its
+// reachable cells, > 1 cm from the nearest reachable one). locate_mark checks the balance shift and
+// the whole path before choosing, so the episode ends `unreachable` before the weight shift,
+// standing, with the reason naming both paws.
+TEST(ReachEpisodeUnreachable, SeenButUnreachableMarkIsRejectedBeforeTheShift) {
   EpisodeOptions o;
   o.probe = skills::reach_report();
-  o.mark_position_m = Eigen::Vector2d(0.109, 0.039);
+  o.mark_position_m = Eigen::Vector2d(0.174, 0.030);
   o.max_time_s = 40.0;
   const EpisodeResult r = run_episode(write_config("skills_sequence_inside.yaml", kSequence), o);
   EXPECT_EQ(r.outcome, "unreachable") << r.reason;
-  EXPECT_NE(r.reason.find("segment"), std::string::npos) << r.reason;
+  EXPECT_NE(r.reason.find("LF"), std::string::npos) << r.reason;
+  EXPECT_NE(r.reason.find("RF"), std::string::npos) << r.reason;
   EXPECT_FALSE(r.fell);
   std::vector<std::string> names;
   for (const auto& s : r.states) names.push_back(s.name);

@@ -6,7 +6,7 @@ pawprint_add_test(test_reach_episode SIMULATOR
   SOURCES skill_sequence.cpp reach_episode_test.cpp LIBRARIES pawprint_reach_report)
 # The reach mission's CI sample (docs/background.md §10; 10 simulated episodes of
 # configs/reach_mark.yaml, ~45 s): its own binary so
-# `ctest -R Issue7CiSample` runs (or skips) it alone.
+# `ctest -R ReachCiSample` runs (or skips) it alone.
 pawprint_add_test(test_reach_sample SIMULATOR SOURCES reach_sample_test.cpp
   LIBRARIES pawprint_reach_report)
 # go_to_posture's planted-feet transition judged by the simulator's paw positions (~10 s).

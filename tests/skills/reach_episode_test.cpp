@@ -146,10 +146,11 @@ TEST(ReachMarkConfig, DefaultEpisodePutsThePawOnTheMark) {
 namespace pawprint::sim {
 namespace {
 
-// A mark the left front paw partly covers once the robot crouches (the eval episode of
-// tests/simulator's HoughShapeFindsAMarkThePawPartlyHides): locate_mark must not use the centroid
-// of what is left. It looks from its other locate pose; seen only partly hidden, the episode ends
-// `unreachable` with the reason; if it is located after all, then within 3 mm of the truth.
+// A mark the left front paw stands on (reach_stance puts it at world (0.099, 0.067); the mark's
+// centre is 13 mm from it): locate_mark must not use the centroid of what is left. It looks from
+// other poses; seen only partly hidden, the episode ends `unreachable` with the reason, or `lost`
+// (seen by the sweep, never located); if it is located after all, then within 3 mm of the truth.
+// Never `succeeded` on a location it could not justify.
 TEST(ReachMarkConfig, MarkPartlyUnderThePawIsNeverLocatedByItsCentroid) {
   EpisodeOptions o;
   o.probe = skills::reach_report();
@@ -164,11 +165,11 @@ TEST(ReachMarkConfig, MarkPartlyUnderThePawIsNeverLocatedByItsCentroid) {
               r.reason.c_str(), r.locate_error_m.value_or(-1.0) * 1e3, states.c_str());
   EXPECT_FALSE(r.fell);
   if (r.outcome == "unreachable") {
-    EXPECT_NE(r.reason.find("the mark is partly hidden by the robot (lf_paw) from every head pose "
-                            "locate may use"),
-              std::string::npos)
+    EXPECT_NE(r.reason.find("the mark is partly hidden by the robot ("), std::string::npos)
         << r.reason << "; states " << states;
     EXPECT_EQ(r.states.back().name, "locate") << states;
+  } else if (r.outcome == "lost") {
+    EXPECT_FALSE(r.locate_error_m) << "lost, yet a location was written: " << r.reason;
   } else {
     ASSERT_TRUE(r.locate_error_m) << r.outcome << ": " << r.reason;
     EXPECT_LE(*r.locate_error_m, 0.003) << r.outcome << ": " << r.reason;

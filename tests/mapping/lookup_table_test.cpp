@@ -10,6 +10,8 @@
 #include <map>
 #include <random>
 
+#include <Eigen/Geometry>
+
 #include "mapping_test_support.hpp"
 #include "pawprint/core/errors.hpp"
 #include "pawprint/kinematics/camera_geometry.hpp"
@@ -159,8 +161,10 @@ TEST(FloorMapperBatch, GivesWhatToFloorGivesForEachPixel) {
       {"lookup_table", "{ " + tables + ", interpolation: nearest, max_range_m: 0.5 }"},
   };
   const JointVector stand = test::robot()->default_posture();
-  const std::vector<ViewGeometry> views = {view_geometry(*test::robot(), stand, kHead),
-                                           view_geometry(*test::robot(), stand, HeadAngles{})};
+  std::vector<ViewGeometry> views = {view_geometry(*test::robot(), stand, kHead),
+                                     view_geometry(*test::robot(), stand, HeadAngles{})};
+  // The views stand on the table's tilted floor: a table matches only at its own attitude.
+  for (ViewGeometry& v : views) v.floor.normal = table.header().floor.normal;
   std::mt19937 rng(7);
   std::vector<Eigen::Vector2d> pixels;
   for (int i = 0; i < 4000; ++i) {
@@ -253,6 +257,22 @@ TEST(LookupTable, PicksTheTableOfTheHeadPoseAndElseReportsPoseNotCalibrated) {
   ViewGeometry low = view_geometry(*test::robot(), stand, kHead);
   low.floor.offset_m += 0.02;
   EXPECT_EQ(mapper->to_floor({104.0, 140.0}, low).status, MappingStatus::pose_not_calibrated);
+  // Nor is the same height pitched 0.05 rad nose down (reach_crouch and reach_stance are both
+  // 110 mm high), while 0.01 rad is within the default attitude tolerance (0.02 rad).
+  const auto pitched = [&](double pitch_rad) {
+    ViewGeometry v = view_geometry(*test::robot(), stand, kHead);
+    v.floor.normal = Eigen::AngleAxisd(pitch_rad, Eigen::Vector3d::UnitY()) * v.floor.normal;
+    return v;
+  };
+  EXPECT_EQ(mapper->to_floor({104.0, 140.0}, pitched(0.05)).status,
+            MappingStatus::pose_not_calibrated);
+  EXPECT_TRUE(mapper->to_floor({104.0, 140.0}, pitched(0.01)).ok());
+  // The mapper names the poses it maps from: its tables'.
+  const std::vector<HeadAngles> poses = mapper->fixed_head_poses();
+  ASSERT_EQ(poses.size(), 2u);
+  EXPECT_DOUBLE_EQ(poses[0].tilt_rad, kHead.tilt_rad);
+  EXPECT_DOUBLE_EQ(poses[1].pan_rad, other.pan_rad);
+  EXPECT_TRUE(calibration->fixed_head_poses().empty());
   fs::remove(a);
   fs::remove(b);
 }

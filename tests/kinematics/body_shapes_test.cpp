@@ -60,7 +60,8 @@ TEST(BodyShapes, PosedLegShapesFollowForwardKinematics) {
     // The head box moves with the camera: its centre keeps its offset in the camera frame.
     const CameraPose cam0 = model->camera_pose(HeadAngles{});
     const CameraPose cam = model->camera_pose(head);
-    const PosedShape& h0 = by_name(pose_shapes(*model, q, HeadAngles{}), "head");
+    const std::vector<PosedShape> posed0 = pose_shapes(*model, q, HeadAngles{});  // outlives h0
+    const PosedShape& h0 = by_name(posed0, "head");
     const PosedShape& h = by_name(posed, "head");
     EXPECT_LT((cam.axes.transpose() * (h.a_m - cam.position_m) -
                cam0.axes.transpose() * (h0.a_m - cam0.position_m))

@@ -19,6 +19,7 @@
 #include "pawprint/runtime/registry.hpp"
 #include "pawprint/skills/reach_zone.hpp"
 #include "pawprint/skills/stance_search.hpp"
+#include "reach_stages.hpp"
 #include "robot_fixture.hpp"
 #include "tool_run.hpp"
 
@@ -26,39 +27,7 @@ namespace pawprint {
 namespace {
 
 std::shared_ptr<const RobotModel> model() { return test::ers7(); }
-
-/// The real ers7_leg_ik plugin for both front legs, named like the shipped configs.
-class FrontSolvers final : public StageAccess {
- public:
-  FrontSolvers() {
-    for (const auto& [name, leg] : {std::pair<std::string, std::string>{"left_front", "LF"},
-                                    std::pair<std::string, std::string>{"right_front", "RF"}}) {
-      auto s = Registry::instance().create<LegSolver>("ers7_leg_ik");
-      ParamSet p;
-      p.set("leg", leg, true);
-      PluginContext c;
-      c.instance = name;
-      c.plugin = "ers7_leg_ik";
-      c.robot = model();
-      s->configure(p, c);
-      solvers_[name] = std::move(s);
-    }
-  }
-  Detector* detector() const override { return nullptr; }
-  const FloorMapper* mapper() const override { return nullptr; }
-  const LegSolver* leg_solver(const std::string& instance) const override {
-    auto it = solvers_.find(instance);
-    return it == solvers_.end() ? nullptr : it->second.get();
-  }
-  std::vector<std::string> leg_solver_names() const override {
-    std::vector<std::string> out;
-    for (const auto& [name, s] : solvers_) out.push_back(name);
-    return out;
-  }
-
- private:
-  std::map<std::string, std::unique_ptr<LegSolver>> solvers_;
-};
+using FrontSolvers = test::ReachStages;  // both front legs
 
 const FrontSolvers& stages() {
   static const FrontSolvers s;

@@ -19,6 +19,7 @@
 #include "pawprint/runtime/registry.hpp"
 #include "pawprint/skills/posture_transition.hpp"
 #include "pawprint/skills/skill_support.hpp"
+#include "reach_stages.hpp"
 #include "robot_fixture.hpp"
 #include "tucked_stance.hpp"
 
@@ -26,38 +27,7 @@ namespace pawprint {
 namespace {
 
 std::shared_ptr<const RobotModel> model() { return test::ers7(); }
-
-/// Reach instances of the real ers7_leg_ik plugin, named like the shipped configs.
-class Stages final : public StageAccess {
- public:
-  explicit Stages(std::vector<std::pair<std::string, std::string>> legs) {
-    for (const auto& [name, leg] : legs) {
-      auto s = Registry::instance().create<LegSolver>("ers7_leg_ik");
-      ParamSet p;
-      p.set("leg", leg, true);
-      PluginContext c;
-      c.instance = name;
-      c.plugin = "ers7_leg_ik";
-      c.robot = model();
-      s->configure(p, c);
-      solvers_[name] = std::move(s);
-    }
-  }
-  Detector* detector() const override { return nullptr; }
-  const FloorMapper* mapper() const override { return nullptr; }
-  const LegSolver* leg_solver(const std::string& instance) const override {
-    auto it = solvers_.find(instance);
-    return it == solvers_.end() ? nullptr : it->second.get();
-  }
-  std::vector<std::string> leg_solver_names() const override {
-    std::vector<std::string> out;
-    for (const auto& [name, s] : solvers_) out.push_back(name);
-    return out;
-  }
-
- private:
-  std::map<std::string, std::unique_ptr<LegSolver>> solvers_;
-};
+using Stages = test::ReachStages;
 
 std::unique_ptr<Skill> make_skill(const std::string& name,
                                   const std::map<std::string, ParamValue>& given = {}) {

@@ -9,7 +9,7 @@ states:
     skill: go_to_posture            # the reach stance, head at the first search tilt
     params:
       posture: reach_stance         # configs/robots/ers7.yaml: the stance search's widest reach zone (docs/reach_mark.md)
-      head_rad: [-0.35, 0.0, -0.2]
+      head_rad: [-1.3, 0.0, -0.2]
       max_speed_rad_s: 2.0
       transition: planted           # the front paws stay put, the hind paws step (no foot dragged)
     timeout_s: 15
@@ -18,7 +18,8 @@ states:
       - { on: timeout, finish: timed_out }
   - name: search
     skill: head_sweep
-    params: { tilt_levels_rad: [-0.35, -0.75, -1.3], pan_max_rad: 0.9, nod_rad: -0.2, confirm_frames: 3 }
+    # nearest first: the marks the paws can reach lie at the lowest tilt (the reach zone)
+    params: { tilt_levels_rad: [-1.3, -0.75, -0.35], pan_max_rad: 0.9, nod_rad: -0.2, confirm_frames: 3 }
     timeout_s: 40
     transitions:
       - { on: succeeded, to: locate }
@@ -33,7 +34,7 @@ states:
       locate_poses_rad: [-1.30, 0.80, -0.26, -1.30, -0.80, -0.26, -1.15, 0.60, -0.26, -1.15, -0.60, -0.26, -1.25, 1.00, -0.26, -1.25, -1.00, -0.26, -1.00, 0.80, -0.26, -1.00, -0.80, -0.26]
       lift_m: 0.03                  # the reach path it checks; reach_paw executes it (blackboard reach.path)
       press_m: 0.002
-    timeout_s: 5
+    timeout_s: 15
     max_visits: 3                   # a mark the sweep sees but locate keeps losing would loop search <-> locate
     after_max_visits: { finish: lost }   # to the episode's time limit; give up: seen, but could not be located
     transitions:

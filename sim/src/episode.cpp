@@ -86,18 +86,22 @@ EpisodeResult run_episode(const std::filesystem::path& config_file, const Episod
             break;
           }
         }
+        const auto front_paws = [&] {
+          const auto paws = sim->paw_truth();
+          std::array<Eigen::Vector2d, 2> front;
+          for (std::size_t k = 0; k < 2; ++k)
+            front[k] = paws[k].in_contact ? Eigen::Vector2d(paws[k].contact_m.head<2>())
+                                          : Eigen::Vector2d(paws[k].ball_centre_m.head<2>());
+          return front;
+        };
+        if (!r.front_paws_in_stance_m) r.front_paws_in_stance_m = front_paws();
         if (!r.locate_error_m && o.probe) {
           // The target first appears when the state that located it is left: the body's pose
           // now is the one it was located with.
           if (const auto target = o.probe->located_target(*pipeline->behavior())) {
             r.locate_error_m =
                 locate_error_m(sim->body_pose(), *target, sim->mark(marks.front()).position_m);
-            const auto paws = sim->paw_truth();
-            std::array<Eigen::Vector2d, 2> front;
-            for (std::size_t k = 0; k < 2; ++k)
-              front[k] = paws[k].in_contact ? Eigen::Vector2d(paws[k].contact_m.head<2>())
-                                            : Eigen::Vector2d(paws[k].ball_centre_m.head<2>());
-            r.front_paws_at_locate_m = front;
+            r.front_paws_at_locate_m = front_paws();
           }
         }
         if (o.snapshots) r.snapshots.push_back(take_snapshot(*sim, pipeline->detector(), name, o));

@@ -291,7 +291,10 @@ TEST(EvalReport, FallsAndClampsFailTheirTargets) {
   // No near-miss or far marks: n/a.
   EXPECT_TRUE(target_named(t, "correct `unreachable` far out of reach")["pass"].is_null());
   EXPECT_TRUE(
-      target_named(t, "correct `unreachable` just outside the zone (near miss)")["pass"].is_null());
+      target_named(
+          t,
+          "right outcome just outside the zone (near miss: `unreachable` or truly reached)")["pass"]
+          .is_null());
   EXPECT_DOUBLE_EQ(r["by_config"]["a.yaml"]["summary"]["success_rate"].get<double>(), 0.5);
 }
 
@@ -366,8 +369,10 @@ TEST(EvalTargets, EachTargetPassesWhenMetAndFailsWhenBroken) {
                     e[100]["paw_to_mark_m"] = 0.025;
                   }),
             2);
-  fails("correct `unreachable` just outside the zone (near miss)",
+  fails("right outcome just outside the zone (near miss: `unreachable` or truly reached)",
         [](auto& e) { e[100]["outcome"] = "missed"; });
+  fails("right outcome just outside the zone (near miss: `unreachable` or truly reached)",
+        [](auto& e) { e[100]["outcome"] = "lost"; });
   fails("correct `unreachable` far out of reach", [](auto& e) { e[101]["outcome"] = "not_found"; });
   fails("falls", [](auto& e) { e[101]["fell"] = true; });
   fails("joint targets clamped by the backend", [](auto& e) { e[7]["clamped_targets"] = 1; });
@@ -773,6 +778,68 @@ namespace {
 
 // The zone's world offset is checked against the ground truth of the records: the front paws'
 // contacts when the mark was located, minus the zone's.
+// A near miss the paw truly reached is a right outcome (counted apart from `unreachable`, with
+// how far outside the zone it lay); one reached 25 mm off is not (a claimed success that missed).
+TEST(EvalTargets, NearMissTrulyReachedIsRightAndCountedApart) {
+  json reached = unreachable_record(0, "near_miss", "succeeded");
+  reached["paw_to_mark_m"] = 0.002;
+  reached["zone_distance_m"] = 0.0015;
+  json off = unreachable_record(1, "near_miss", "succeeded");
+  off["paw_to_mark_m"] = 0.025;
+  const json r =
+      report_of({reached, off, unreachable_record(2, "near_miss", "unreachable")}, "0/1");
+  const json& s = r["by_config"]["a.yaml"]["summary"];
+  EXPECT_EQ(s["near_miss_episodes"], 3);
+  EXPECT_EQ(s["near_miss_correct"], 2);
+  EXPECT_EQ(s["near_miss_unreachable"], 1);
+  EXPECT_EQ(s["near_miss_reached"], 1);
+  EXPECT_NEAR(s["near_miss_reached_max_outside_m"].get<double>(), 0.0015, 1e-12);
+  EXPECT_EQ(s["claimed_success_missed"], 1);
+}
+
+// Zone and near-miss marks are judged against where the front paws stood in the stance: paws
+// 3 mm further forward than planned move the zone 3 mm forward, so a mark drawn 1.5 mm inside
+// RF's back edge is 1.5 mm outside it; paws 3 mm to the left bring a near miss 2.5 mm right of
+// RF's inner edge into the zone. Far marks keep their kind.
+TEST(EvalZoneSampling, MarksAreJudgedInTheStanceThePawsStoodIn) {
+  const skills::ReachZone zone = hand_zone();
+  const SamplingZone z = prepare_sampling_zone(zone, zone_world_offset(zone, kStartFeet), 0.03);
+  EpisodeSpec drawn;
+  drawn.kind = MarkKind::zone;
+  drawn.reachable = true;
+  drawn.quarter = "back_inner";
+  drawn.mark_m = Eigen::Vector2d(0.064, -0.07) + z.world_offset_m;  // RF's back edge: 0.0625
+  StanceJudgement j = judge_in_stance(drawn, z, {{{0.093, 0.07}, {0.093, -0.07}}});
+  EXPECT_NEAR(j.offset_m.x(), 0.033, 1e-12);
+  EXPECT_EQ(j.drawn_as, MarkKind::zone);
+  EXPECT_EQ(j.spec.kind, MarkKind::near_miss);
+  EXPECT_FALSE(j.spec.reachable);
+  EXPECT_TRUE(j.spec.quarter.empty());
+  EXPECT_NEAR(j.zone_distance_m, 0.0015, 1e-9);
+  // Where the sampling put the paws, it stays in the zone.
+  j = judge_in_stance(drawn, z, {{{0.09, 0.07}, {0.09, -0.07}}});
+  EXPECT_EQ(j.spec.kind, MarkKind::zone);
+  EXPECT_EQ(j.zone_distance_m, 0.0);
+
+  EpisodeSpec near = drawn;
+  near.kind = MarkKind::near_miss;
+  near.reachable = false;
+  near.quarter.clear();
+  near.mark_m = Eigen::Vector2d(0.07, -0.05) + z.world_offset_m;  // RF's inner edge: -0.0525
+  j = judge_in_stance(near, z, {{{0.09, 0.073}, {0.09, -0.067}}});
+  EXPECT_EQ(j.drawn_as, MarkKind::near_miss);
+  EXPECT_EQ(j.spec.kind, MarkKind::zone);
+  EXPECT_TRUE(j.spec.reachable);
+  EXPECT_EQ(j.spec.quarter, z.quarter(1, near.mark_m - j.offset_m));
+
+  EpisodeSpec far = near;
+  far.kind = MarkKind::far;
+  far.mark_m = Eigen::Vector2d(0.3, 0.0);
+  j = judge_in_stance(far, z, {{{0.09, 0.073}, {0.09, -0.067}}});
+  EXPECT_EQ(j.spec.kind, MarkKind::far);
+  EXPECT_FALSE(j.spec.reachable);
+}
+
 TEST(EvalReport, ZoneOffsetIsCheckedAgainstTheFrontPawsAtLocate) {
   json e0 = record(0, "a.yaml", true, "succeeded", 2.0, "grey");
   e0["front_paws_at_locate_m"] = {{0.092, 0.067}, {0.092, -0.067}};

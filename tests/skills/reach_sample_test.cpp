@@ -53,7 +53,7 @@ TEST(ReachCiSample, TenZoneEpisodesNeverClaimAMissFallOrClamp) {
     o.mark_yaw_rad = spec.mark_yaw_rad;
     o.seed = spec.sim_seed;
     const EpisodeResult r = run_episode(config, o);
-    report["episodes"].push_back(episode_record(spec, config, r));
+    report["episodes"].push_back(episode_record(spec, config, r, &zone));
     (spec.reachable ? reachable : far)++;
     std::printf("[ episode  ] %d: mark (%.3f, %.3f) %s %s: %s, %.1f mm\n", i, spec.mark_m.x(),
                 spec.mark_m.y(), mark_kind_name(spec.kind).c_str(), spec.quarter.c_str(),

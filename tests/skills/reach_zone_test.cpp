@@ -79,8 +79,11 @@ TEST(ReachZone, ReachableCellsReallyReachByForwardKinematics) {
         }
         if (seen++ % 7 != 0) continue;  // a sample spread over the zone
         const Eigen::Vector3d target = skills::floor_point(zone.floor, z.centre(ix, iy));
+        // From the head pose locate_mark would decide from (the shift depends on it).
+        const JointVector joints =
+            skills::zone_decision_joints(*model(), crouch(), target, defaults);
         const skills::PawReach r =
-            skills::check_paw_reach(*model(), *skills::solvers_of(stages())(z.leg), crouch(), z.leg,
+            skills::check_paw_reach(*model(), *skills::solvers_of(stages())(z.leg), joints, z.leg,
                                     target, defaults.margin_m, defaults.path, false);
         ASSERT_TRUE(r.ok) << r.reason;
         ASSERT_EQ(r.path.angles_rad.size(), 3u);
@@ -93,11 +96,14 @@ TEST(ReachZone, ReachableCellsReallyReachByForwardKinematics) {
                         .norm(),
                     1e-3);
         }
-        const Eigen::Vector3d n = shift.stance.floor.normal;
+        EXPECT_GE(compute_balance(*model(), r.balance.joints_after, z.leg).margin_m,
+                  defaults.margin_m - 1e-4);
+        EXPECT_LE(r.balance.shift_m.norm(), shift.shift_m.norm() + 1e-12);  // z.balance: largest
+        const Eigen::Vector3d n = r.balance.stance.floor.normal;
         const Eigen::Vector3d contact =
             model()->foot_point(z.leg, r.path.angles_rad.back(), FootPoint::ball_centre) -
             model()->ball_radius_m() * n;
-        const Eigen::Vector3d off = contact - (target - shift.shift_m);
+        const Eigen::Vector3d off = contact - (target - r.balance.shift_m);
         EXPECT_LT((off - off.dot(n) * n).norm(), 1e-3) << ix << "," << iy;
         EXPECT_NEAR(off.dot(n), -defaults.path.press_m, 1e-3);
         ++checked;

@@ -12,8 +12,8 @@
 // edge) is never averaged: its centroid is not its centre. After `frames` such frames at one head
 // pose, locate_mark looks from another one: a re-aim at the mark (look_at) with another nod angle,
 // which moves the camera, that the link shapes predict to see the mark whole; then its other
-// locate_poses_rad. A mark seen only partly hidden from every pose it may use ends `unreachable`
-// with the reason.
+// locate_poses_rad. A mark seen only partly hidden from every pose it may use, or from
+// max_view_changes + 1 poses, ends `unreachable` with the reason.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -28,6 +28,7 @@
 #include "pawprint/kinematics/camera_geometry.hpp"
 #include "pawprint/locate_mark/locate_core.hpp"
 #include "pawprint/runtime/registry.hpp"
+#include "pawprint/skills/reach_zone.hpp"
 #include "pawprint/skills/skill_support.hpp"
 
 namespace pawprint::locate_mark {
@@ -44,6 +45,7 @@ struct LocateMarkSettings {
   bool keep_paw = false;
   double lift_m = 0.03;
   double press_m = 0.002;
+  int max_view_changes = 4;
 };
 
 class LocateMark final : public Skill {
@@ -81,6 +83,10 @@ class LocateMark final : public Skill {
     s.number("press_m", &S::press_m,
              "press depth of the checked reach path (blackboard reach.path)")
         .range(0.0, 0.02);
+    s.integer("max_view_changes", &S::max_view_changes,
+              "head poses tried after the mark was seen partly hidden, before outcome "
+              "unreachable (bounds the time locate takes: each costs a head move and frames)")
+        .range(0, 50);
     return s;
   }
   static ParamSchema schema() { return settings_schema().schema(); }
@@ -135,13 +141,12 @@ class LocateMark final : public Skill {
       const auto seen =
           kinematic_floor_point(model, now, t.tick.perception.detections.front().centre_px);
       if (!seen) return SkillResult::running();
-      const HeadAngles aim = look_at(model, *seen, head_angles(now), head_angles(now).nod_rad);
+      // The same choice as the reach zone's (reach_zone.hpp: locate_head_pose).
+      const HeadAngles chosen = skills::locate_head_pose(model, *seen, poses_, head_angles(now),
+                                                         head_angles(now).nod_rad);
       const HeadAngles* best = &poses_.front();
-      for (const HeadAngles& h : poses_) {
-        if (std::hypot(h.tilt_rad - aim.tilt_rad, h.pan_rad - aim.pan_rad) <
-            std::hypot(best->tilt_rad - aim.tilt_rad, best->pan_rad - aim.pan_rad))
-          best = &h;
-      }
+      for (const HeadAngles& h : poses_)
+        if (same_pose(h, chosen, 1e-9)) best = &h;
       JointVector goal = now;
       set_head_angles(goal, *best);
       head_move_ = JointTrajectory(model, now, goal, head_joints(), 1.0);
@@ -320,6 +325,18 @@ class LocateMark final : public Skill {
     const HeadAngles here = head_angles(now);
     tried_.push_back(here);
     hidden_frames_ = 0;
+    const auto hider = [&] {
+      return hidden_by_.rfind("robot: ", 0) == 0
+                 ? "the robot (" + hidden_by_.substr(7) + ")"
+                 : "the " + (hidden_by_.empty() ? std::string("view") : hidden_by_);
+    };
+    if (static_cast<int>(tried_.size()) > settings_.max_view_changes) {
+      return SkillResult::failed("unreachable",
+                                 "the mark is partly hidden by " + hider() + " from each of the " +
+                                     std::to_string(tried_.size()) +
+                                     " head poses tried (max_view_changes " +
+                                     std::to_string(settings_.max_view_changes) + ")");
+    }
     auto tried = [&](const HeadAngles& h, double tolerance_rad) {
       return std::any_of(tried_.begin(), tried_.end(),
                          [&](const HeadAngles& x) { return same_pose(x, h, tolerance_rad); });
@@ -368,10 +385,7 @@ class LocateMark final : public Skill {
       }
     }
     if (!next) {
-      const std::string by = hidden_by_.rfind("robot: ", 0) == 0
-                                 ? "the robot (" + hidden_by_.substr(7) + ")"
-                                 : "the " + (hidden_by_.empty() ? std::string("view") : hidden_by_);
-      return SkillResult::failed("unreachable", "the mark is partly hidden by " + by +
+      return SkillResult::failed("unreachable", "the mark is partly hidden by " + hider() +
                                                     " from every head pose locate may use");
     }
     JointVector goal = now;

@@ -10,13 +10,23 @@ namespace pawprint::sim {
 
 using nlohmann::json;
 
-json episode_record(const EpisodeSpec& spec, const std::string& config, const EpisodeResult& r) {
+json episode_record(const EpisodeSpec& drawn, const std::string& config, const EpisodeResult& r,
+                    const SamplingZone* zone) {
   json j;
+  std::optional<StanceJudgement> judged;
+  if (zone != nullptr && r.front_paws_in_stance_m)
+    judged = judge_in_stance(drawn, *zone, *r.front_paws_in_stance_m);
+  const EpisodeSpec& spec = judged ? judged->spec : drawn;
   j["index"] = spec.index;
   j["config"] = config;
   j["expected"] = spec.reachable ? "succeeded" : "unreachable";
   j["kind"] = mark_kind_name(spec.kind);
   j["quarter"] = spec.quarter.empty() ? json() : json(spec.quarter);
+  if (judged) {
+    j["drawn_as"] = mark_kind_name(judged->drawn_as);
+    j["stance_offset_m"] = {judged->offset_m.x(), judged->offset_m.y()};
+    j["zone_distance_m"] = judged->zone_distance_m;
+  }
   j["mark_m"] = {spec.mark_m.x(), spec.mark_m.y()};
   j["mark_yaw_rad"] = spec.mark_yaw_rad;
   j["world"] = variation_json(spec);
@@ -119,8 +129,18 @@ std::string report_markdown(const json& report) {
        << format_number("%.1f", number_or_nan(s["locate_error_mm"]["median"])) << " / "
        << format_number("%.1f", number_or_nan(s["locate_error_mm"]["p95"])) << " / "
        << format_number("%.1f", number_or_nan(s["locate_error_mm"]["max"])) << " mm |\n"
-       << "| correct `unreachable` just outside the zone (near miss) | "
+       << "| right outcome just outside the zone (near miss: `unreachable`, or the paw truly on "
+          "it) | "
        << counted(s, "near_miss_correct", "near_miss_episodes") << " |\n"
+       << "| near misses `unreachable` / truly reached (farthest outside the zone) | "
+       << s.value("near_miss_unreachable", 0) << " / " << s.value("near_miss_reached", 0)
+       << (s.value("near_miss_reached", 0) > 0
+               ? " (" +
+                     format_number("%.1f mm",
+                                   1e3 * number_or_nan(s["near_miss_reached_max_outside_m"])) +
+                     ")"
+               : std::string())
+       << " |\n"
        << "| correct `unreachable` far out of reach | " << counted(s, "far_correct", "far_episodes")
        << " |\n"
        << "| falls | " << s["falls"].get<int>() << " |\n"

@@ -374,6 +374,31 @@ Eigen::Vector2d zone_world_offset(const skills::ReachZone& zone,
   return world - floor;
 }
 
+StanceJudgement judge_in_stance(const EpisodeSpec& spec, const SamplingZone& zone,
+                                const std::array<Eigen::Vector2d, 2>& front_paws_world_m) {
+  StanceJudgement j;
+  j.spec = spec;
+  j.drawn_as = spec.kind;
+  j.offset_m = zone_world_offset(zone.zone, {front_paws_world_m[0], front_paws_world_m[1]});
+  const Eigen::Vector2d p = spec.mark_m - j.offset_m;
+  j.zone_distance_m = zone.distance_to_usable_m(p);
+  if (spec.kind == MarkKind::far) return j;
+  EpisodeSpec& s = j.spec;
+  s.quarter.clear();
+  s.reachable = false;
+  s.kind = MarkKind::near_miss;
+  for (std::size_t paw = 0; paw < 2; ++paw) {  // LF first, as the sampling
+    if ((zone_cell_at(zone.zone.paws[paw], p) & skills::kUsable) == skills::kUsable) {
+      s.kind = MarkKind::zone;
+      s.reachable = true;
+      s.quarter = zone.quarter(paw, p);
+      j.zone_distance_m = 0.0;
+      break;
+    }
+  }
+  return j;
+}
+
 EpisodeSpec sample_episode(std::uint64_t seed, int index, const SamplingRegion& region,
                            double unreachable_share, const WorldVariations& variations,
                            const std::vector<Eigen::Vector2d>& feet_m, double mark_size_m,

@@ -80,8 +80,9 @@ std::string episode_kind(const json& e) {
 }
 
 json summarise(const std::vector<json>& episodes, double success_mm) {
-  int reachable = 0, successes = 0, near = 0, near_correct = 0, far = 0, far_correct = 0, falls = 0,
-      claimed_missed = 0;
+  int reachable = 0, successes = 0, near = 0, near_correct = 0, near_unreachable = 0,
+      near_reached = 0, far = 0, far_correct = 0, falls = 0, claimed_missed = 0;
+  double near_reached_max_outside_m = 0.0;
   std::uint64_t clamped = 0;
   std::vector<double> errors_mm, locate_mm, wall_s, sim_s;
   for (const auto& e : episodes) {
@@ -104,8 +105,20 @@ json summarise(const std::vector<json>& episodes, double success_mm) {
         ++successes;
       if (d.is_number()) errors_mm.push_back(d.get<double>() * 1e3);
     } else if (kind == "near_miss") {
+      // Right: `unreachable`, or the paw truly on the mark (the zone is computed on a grid and
+      // the mark located within millimetres: at its edge either is right; a miss, a claimed
+      // success that missed, lost or a time-out is wrong).
       ++near;
-      if (e["outcome"] == "unreachable") ++near_correct;
+      if (e["outcome"] == "unreachable") {
+        ++near_unreachable;
+      } else if (e["outcome"] == "succeeded" && d.is_number() &&
+                 d.get<double>() * 1e3 <= success_mm && !fell) {
+        ++near_reached;
+        const json outside = field(e, "zone_distance_m");
+        if (outside.is_number())
+          near_reached_max_outside_m = std::max(near_reached_max_outside_m, outside.get<double>());
+      }
+      near_correct = near_unreachable + near_reached;
     } else {
       ++far;
       if (e["outcome"] == "unreachable") ++far_correct;
@@ -129,6 +142,9 @@ json summarise(const std::vector<json>& episodes, double success_mm) {
   s["near_miss_episodes"] = near;
   s["near_miss_correct"] = near_correct;
   s["near_miss_correct_rate"] = rate(near_correct, near);
+  s["near_miss_unreachable"] = near_unreachable;
+  s["near_miss_reached"] = near_reached;
+  s["near_miss_reached_max_outside_m"] = near_reached ? json(near_reached_max_outside_m) : json();
   s["far_episodes"] = far;
   s["far_correct"] = far_correct;
   s["far_correct_rate"] = rate(far_correct, far);
@@ -171,11 +187,12 @@ json check_targets(const json& s, const Targets& t, const json& by_quarter) {
   out.push_back(line("claimed successes that missed", s["claimed_success_missed"],
                      "<= " + std::to_string(t.max_claimed_success_missed), "count",
                      s["claimed_success_missed"].get<int>() <= t.max_claimed_success_missed));
-  out.push_back(line("correct `unreachable` just outside the zone (near miss)",
-                     s["near_miss_correct_rate"],
-                     ">= " + format_number("%.0f %%", 100 * t.min_near_miss_correct_rate), "%",
-                     at_least(s["near_miss_correct_rate"], t.min_near_miss_correct_rate,
-                              s["near_miss_episodes"].get<int>() > 0)));
+  out.push_back(
+      line("right outcome just outside the zone (near miss: `unreachable` or truly reached)",
+           s["near_miss_correct_rate"],
+           ">= " + format_number("%.0f %%", 100 * t.min_near_miss_correct_rate), "%",
+           at_least(s["near_miss_correct_rate"], t.min_near_miss_correct_rate,
+                    s["near_miss_episodes"].get<int>() > 0)));
   out.push_back(line(
       "correct `unreachable` far out of reach", s["far_correct_rate"],
       ">= " + format_number("%.0f %%", 100 * t.min_far_correct_rate), "%",

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <stdexcept>
 
 #include <Eigen/LU>
@@ -157,6 +158,34 @@ PawReach check_paw_reach(const RobotModel& model, const LegSolver& solver,
   }
   check_target(model, solver, joints, s, target_m, path, solver_name, out);
   return out;
+}
+
+HeadAngles locate_head_pose(const RobotModel& model, const Eigen::Vector3d& target_m,
+                            const std::vector<HeadAngles>& poses, const HeadAngles& from,
+                            double nod_rad) {
+  const HeadAngles aim = look_at(model, target_m, from, nod_rad);
+  if (poses.empty()) return aim;
+  const HeadAngles* best = &poses.front();
+  for (const HeadAngles& h : poses) {
+    if (std::hypot(h.tilt_rad - aim.tilt_rad, h.pan_rad - aim.pan_rad) <
+        std::hypot(best->tilt_rad - aim.tilt_rad, best->pan_rad - aim.pan_rad))
+      best = &h;
+  }
+  return *best;
+}
+
+JointVector zone_decision_joints(const RobotModel& model, const JointVector& posture,
+                                 const Eigen::Vector3d& target_m, const ReachZoneOptions& options) {
+  const double nod = options.locate_nod_rad;
+  HeadAngles h =
+      locate_head_pose(model, target_m, options.head_poses, HeadAngles{-1.0, 0.0, nod}, nod);
+  if (options.head_poses.empty()) {
+    const auto round = [](double a) { return std::round(a * 100.0) / 100.0; };
+    h = HeadAngles{round(h.tilt_rad), round(h.pan_rad), round(h.nod_rad)};
+  }
+  JointVector joints = posture;
+  set_head_angles(joints, h);
+  return joints;
 }
 
 HeadAngles look_at(const RobotModel& model, const Eigen::Vector3d& target_m,
@@ -375,27 +404,43 @@ ReachZone compute_reach_zone(const RobotModel& model, const JointVector& posture
     z.origin_m = z.contact_m - Eigen::Vector2d::Constant(half * options.cell_m);
     z.cells.assign(static_cast<std::size_t>(z.nx) * static_cast<std::size_t>(z.ny), 0);
     const LegSolver* solver = solvers ? solvers(z.leg) : nullptr;
-    ShiftedStart s;
+    // The shifted start per head pose decided from (aims rounded to 0.01 rad: the centre of mass
+    // moves by well under 0.1 mm between them).
+    std::map<std::array<long, 3>, ShiftedStart> shifts;  // per head pose decided from
     if (solver == nullptr) {
       z.reason =
           std::string(leg_name(z.leg)) + ": no reach instance for " + std::string(leg_name(z.leg));
-    } else {
-      s = shifted_start(model, *solver, posture, z.leg, options.margin_m, {});
-      z.balance = s.balance;
-      if (!s.ok) z.reason = s.reason;
-      if (s.ok && !s.follow_fail.empty()) z.reason = s.follow_fail;
     }
+    std::string failure;  // why a cell's shift failed (the reason if no cell is reachable)
     for (int iy = 0; iy < z.ny; ++iy) {
       for (int ix = 0; ix < z.nx; ++ix) {
         const Eigen::Vector2d c = z.centre(ix, iy);
         std::uint8_t flags = 0;
-        if (s.ok) {
-          PawReach r;
-          r.leg = z.leg;
+        if (solver != nullptr) {
           const Eigen::Vector3d target = floor_point(zone.floor, c);
-          r.distance_m = (zone.stance.contact_m[li] - target).norm();
-          check_target(model, *solver, posture, s, target, options.path, {}, r);
-          if (r.ok) flags |= kReachable;
+          const JointVector joints = zone_decision_joints(model, posture, target, options);
+          const HeadAngles h = head_angles(joints);
+          const std::array<long, 3> key{std::lround(h.tilt_rad * 1e4), std::lround(h.pan_rad * 1e4),
+                                        std::lround(h.nod_rad * 1e4)};
+          auto it = shifts.find(key);
+          if (it == shifts.end())
+            it = shifts
+                     .emplace(key,
+                              shifted_start(model, *solver, joints, z.leg, options.margin_m, {}))
+                     .first;
+          const ShiftedStart& s = it->second;
+          if (!s.ok || !s.follow_fail.empty()) {
+            if (failure.empty()) failure = s.ok ? s.follow_fail : s.reason;
+          } else {
+            PawReach r;
+            r.leg = z.leg;
+            r.distance_m = (zone.stance.contact_m[li] - target).norm();
+            check_target(model, *solver, joints, s, target, options.path, {}, r);
+            if (r.ok) {
+              flags |= kReachable;
+              if (s.balance.shift_m.norm() >= z.balance.shift_m.norm()) z.balance = s.balance;
+            }
+          }
         }
         if ((options.visibility_everywhere || (flags & kReachable) != 0) && visibility.visible(c)) {
           flags |= kVisible;
@@ -406,6 +451,7 @@ ReachZone compute_reach_zone(const RobotModel& model, const JointVector& posture
         if ((flags & kUsable) == kUsable) z.usable_cm2 += cell_cm2;
       }
     }
+    if (z.reason.empty() && z.reachable_cm2 == 0.0) z.reason = failure;
   }
   return zone;
 }

@@ -94,6 +94,10 @@ struct EpisodeResult {
   /// Ground truth then: the front paws' (LF, RF) floor contacts, world x, y (where the zone's
   /// world offset, sampling.hpp zone_world_offset, can be checked against).
   std::optional<std::array<Eigen::Vector2d, 2>> front_paws_at_locate_m;
+  /// Ground truth when the behaviour's first state was left (reach_mark: `initialise`, in the
+  /// stance): the front paws' (LF, RF) floor contacts, world x, y. The eval judges zone marks
+  /// against the stance as it was (sampling.hpp classify_in_stance).
+  std::optional<std::array<Eigen::Vector2d, 2>> front_paws_in_stance_m;
   bool paw_in_contact = false;  ///< the chosen paw touches the floor at the end
   bool fell = false;            ///< fallen() was true at any tick
   /// The backend's clamp report: commanded joint targets outside the limits (joint × command).

@@ -183,7 +183,8 @@ void run_eval(const Options& o) {
       } catch (const std::invalid_argument& err) {
         throw pawprint::cli::CommandExit{2, err.what()};
       }
-      episodes.push_back(sim::episode_record(spec, config, r));
+      episodes.push_back(
+          sim::episode_record(spec, config, r, zone == zones.end() ? nullptr : &zone->second));
       bar.tick(++done);
     }
   }

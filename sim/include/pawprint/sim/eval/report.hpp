@@ -18,8 +18,11 @@ namespace pawprint::sim {
 
 /// One episode's record in a report: the spec (index, expected outcome, mark, variation), the
 /// config, and the result (outcome, reason, paw, errors, fall, clamps, times, state visits).
+/// With the config's `zone` and the result's front paws in the stance, a zone or near-miss mark's
+/// kind, expected outcome and quarter are those judged in the stance (judge_in_stance), with
+/// `drawn_as`, `stance_offset_m` and `zone_distance_m` beside them.
 nlohmann::json episode_record(const EpisodeSpec& spec, const std::string& config,
-                              const EpisodeResult& result);
+                              const EpisodeResult& result, const SamplingZone* zone = nullptr);
 
 /// The report (with by_config, statistics.hpp's complete_report) as Markdown.
 std::string report_markdown(const nlohmann::json& report);

@@ -144,6 +144,21 @@ struct EpisodeSpec {
   std::vector<Distractor> distractors;                          ///< added to the config's
 };
 
+/// A zone or near-miss mark judged against the stance the robot actually stood in: the zone is
+/// a property of the stance, and the transition into it may let the planted front paws creep a
+/// few millimetres from where the sampling assumed them (world_offset_m). The mark's floor point
+/// is its world point minus the offset measured from `front_paws_world_m` (ground truth, LF, RF:
+/// EpisodeResult::front_paws_in_stance_m); kind, reachable and quarter follow from the zone there.
+/// Far marks are returned unchanged.
+struct StanceJudgement {
+  EpisodeSpec spec;  ///< kind, reachable, quarter as judged in the stance
+  MarkKind drawn_as = MarkKind::zone;
+  Eigen::Vector2d offset_m = Eigen::Vector2d::Zero();  ///< the measured world offset
+  double zone_distance_m = 0.0;  ///< to the nearest usable cell (0 inside the zone)
+};
+StanceJudgement judge_in_stance(const EpisodeSpec& spec, const SamplingZone& zone,
+                                const std::array<Eigen::Vector2d, 2>& front_paws_world_m);
+
 /// The episode `index` of a run with `seed`. `feet_m`: where the paws stand (world x, y) at the
 /// start, kept clear of distractors. `unreachable_share`: the far marks' share; the region's
 /// near_miss_share is the near misses'. A region with a zone reference needs `zone` (its computed

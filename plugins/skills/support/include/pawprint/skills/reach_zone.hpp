@@ -61,6 +61,10 @@ struct ReachZoneOptions {
   ReachPathRequest path;      ///< lift_m, press_m, ... of the checked path (start/target filled in)
   /// Head poses the behaviour may look from; empty: any pose inside the head limits.
   std::vector<HeadAngles> head_poses;
+  /// The nod locate_mark looks with before it decides (the search's nod): the reach is checked
+  /// with the head where locate_mark decides from (locate_head_pose), because the head's mass
+  /// moves the centre of mass and so the balance shift the lift needs.
+  double locate_nod_rad = -0.2;
   double image_margin_px = 1.0;  ///< the mark must lie this far inside the image border
   /// false: test visibility only in reachable cells (the stance search: only usable counts; the
   /// visible area is then a lower bound).
@@ -78,7 +82,9 @@ struct PawZone {
   int nx = 0, ny = 0;
   std::vector<std::uint8_t> cells;  ///< ZoneCell flags, index iy * nx + ix
   double reachable_cm2 = 0.0, visible_cm2 = 0.0, usable_cm2 = 0.0;
-  LiftShift balance;   ///< the weight shift that lifting this paw needs (the same for every cell)
+  /// The largest weight shift lifting this paw needs over its reachable cells (the shift
+  /// depends on the head pose the cell is decided from: locate_head_pose).
+  LiftShift balance;
   std::string reason;  ///< why nothing is reachable (no balance shift, no reach instance), else ""
   std::uint8_t at(const Eigen::Vector2d& floor_m) const;  ///< 0 outside the grid
   Eigen::Vector2d centre(int ix, int iy) const;
@@ -92,10 +98,24 @@ struct ReachZone {
   /// Usable by either paw.
   bool usable(const Eigen::Vector2d& floor_m) const;
 };
+/// Where locate_mark's head is when it decides for a mark at `target_m` (body frame): with fixed
+/// `poses` (a lookup table's), the one nearest (tilt, pan) to aiming at the mark; without,
+/// aiming at it (look_at from `from` at `nod_rad`: locate centres the mark in the image).
+HeadAngles locate_head_pose(const RobotModel& model, const Eigen::Vector3d& target_m,
+                            const std::vector<HeadAngles>& poses, const HeadAngles& from,
+                            double nod_rad);
+
+/// The joints a zone cell at `target_m` is checked with: `posture` with the head at
+/// locate_head_pose (options.head_poses, options.locate_nod_rad; aims rounded to 0.01 rad, which
+/// moves the centre of mass by well under 0.1 mm, so that cells share one balance shift).
+JointVector zone_decision_joints(const RobotModel& model, const JointVector& posture,
+                                 const Eigen::Vector3d& target_m, const ReachZoneOptions& options);
+
 /// Throws std::invalid_argument for a posture outside the joint limits, whose four feet are not
 /// on one plane (within 3 mm), or a description without link shapes (naming the missing ones).
-/// Reachable cells: check_paw_reach with the shift computed once per paw. Visible cells: every
-/// point of the mark's disc (outline and inside) projects at least image_margin_px inside the
+/// Reachable cells: check_paw_reach from the posture with the head at locate_head_pose for the
+/// cell (options.head_poses, locate_nod_rad), the shift computed once per head pose. Visible cells:
+/// every point of the mark's disc (outline and inside) projects at least image_margin_px inside the
 /// image and no robot shape (posture, pre-shift: where locate looks from) is on its line to the
 /// camera, from one of options.head_poses, or (empty) from look_at the cell at five nod values
 /// across the nod limits (tilt and pan clamped to theirs).

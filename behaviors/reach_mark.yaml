@@ -30,8 +30,7 @@ states:
     params:
       frames: 5
       margin_m: 0.015
-      # the lookup tables' poses (configs/reach_mark_lut.yaml), four per front paw
-      locate_poses_rad: [-1.30, 0.80, -0.26, -1.30, -0.80, -0.26, -1.15, 0.60, -0.26, -1.15, -0.60, -0.26, -1.25, 1.00, -0.26, -1.25, -1.00, -0.26, -1.00, 0.80, -0.26, -1.00, -0.80, -0.26]
+      # no locate_poses_rad: with lookup tables, their poses (the mapper's fixed_head_poses)
       lift_m: 0.03                  # the reach path it checks; reach_paw executes it (blackboard reach.path)
       press_m: 0.002
     timeout_s: 15
@@ -55,7 +54,6 @@ states:
     params:
       frames: 5
       margin_m: 0.015
-      locate_poses_rad: [-1.30, 0.80, -0.26, -1.30, -0.80, -0.26, -1.15, 0.60, -0.26, -1.15, -0.60, -0.26, -1.25, 1.00, -0.26, -1.25, -1.00, -0.26, -1.00, 0.80, -0.26, -1.00, -0.80, -0.26]
       lift_m: 0.03
       press_m: 0.002
       keep_paw: true

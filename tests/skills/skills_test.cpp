@@ -492,6 +492,39 @@ TEST(LocateMark, AMarkTheLocatePosesCannotMapIsUnreachable) {
   EXPECT_EQ(without.outcome, "lost") << without.reason;
 }
 
+// A mark mapped once and then no longer detected (a head move brought the leg in front of it, and
+// a shape detector rejects what is left) is looked at from other head poses, at most
+// max_view_changes of them, and then `unreachable` with the reason: not `lost`, which would send
+// the behaviour back to the search that finds it again.
+TEST(LocateMark, AMarkNoLongerDetectedIsLookedAtFromOtherPosesThenUnreachable) {
+  JointVector start = reach_stance();
+  set_head_angles(start, HeadAngles{-1.0, 0.45, -0.2});
+  Harness h(start);
+  auto skill = make_skill("locate_mark", {{"max_missed_frames", std::int64_t{5}},
+                                          {"max_view_changes", std::int64_t{2}}});
+  CameraFrame frame;
+  const SkillResult r = h.run(*skill, 3000, [&](int i) {
+    h.perception = Perception{};
+    h.perception.frame = &frame;
+    if (i > 0) return;  // seen on the first frame only
+    const PinholeIntrinsics& k = model()->camera().intrinsics();
+    Detection d;
+    d.centre_px = Eigen::Vector2d(k.cx_px, k.cy_px);  // centred: no centring move
+    h.perception.detections = {d};
+    FloorPoint p;
+    p.point_m = near_paw(Leg::LF, 0.04, 0.03);
+    h.perception.target = p;
+  });
+  EXPECT_EQ(r.outcome, "unreachable") << r.reason;
+  EXPECT_NE(r.reason.find("not detected"), std::string::npos) << r.reason;
+  // Two other poses predicted to see it whole were tried, then max_view_changes ran out.
+  EXPECT_NE(r.reason.find("each of the 3 head poses tried (max_view_changes 2)"), std::string::npos)
+      << r.reason;
+  const HeadAngles end = head_angles(h.sensors.joint_rad);
+  EXPECT_GT(std::fabs(end.tilt_rad + 1.0) + std::fabs(end.pan_rad - 0.45), 0.05)
+      << "the head looked from another pose before giving up";
+}
+
 TEST(ShiftWeight, PutsTheComInsideTheTriangleWithTheMarginWithoutMovingAFoot) {
   const JointVector start = reach_stance();
   Harness h(start);

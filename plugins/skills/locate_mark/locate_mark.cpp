@@ -65,7 +65,8 @@ class LocateMark final : public Skill {
               "fixed head poses (tilt, pan, nod triples) to locate from when the mapper cannot map "
               "the mark at the current pose (e.g. lookup tables built for these poses only): the "
               "head goes to the nearest one and stays (no centring; none either when the head "
-              "already is at one). Empty: none");
+              "already is at one). Empty: the mapper's own poses (FloorMapper::fixed_head_poses: "
+              "a lookup table's), none if it maps from any pose");
     s.integer("max_centring_moves", &S::max_centring_moves, "head moves tried to centre the mark")
         .range(0, 100);
     s.number("settle_s", &S::settle_s, "wait after a head move before using frames")
@@ -113,6 +114,12 @@ class LocateMark final : public Skill {
 
   SkillResult tick(SkillTick& t) override {
     const RobotModel& model = skills::robot_of(*this);
+    if (!poses_resolved_) {
+      // No locate_poses_rad: the mapper's own poses (a lookup table's; none for calibration),
+      // the same the reach zone is computed from.
+      if (settings_.locate_poses_rad.empty()) poses_ = skills::mapper_head_poses(t.tick.stages);
+      poses_resolved_ = true;
+    }
     const double head_age = t.time_in_state_s - head_move_s_;
     const JointVector q = head_move_ ? head_move_->at(head_age) : skills::commanded_joints(t);
     skills::send_joints(t, model, q, head_joints(), 0.0, context().instance);
@@ -121,6 +128,7 @@ class LocateMark final : public Skill {
     if (!settled) return SkillResult::running();
     const bool mapped = t.tick.perception.target && t.tick.perception.target->ok();
     if (mapped && at_fixed_pose_ == nullptr) maps_off_poses_ = true;
+    if (mapped) last_mapped_m_ = t.tick.perception.target->point_m;
     if (!poses_.empty() && !head_move_ && !t.tick.perception.detections.empty()) {
       // At one of the fixed poses: locate from here, no centring (the mapper may work only
       // there). Seen but not mapped elsewhere: go to the fixed pose nearest the mark (its floor
@@ -222,6 +230,15 @@ class LocateMark final : public Skill {
                       missed_);
         return SkillResult::failed("unreachable", why);
       }
+      if (last_mapped_m_) {
+        // Mapped here before (e.g. before centring), not detected now: the head move may have
+        // brought a part of the robot in front of it (a shape detector then rejects what is
+        // left). Look from another pose, as for a partly hidden mark, rather than search again.
+        missed_ = 0;
+        hidden_by_.clear();
+        hidden_at_m_ = *last_mapped_m_;
+        return look_from_another_pose(t, model, hidden_at_m_);
+      }
       return SkillResult::failed(
           "lost", "the mark was not mapped in " + std::to_string(missed_) + " frames");
     }
@@ -274,9 +291,11 @@ class LocateMark final : public Skill {
     head_move_.reset();
     head_move_s_ = 0.0;
     at_fixed_pose_ = nullptr;
+    poses_resolved_ = !settings_.locate_poses_rad.empty();
     hidden_frames_ = 0;
     hidden_by_.clear();
     tried_.clear();
+    last_mapped_m_.reset();
     maps_off_poses_ = false;
   }
 
@@ -325,17 +344,18 @@ class LocateMark final : public Skill {
     const HeadAngles here = head_angles(now);
     tried_.push_back(here);
     hidden_frames_ = 0;
-    const auto hider = [&] {
-      return hidden_by_.rfind("robot: ", 0) == 0
-                 ? "the robot (" + hidden_by_.substr(7) + ")"
-                 : "the " + (hidden_by_.empty() ? std::string("view") : hidden_by_);
+    // What kept it from being located whole: what hid it last, or the detector losing it.
+    const auto not_whole = [&] {
+      if (hidden_by_.empty()) return std::string("the mark, seen before, is not detected");
+      return "the mark is partly hidden by " + (hidden_by_.rfind("robot: ", 0) == 0
+                                                    ? "the robot (" + hidden_by_.substr(7) + ")"
+                                                    : "the " + hidden_by_);
     };
     if (static_cast<int>(tried_.size()) > settings_.max_view_changes) {
-      return SkillResult::failed("unreachable",
-                                 "the mark is partly hidden by " + hider() + " from each of the " +
-                                     std::to_string(tried_.size()) +
-                                     " head poses tried (max_view_changes " +
-                                     std::to_string(settings_.max_view_changes) + ")");
+      return SkillResult::failed(
+          "unreachable", not_whole() + " from each of the " + std::to_string(tried_.size()) +
+                             " head poses tried (max_view_changes " +
+                             std::to_string(settings_.max_view_changes) + ")");
     }
     auto tried = [&](const HeadAngles& h, double tolerance_rad) {
       return std::any_of(tried_.begin(), tried_.end(),
@@ -385,8 +405,8 @@ class LocateMark final : public Skill {
       }
     }
     if (!next) {
-      return SkillResult::failed("unreachable", "the mark is partly hidden by " + hider() +
-                                                    " from every head pose locate may use");
+      return SkillResult::failed("unreachable",
+                                 not_whole() + " from every head pose locate may use");
     }
     JointVector goal = now;
     set_head_angles(goal, *next);
@@ -406,7 +426,8 @@ class LocateMark final : public Skill {
   }
 
   LocateMarkSettings settings_;
-  std::vector<HeadAngles> poses_;
+  std::vector<HeadAngles> poses_;  ///< locate_poses_rad, else the mapper's fixed_head_poses()
+  bool poses_resolved_ = false;    ///< poses_ is set for this activation
   bool centring_ = true;
   const HeadAngles* at_fixed_pose_ = nullptr;  ///< the locate pose the head is at (or going to)
   int moves_ = 0;
@@ -420,6 +441,7 @@ class LocateMark final : public Skill {
   int hidden_frames_ = 0;  ///< frames at this pose whose best mark was partly hidden
   std::string hidden_by_;  ///< what hid it last
   Eigen::Vector3d hidden_at_m_ = Eigen::Vector3d::Zero();  ///< where it was mapped then
+  std::optional<Eigen::Vector3d> last_mapped_m_;  ///< the last mapped target of this activation
   bool maps_off_poses_ = false;    ///< the mapper mapped the mark away from the locate poses
   double mark_radius_m_ = 0.03;    ///< its estimated radius (visible extent), plus a margin
   std::vector<HeadAngles> tried_;  ///< head poses that saw the mark only partly hidden

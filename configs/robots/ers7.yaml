@@ -227,7 +227,7 @@ postures:                            # named joint sets; joints not given are 0
   reach_crouch:                      # the reach stance of behaviors/reach_mark.yaml: front paws 12 cm ahead of and 11 cm below the body origin, hind paws 6.5 cm behind it (docs/reach_mark.md)
     joints_rad: {lf_j1: -0.19, lf_j3: 1.39, rf_j1: -0.19, rf_j3: 1.39,
                  lh_j1: -0.89, lh_j3: 1.88, rh_j1: -0.89, rh_j3: 1.88}
-  reach_stance:                      # the widest reach zone the stance search found (docs/reach_mark.md, "The reach zone"): body 110 mm high, 0.225 rad nose down, front paws 20 mm ahead of their J1 anchor (J2 0), hind paws 20 mm behind the body origin; 53.1 cm2 usable per front paw (2.5 mm cells, 40 mm mark), weight shift 5.4 mm. Found by:
+  reach_stance:                      # the widest reach zone the stance search found (docs/reach_mark.md, "The reach zone"): body 110 mm high, 0.225 rad nose down, front paws 20 mm ahead of their J1 anchor (J2 0), hind paws 20 mm behind the body origin; 53.1 cm2 usable per front paw when found (2.5 mm cells, 40 mm mark, reach checked with this posture's head: shift 5.4 mm), 45.3 cm2 with the reach checked at the head poses locate decides from (shift 10.6 mm). Found by:
     # pawprint reach-zone --config configs/reach_mark.yaml --search --heights-mm 100,105,110 --pitches-rad 0.15,0.175,0.2,0.225,0.25 --front-x-mm 10,15,20,25,30 --front-out-mm 0 --hind-x-mm 20,25,30
     # (the neighbourhood of the best of the default grid, `--search` alone: 51.1 cm2 at pitch 0.2, 5184 candidates)
     joints_rad: {lf_j1: -0.510469, lf_j3: 1.971126, rf_j1: -0.510469, rf_j3: 1.971126,

@@ -457,6 +457,11 @@ TEST(EvalReport, OutcomeColoursOnTheZonePicture) {
   EXPECT_EQ(outcome_colour(zone_record(0, "missed", 11.0, "front_outer"), 10.0), red);
   EXPECT_EQ(outcome_colour(zone_record(0, "unreachable", 0.0, "front_outer"), 10.0), orange);
   EXPECT_EQ(outcome_colour(unreachable_record(0, "near_miss", "unreachable"), 10.0), blue);
+  json reached = unreachable_record(0, "near_miss", "succeeded");
+  reached["paw_to_mark_m"] = 0.002;
+  EXPECT_EQ(outcome_colour(reached, 10.0), green);  // a near miss truly reached
+  reached["paw_to_mark_m"] = 0.02;
+  EXPECT_EQ(outcome_colour(reached, 10.0), red);
   EXPECT_EQ(outcome_colour(unreachable_record(0, "far", "unreachable"), 10.0), blue);
   EXPECT_EQ(outcome_colour(unreachable_record(0, "far", "time_limit"), 10.0), red);
   // The markers move from the world to the zone's floor coordinates.
@@ -467,6 +472,10 @@ TEST(EvalReport, OutcomeColoursOnTheZonePicture) {
   EXPECT_NEAR(markers[0].floor_m.x(), 0.14, 1e-12);
   EXPECT_NEAR(markers[0].floor_m.y(), 0.062, 1e-12);
   EXPECT_EQ(markers[0].rgb, green);
+  // Judged in the stance: the measured offset wins over the planned one.
+  r["episodes"][0]["stance_offset_m"] = {0.012, 0.0};
+  EXPECT_NEAR(outcome_markers(r, "a.yaml", Eigen::Vector2d(0.01, -0.002))[0].floor_m.y(), 0.06,
+              1e-12);
 }
 
 TEST(EvalVariations, WorldVariantReplacesFloorAndLightingAndAddsDistractors) {

@@ -21,6 +21,7 @@
 #include "pawprint/sim/simulated_backend.hpp"
 #include "pawprint/skills/posture_transition.hpp"
 #include "robot_fixture.hpp"
+#include "sim_config.hpp"
 #include "tucked_stance.hpp"
 
 namespace pawprint::sim {
@@ -37,24 +38,14 @@ std::string list(const std::vector<double>& v) {
 }
 
 std::filesystem::path write_config(const std::string& name, const std::string& skill_params) {
-  const std::string src = PAWPRINT_SOURCE_DIR;
-  const std::filesystem::path file = test::build_dir() / name;
-  std::ofstream(file) << "schema_version: 1\n"
-                         "robot: { description: "
-                      << src
-                      << "/configs/robots/ers7.yaml }\n"
-                         "scheduler: { period_ms: 32 }\n"
-                         "backend:\n  plugin: mujoco_sim\n  params: { world: "
-                      << src
-                      << "/configs/worlds/grey_floor_red_mark.yaml }\n"
-                         "behavior:\n"
-                         "  plugin: test_skill_sequence\n"
-                         "  params:\n"
-                         "    skills: [go_to_posture]\n"
-                         "    params:\n"
-                         "      go_to_posture: {"
-                      << skill_params << "}\n";
-  return file;
+  return test::write_sim_config(name,
+                                "behavior:\n"
+                                "  plugin: test_skill_sequence\n"
+                                "  params:\n"
+                                "    skills: [go_to_posture]\n"
+                                "    params:\n"
+                                "      go_to_posture: {" +
+                                    skill_params + "}\n");
 }
 
 struct Measured {

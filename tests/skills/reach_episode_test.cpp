@@ -11,29 +11,20 @@
 #include "pawprint/kinematics/robot_model.hpp"
 #include "pawprint/sim/episode.hpp"
 #include "pawprint/skills/reach_report.hpp"
+#include "sim_config.hpp"
 
 namespace pawprint::sim {
 namespace {
 
 std::filesystem::path write_config(const std::string& name, const std::string& behavior) {
-  const std::string src = PAWPRINT_SOURCE_DIR;
-  const std::filesystem::path file = test::build_dir() / name;
-  std::ofstream(file) << "schema_version: 1\n"
-                         "robot: { description: "
-                      << src
-                      << "/configs/robots/ers7.yaml }\n"
-                         "scheduler: { period_ms: 32 }\n"
-                         "backend:\n  plugin: mujoco_sim\n  params: { world: "
-                      << src
-                      << "/configs/worlds/grey_floor_red_mark.yaml }\n"
-                         "pipeline:\n"
-                         "  detection: { plugin: color_mask }\n"
-                         "  mapping: { plugin: calibration }\n"
-                         "  reach:\n"
-                         "    left_front: { plugin: ers7_leg_ik, params: { leg: LF } }\n"
-                         "    right_front: { plugin: ers7_leg_ik, params: { leg: RF } }\n"
-                      << behavior;
-  return file;
+  return test::write_sim_config(name,
+                                "pipeline:\n"
+                                "  detection: { plugin: color_mask }\n"
+                                "  mapping: { plugin: calibration }\n"
+                                "  reach:\n"
+                                "    left_front: { plugin: ers7_leg_ik, params: { leg: LF } }\n"
+                                "    right_front: { plugin: ers7_leg_ik, params: { leg: RF } }\n" +
+                                    behavior);
 }
 
 // The stance and search of behaviors/reach_mark.yaml.

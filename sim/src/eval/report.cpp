@@ -212,9 +212,10 @@ std::array<std::uint8_t, 3> outcome_colour(const json& e, double success_mm) {
   const std::string outcome = e.value("outcome", std::string());
   const json d = e.contains("paw_to_mark_m") ? e["paw_to_mark_m"] : json();
   const bool fell = e.value("fell", false);
-  if (kind == "zone" && outcome == "succeeded" && d.is_number() &&
+  // green: a true success (inside the zone, or a near miss the paw truly reached)
+  if (kind != "far" && outcome == "succeeded" && d.is_number() &&
       d.get<double>() * 1e3 <= success_mm && !fell)
-    return {0, 200, 0};  // green: success
+    return {0, 200, 0};
   if (outcome == "unreachable") {
     if (kind == "zone") return {255, 150, 0};  // orange: wrong unreachable
     return {40, 90, 255};                      // blue: correct unreachable
@@ -229,8 +230,13 @@ std::vector<skills::ZoneMarker> outcome_markers(const json& report, const std::s
   for (const json& e : report["episodes"]) {
     if (e["config"] != config) continue;
     skills::ZoneMarker m;
-    m.floor_m = Eigen::Vector2d(e["mark_m"][0].get<double>(), e["mark_m"][1].get<double>()) -
-                world_offset_m;
+    // Where it was judged: against the stance the paws stood in (stance_offset_m) if known.
+    const json& judged = e.contains("stance_offset_m") ? e["stance_offset_m"] : json();
+    const Eigen::Vector2d offset =
+        judged.is_array() ? Eigen::Vector2d(judged[0].get<double>(), judged[1].get<double>())
+                          : world_offset_m;
+    m.floor_m =
+        Eigen::Vector2d(e["mark_m"][0].get<double>(), e["mark_m"][1].get<double>()) - offset;
     m.rgb = outcome_colour(e, success_mm);
     out.push_back(m);
   }

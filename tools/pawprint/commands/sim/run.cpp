@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: Apache-2.0
-// `pawprint run CONFIG [--out DIR] [--max-time-s S] [--mark-m X,Y] [--seed N] [--json]`: runs the
-// configured behaviour on the simulator (backend mujoco_sim) until it finishes or the time limit,
-// with a live progress line on stderr, then prints the result judged by the simulator's ground
-// truth and writes DIR/contact_sheet.png (per state: the head view with the detections drawn and
-// a third-person view, taken when the state was left; last row: the end).
-// Exit 0 if the behaviour succeeded without falling, 1 otherwise, 2 for a bad config.
+// `pawprint run CONFIG [--out DIR] [--max-time-s S] [--mark-m X,Y [--mark-yaw-deg D]] [--seed N]
+// [--json]`: runs the configured behaviour on the simulator (backend mujoco_sim) until it finishes
+// or the time limit, with a live progress line on stderr, then prints the result judged by the
+// simulator's ground truth and writes DIR/contact_sheet.png (per state: the head view with the
+// detections drawn and a third-person view, taken when the state was left; last row: the end). Exit
+// 0 if the behaviour succeeded without falling, 1 otherwise, 2 for a bad config.
 #include <unistd.h>
+#include <cmath>
 
 #include <cstdio>
 #include <iostream>
@@ -27,6 +28,7 @@ struct Options {
   std::string out = "out";
   double max_time_s = 60.0;
   std::vector<double> mark_m;
+  double mark_yaw_deg = 0.0;
   std::int64_t seed = -1;
   bool json = false;
   bool quiet = false;
@@ -90,6 +92,9 @@ void run(const Options& o) {
   if (!o.mark_m.empty()) {
     if (o.mark_m.size() != 2) throw pawprint::cli::CommandExit{2, "--mark-m needs X,Y (metres)"};
     e.mark_position_m = Eigen::Vector2d(o.mark_m[0], o.mark_m[1]);
+    e.mark_yaw_rad = o.mark_yaw_deg * M_PI / 180.0;
+  } else if (o.mark_yaw_deg != 0.0) {
+    throw pawprint::cli::CommandExit{2, "--mark-yaw-deg needs --mark-m (it turns the placed mark)"};
   }
   if (o.seed >= 0) e.seed = static_cast<std::uint64_t>(o.seed);
   const bool tty = isatty(STDERR_FILENO) != 0;
@@ -171,6 +176,9 @@ void setup(CLI::App& app) {
   cmd->add_option("--max-time-s", o->max_time_s, "Simulated seconds before giving up");
   cmd->add_option("--mark-m", o->mark_m, "Place the world's first mark at X,Y (world, metres)")
       ->delimiter(',');
+  cmd->add_option("--mark-yaw-deg", o->mark_yaw_deg,
+                  "Turn the placed mark by this yaw (degrees, about the vertical; with --mark-m)")
+      ->check(CLI::Range(-360.0, 360.0));
   cmd->add_option("--seed", o->seed, "Reset the simulator with this seed");
   cmd->add_flag("--json", o->json, "Print the result as JSON");
   cmd->add_flag("--quiet", o->quiet, "No progress line");

@@ -192,8 +192,9 @@ class LocateMark final : public Skill {
       hidden_at_m_ = t.tick.perception.target->point_m;
       {
         // The mark's size from its visible area on the floor (pixels × (distance / f)², over
-        // the cosine of the ray's incidence): the radius of a disc of that area, at least the
-        // mark's if part is hidden; for the next pose's visibility check.
+        // the cosine of the ray's incidence): the circumscribed radius of a square of that area
+        // (it holds the square at any yaw, and a disc of that area), the largest seen here;
+        // for the next pose's visibility check (the zone's: a 40 mm square's 28.3 mm disc).
         const PinholeIntrinsics& k = model.camera().intrinsics();
         const JointVector now = skills::commanded_joints(t);
         const ViewGeometry view = view_geometry(model, now, head_angles(now));
@@ -202,7 +203,8 @@ class LocateMark final : public Skill {
         const double incidence = std::max(0.2, std::fabs(view.floor.normal.dot(ray) / distance_m));
         const double area_m2 = std::max(1, best_seen->pixel_count) * distance_m * distance_m /
                                (k.fx_px * k.fy_px) / incidence;
-        mark_radius_m_ = std::clamp(std::sqrt(area_m2 / M_PI), 0.01, 0.04) + 0.003;
+        mark_radius_m_ =
+            std::max(mark_radius_m_, std::clamp(std::sqrt(area_m2 / 2.0), 0.01, 0.045));
       }
       if (++hidden_frames_ < settings_.frames) return SkillResult::running();
       return look_from_another_pose(t, model, t.tick.perception.target->point_m);
@@ -296,6 +298,7 @@ class LocateMark final : public Skill {
     hidden_by_.clear();
     tried_.clear();
     last_mapped_m_.reset();
+    mark_radius_m_ = 0.0;
     maps_off_poses_ = false;
   }
 
@@ -304,33 +307,6 @@ class LocateMark final : public Skill {
     return std::fabs(a.tilt_rad - b.tilt_rad) < tolerance_rad &&
            std::fabs(a.pan_rad - b.pan_rad) < tolerance_rad &&
            std::fabs(a.nod_rad - b.nod_rad) < tolerance_rad;
-  }
-
-  /// Does the camera at `head` (legs at `joints`) see the floor disc of `radius_m` around
-  /// `centre_m` whole: every point of its rim and its centre inside the image (3 px from the
-  /// border) and no link shape on the line of sight (body_shapes.hpp)?
-  static bool predicted_whole(const RobotModel& model, const JointVector& joints,
-                              const HeadAngles& head, const Eigen::Vector3d& centre_m,
-                              double radius_m) {
-    const std::vector<PosedShape> shapes = pose_shapes(model, joints, head);
-    const CameraPose cam = model.camera_pose(head);
-    const PinholeIntrinsics& k = model.camera().intrinsics();
-    const ViewGeometry view = view_geometry(model, joints, head);
-    const Eigen::Vector3d n = view.floor.normal;
-    const Eigen::Vector3d e1 = n.unitOrthogonal();
-    const Eigen::Vector3d e2 = n.cross(e1);
-    for (int i = 0; i <= 16; ++i) {
-      const double a = 2.0 * M_PI * i / 16.0;
-      const Eigen::Vector3d p =
-          i == 16 ? centre_m
-                  : Eigen::Vector3d(centre_m + radius_m * (std::cos(a) * e1 + std::sin(a) * e2));
-      const auto px = project(k, cam.axes.transpose() * (p - cam.position_m));
-      if (!px || px->x() < 3 || px->y() < 3 || px->x() > k.width_px - 4 ||
-          px->y() > k.height_px - 4)
-        return false;
-      if (segment_blocked(shapes, cam.position_m, p, 1e-3)) return false;
-    }
-    return true;
   }
 
   /// The mark is partly hidden from the current head pose: move the head to a pose not tried yet
@@ -374,6 +350,13 @@ class LocateMark final : public Skill {
       auto spread = [](const JointLimits& l, int i, int n) {
         return l.min_rad + (l.max_rad - l.min_rad) * i / (n - 1);
       };
+      // Its size as estimated, else the zone's default mark's (a 40 mm square at any yaw).
+      const double radius = mark_radius_m_ > 0.0
+                                ? mark_radius_m_
+                                : 0.5 * std::sqrt(2.0) * skills::ReachZoneOptions{}.mark_size_m;
+      // The zone's own candidates first (a cell the zone counts as seen whole is seen from one
+      // of them), then re-aims from here and a grid over the head limits.
+      candidates = skills::whole_view_candidates(model, seen_m, {}, here);
       for (int i = 0; i < kReaimNods; ++i)
         candidates.push_back(look_at(model, seen_m, here, spread(nod, i, kReaimNods)));
       for (int a = 0; a < 7; ++a)
@@ -387,9 +370,25 @@ class LocateMark final : public Skill {
         const double d =
             std::max({std::fabs(h.tilt_rad - here.tilt_rad), std::fabs(h.pan_rad - here.pan_rad),
                       std::fabs(h.nod_rad - here.nod_rad)});
-        if (d >= best || !predicted_whole(model, legs, h, seen_m, mark_radius_m_)) continue;
+        if (d >= best || !skills::sees_disc_whole(model, legs, h, seen_m, radius)) continue;
         best = d;
         next = h;
+      }
+      // None predicted to see it whole: the centre of a partly hidden mark is biased toward its
+      // visible part, so near the zone's edge the prediction can miss a pose that works. Try
+      // the zone's candidates anyway (nearest first; max_view_changes bounds the tries).
+      if (!next) {
+        best = 1e9;
+        for (const HeadAngles& h : skills::whole_view_candidates(model, seen_m, {}, here)) {
+          if (tried(h, 0.02)) continue;
+          const double d =
+              std::max({std::fabs(h.tilt_rad - here.tilt_rad), std::fabs(h.pan_rad - here.pan_rad),
+                        std::fabs(h.nod_rad - here.nod_rad)});
+          if (d < best) {
+            best = d;
+            next = h;
+          }
+        }
       }
     }
     // The fixed locate poses, nearest the mark first.
@@ -443,7 +442,7 @@ class LocateMark final : public Skill {
   Eigen::Vector3d hidden_at_m_ = Eigen::Vector3d::Zero();  ///< where it was mapped then
   std::optional<Eigen::Vector3d> last_mapped_m_;  ///< the last mapped target of this activation
   bool maps_off_poses_ = false;    ///< the mapper mapped the mark away from the locate poses
-  double mark_radius_m_ = 0.03;    ///< its estimated radius (visible extent), plus a margin
+  double mark_radius_m_ = 0.0;     ///< its estimated circumscribed radius (visible extent)
   std::vector<HeadAngles> tried_;  ///< head poses that saw the mark only partly hidden
 };
 

@@ -286,6 +286,35 @@ std::vector<Eigen::Vector2d> disc_offsets(double radius_m) {
   return out;
 }
 
+/// The camera sees every point at least `margin_px` inside the image (x in [m, width − 1 − m])
+/// and no shape is on the line from it to any of them.
+bool sees_points(const CameraPose& camera, const std::vector<PosedShape>& shapes,
+                 const PinholeIntrinsics& k, const std::vector<Eigen::Vector3d>& points,
+                 double margin_px) {
+  const double w = k.width_px, h = k.height_px;
+  for (const Eigen::Vector3d& x : points) {
+    const Eigen::Vector3d q = camera.axes.transpose() * (x - camera.position_m);
+    const std::optional<Eigen::Vector2d> px = project(k, q);
+    if (!px || px->x() < margin_px || px->y() < margin_px || px->x() > w - 1.0 - margin_px ||
+        px->y() > h - 1.0 - margin_px) {
+      return false;
+    }
+  }
+  for (const Eigen::Vector3d& x : points) {
+    if (segment_blocked(shapes, camera.position_m, x)) return false;
+  }
+  return true;
+}
+
+PinholeIntrinsics image_intrinsics(const RobotModel& model) {
+  PinholeIntrinsics k = model.camera().intrinsics();
+  if (k.width_px <= 0) {
+    k.width_px = model.camera().width_px;
+    k.height_px = model.camera().height_px;
+  }
+  return k;
+}
+
 /// Decides visibility of one mark position from head poses.
 class Visibility {
  public:
@@ -294,13 +323,9 @@ class Visibility {
       : model_(model),
         posture_(posture),
         floor_(floor),
-        k_(model.camera().intrinsics()),
+        k_(image_intrinsics(model)),
         margin_px_(o.image_margin_px),
         offsets_(disc_offsets(0.5 * std::sqrt(2.0) * o.mark_size_m)) {
-    if (k_.width_px <= 0) {
-      k_.width_px = model.camera().width_px;
-      k_.height_px = model.camera().height_px;
-    }
     if (!o.head_poses.empty()) {
       for (const HeadAngles& h : o.head_poses) fixed_.push_back(posed(h));
     } else {
@@ -350,19 +375,7 @@ class Visibility {
     return Posed{model_.camera_pose(h), pose_shapes(model_, posture_, h)};
   }
   bool sees(const Posed& p) const {
-    const double w = k_.width_px, h = k_.height_px;
-    for (const Eigen::Vector3d& x : points_) {
-      const Eigen::Vector3d q = p.camera.axes.transpose() * (x - p.camera.position_m);
-      const std::optional<Eigen::Vector2d> px = project(k_, q);
-      if (!px || px->x() < margin_px_ || px->y() < margin_px_ || px->x() > w - margin_px_ ||
-          px->y() > h - margin_px_) {
-        return false;
-      }
-    }
-    for (const Eigen::Vector3d& x : points_) {
-      if (segment_blocked(p.shapes, p.camera.position_m, x)) return false;
-    }
-    return true;
+    return sees_points(p.camera, p.shapes, k_, points_, margin_px_);
   }
 
   const RobotModel& model_;
@@ -379,6 +392,32 @@ class Visibility {
 };
 
 }  // namespace
+
+bool sees_disc_whole(const RobotModel& model, const JointVector& joints, const HeadAngles& head,
+                     const Eigen::Vector3d& centre_m, double radius_m, double margin_px) {
+  const FloorFrame floor = floor_frame(compute_stance(model, joints).floor);
+  const Eigen::Vector2d c = floor.to_2d(centre_m);
+  std::vector<Eigen::Vector3d> points;
+  for (const Eigen::Vector2d& d : disc_offsets(radius_m))
+    points.push_back(floor_point(floor, c + d));
+  return sees_points(model.camera_pose(head), pose_shapes(model, joints, head),
+                     image_intrinsics(model), points, margin_px);
+}
+
+std::vector<HeadAngles> whole_view_candidates(const RobotModel& model,
+                                              const Eigen::Vector3d& centre_m,
+                                              const std::vector<HeadAngles>& fixed,
+                                              const HeadAngles& from) {
+  if (!fixed.empty()) return fixed;
+  std::vector<HeadAngles> out;
+  const JointLimits& nod = model.limits(JointId::head_nod);
+  for (int i = 0; i < 5; ++i) {
+    const double n = nod.min_rad + (nod.max_rad - nod.min_rad) * i / 4.0;
+    out.push_back(look_at(model, centre_m, from, n));
+    out.push_back(look_at(model, centre_m, HeadAngles{-0.8, 0.0, n}, n));
+  }
+  return out;
+}
 
 ReachZone compute_reach_zone(const RobotModel& model, const JointVector& posture,
                              const SolverLookup& solvers, const ReachZoneOptions& options) {

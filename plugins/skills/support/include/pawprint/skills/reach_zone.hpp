@@ -53,6 +53,28 @@ PawReach check_paw_reach(const RobotModel& model, const LegSolver& solver,
                          double margin_m, const ReachPathRequest& path, bool already_shifted,
                          const std::string& solver_name = {});
 
+/// How far inside the image a mark seen whole must lie (x in [m, width − 1 − m]): a detection
+/// touching the outermost pixel counts as cut by the image edge, and a rendered blob spreads by
+/// about a pixel.
+inline constexpr double kWholeViewMarginPx = 3.0;
+
+/// The one test of "the camera sees this floor disc whole", behind the zone's visible cells and
+/// locate_mark's choice of another head pose: from `head` with the legs at `joints`, 25 points of
+/// the disc of `radius_m` around `centre_m` on the stance's floor (its centre, 16 on the rim, 8 at
+/// half the radius) project at least `margin_px` inside the image, and no link shape of the
+/// robot (body_shapes.hpp) lies on the line from the camera to any of them.
+bool sees_disc_whole(const RobotModel& model, const JointVector& joints, const HeadAngles& head,
+                     const Eigen::Vector3d& centre_m, double radius_m,
+                     double margin_px = kWholeViewMarginPx);
+
+/// The head poses the zone tries to see a mark at `centre_m` from: `fixed` (a mapper's poses) if
+/// any, else aiming at it (look_at) at five nods over the nod limits, each from `from` and from
+/// straight ahead (tilt −0.8, pan 0).
+std::vector<HeadAngles> whole_view_candidates(const RobotModel& model,
+                                              const Eigen::Vector3d& centre_m,
+                                              const std::vector<HeadAngles>& fixed,
+                                              const HeadAngles& from);
+
 struct ReachZoneOptions {
   double cell_m = 0.0025;     ///< grid step on the floor
   double extent_m = 0.10;     ///< half-width of the square window around each front paw
@@ -65,7 +87,7 @@ struct ReachZoneOptions {
   /// with the head where locate_mark decides from (locate_head_pose), because the head's mass
   /// moves the centre of mass and so the balance shift the lift needs.
   double locate_nod_rad = -0.2;
-  double image_margin_px = 1.0;  ///< the mark must lie this far inside the image border
+  double image_margin_px = kWholeViewMarginPx;  ///< sees_disc_whole's margin
   /// false: test visibility only in reachable cells (the stance search: only usable counts; the
   /// visible area is then a lower bound).
   bool visibility_everywhere = true;

@@ -356,7 +356,9 @@ class LocateMark final : public Skill {
                                 : 0.5 * std::sqrt(2.0) * skills::ReachZoneOptions{}.mark_size_m;
       // The zone's own candidates first (a cell the zone counts as seen whole is seen from one
       // of them), then re-aims from here and a grid over the head limits.
-      candidates = skills::whole_view_candidates(model, seen_m, {}, here);
+      const std::vector<HeadAngles> zone_views =
+          skills::whole_view_candidates(model, seen_m, {}, here);
+      candidates = zone_views;
       for (int i = 0; i < kReaimNods; ++i)
         candidates.push_back(look_at(model, seen_m, here, spread(nod, i, kReaimNods)));
       for (int a = 0; a < 7; ++a)
@@ -364,12 +366,15 @@ class LocateMark final : public Skill {
           for (int c = 0; c < kReaimNods; ++c)
             candidates.push_back(
                 HeadAngles{spread(tilt, a, 7), spread(pan, b, 9), spread(nod, c, kReaimNods)});
+      // How far the head moves to `h`: its largest joint difference.
+      const auto move_rad = [&](const HeadAngles& h) {
+        return std::max({std::fabs(h.tilt_rad - here.tilt_rad), std::fabs(h.pan_rad - here.pan_rad),
+                         std::fabs(h.nod_rad - here.nod_rad)});
+      };
       double best = 1e9;
       for (const HeadAngles& h : candidates) {
         if (tried(h, 0.02)) continue;
-        const double d =
-            std::max({std::fabs(h.tilt_rad - here.tilt_rad), std::fabs(h.pan_rad - here.pan_rad),
-                      std::fabs(h.nod_rad - here.nod_rad)});
+        const double d = move_rad(h);
         if (d >= best || !skills::sees_disc_whole(model, legs, h, seen_m, radius)) continue;
         best = d;
         next = h;
@@ -379,11 +384,9 @@ class LocateMark final : public Skill {
       // the zone's candidates anyway (nearest first; max_view_changes bounds the tries).
       if (!next) {
         best = 1e9;
-        for (const HeadAngles& h : skills::whole_view_candidates(model, seen_m, {}, here)) {
+        for (const HeadAngles& h : zone_views) {
           if (tried(h, 0.02)) continue;
-          const double d =
-              std::max({std::fabs(h.tilt_rad - here.tilt_rad), std::fabs(h.pan_rad - here.pan_rad),
-                        std::fabs(h.nod_rad - here.nod_rad)});
+          const double d = move_rad(h);
           if (d < best) {
             best = d;
             next = h;

@@ -227,9 +227,9 @@ postures:                            # named joint sets; joints not given are 0
   reach_crouch:                      # the reach stance of behaviors/reach_mark.yaml: front paws 12 cm ahead of and 11 cm below the body origin, hind paws 6.5 cm behind it (docs/reach_mark.md)
     joints_rad: {lf_j1: -0.19, lf_j3: 1.39, rf_j1: -0.19, rf_j3: 1.39,
                  lh_j1: -0.89, lh_j3: 1.88, rh_j1: -0.89, rh_j3: 1.88}
-  reach_stance:                      # the widest reach zone the stance search found (docs/reach_mark.md, "The reach zone"): body 110 mm high, 0.225 rad nose down, front paws 20 mm ahead of their J1 anchor (J2 0), hind paws 20 mm behind the body origin; 53.1 cm2 usable per front paw when found (2.5 mm cells, 40 mm mark, reach checked with this posture's head: shift 5.4 mm), 42.1 cm2 with the reach checked at the head poses locate decides from (shift 10.6 mm) and the 3 px image margin. Found by:
-    # pawprint reach-zone --config configs/reach_mark.yaml --search --heights-mm 100,105,110 --pitches-rad 0.15,0.175,0.2,0.225,0.25 --front-x-mm 10,15,20,25,30 --front-out-mm 0 --hind-x-mm 20,25,30
-    # (the neighbourhood of the best of the default grid, `--search` alone: 51.1 cm2 at pitch 0.2, 5184 candidates)
-    joints_rad: {lf_j1: -0.510469, lf_j3: 1.971126, rf_j1: -0.510469, rf_j3: 1.971126,
-                 lh_j1: -1.211745, lh_j3: 1.331320, rh_j1: -1.211745, rh_j3: 1.331320}
+  reach_stance:                      # the widest reach zone the stance search found that the robot can also get into without dragging a foot (docs/reach_mark.md, "The reach zone"): body 112.5 mm high, 0.25 rad nose down, front paws 35 mm ahead of their J1 anchor (J2 0), hind paws 15 mm behind the body origin; 42.2 cm2 usable per front paw (2.5 mm cells, 40 mm mark, reach checked at the head poses locate decides from with a 2.5 mm reach margin: weight shift 3.8 mm), planted transition from webots_default in 2 steps per hind foot. Found by:
+    # pawprint reach-zone --config configs/reach_mark.yaml --search --heights-mm 105,110,112.5,115,117.5,120 --pitches-rad 0.2,0.225,0.25,0.275,0.3,0.325 --front-x-mm 15,20,25,30,35 --front-out-mm 0 --hind-x-mm 15,20,25,30
+    # (720 candidates; the two best, 43.1 cm2, need 3 steps per hind foot; this one, 5th, needs 2 and the smallest weight shift of the top five. 71 of the best were dropped: no planted transition)
+    joints_rad: {lf_j1: -0.278267, lf_j3: 1.863140, rf_j1: -0.278267, rf_j3: 1.863140,
+                 lh_j1: -1.170420, lh_j3: 1.149622, rh_j1: -1.170420, rh_j3: 1.149622}
 default_posture: webots_default

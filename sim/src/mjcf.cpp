@@ -84,6 +84,8 @@ std::string joint_xml(const JointSpec& j, const SimOptions& o) {
 // Robot geoms collide with the world (contype 1) but not with each other.
 constexpr const char* kRobotContact = "contype=\"2\" conaffinity=\"1\"";
 constexpr const char* kVisualOnly = "contype=\"0\" conaffinity=\"0\"";
+/// A ball's or box's mass (a toy's: the robot weighs about 1.6 kg).
+constexpr double kLooseObjectKg = 0.05;
 
 /// The description's shapes carried by `link` (nullopt: the trunk) as geoms of that link's body,
 /// whose frame sits at `origin` (the joint's axis point; the body origin for the trunk) with the
@@ -228,14 +230,23 @@ std::string build_mjcf(const RobotModel& model, const World& world, const SimOpt
           << num(0.7 * r) << " 0.001\" pos=\"" << at << "0.0012\" material=\"glare_" << d.name
           << "\" " << kVisualOnly << "/>\n";
         break;
+      // A ball or a box is a loose object, as on a real floor: a free body the robot pushes
+      // aside when its head or a paw meets it. (A fixed one turned the robot by up to 13 degrees
+      // when the lowered head met it, so the robot no longer stood where it had been judged.)
       case DistractorKind::ball:
-        x << "    <geom name=\"" << d.name << "\" type=\"sphere\" size=\"" << num(r) << "\" pos=\""
-          << at << num(r) << "\" rgba=\"" << rgba(d.colour) << "\"/>\n";
+        x << "    <body name=\"" << d.name << "_body\" pos=\"" << at << num(r) << "\">\n"
+          << "      <freejoint/>\n"
+          << "      <geom name=\"" << d.name << "\" type=\"sphere\" size=\"" << num(r)
+          << "\" mass=\"" << num(kLooseObjectKg) << "\" rgba=\"" << rgba(d.colour) << "\"/>\n"
+          << "    </body>\n";
         break;
       case DistractorKind::box:
-        x << "    <geom name=\"" << d.name << "\" type=\"box\" size=\"" << num(r) << " " << num(r)
-          << " " << num(r) << "\" pos=\"" << at << num(r) << "\" rgba=\"" << rgba(d.colour)
-          << "\"/>\n";
+        x << "    <body name=\"" << d.name << "_body\" pos=\"" << at << num(r) << "\">\n"
+          << "      <freejoint/>\n"
+          << "      <geom name=\"" << d.name << "\" type=\"box\" size=\"" << num(r) << " " << num(r)
+          << " " << num(r) << "\" mass=\"" << num(kLooseObjectKg) << "\" rgba=\"" << rgba(d.colour)
+          << "\"/>\n"
+          << "    </body>\n";
         break;
     }
   }

@@ -14,8 +14,10 @@ json episode_record(const EpisodeSpec& drawn, const std::string& config, const E
                     const SamplingZone* zone) {
   json j;
   std::optional<StanceJudgement> judged;
-  if (zone != nullptr && r.front_paws_in_stance_m)
-    judged = judge_in_stance(drawn, *zone, *r.front_paws_in_stance_m);
+  // Judged where the paws stood when the mark was located (what the decision was made from),
+  // else when the first state was left.
+  const auto& paws = r.front_paws_at_locate_m ? r.front_paws_at_locate_m : r.front_paws_in_stance_m;
+  if (zone != nullptr && paws) judged = judge_in_stance(drawn, *zone, *paws);
   const EpisodeSpec& spec = judged ? judged->spec : drawn;
   j["index"] = spec.index;
   j["config"] = config;
@@ -25,6 +27,8 @@ json episode_record(const EpisodeSpec& drawn, const std::string& config, const E
   if (judged) {
     j["drawn_as"] = mark_kind_name(judged->drawn_as);
     j["stance_offset_m"] = {judged->offset_m.x(), judged->offset_m.y()};
+    j["stance_yaw_rad"] = judged->yaw_rad;
+    j["judged_floor_m"] = {judged->floor_m.x(), judged->floor_m.y()};
     j["zone_distance_m"] = judged->zone_distance_m;
   }
   j["mark_m"] = {spec.mark_m.x(), spec.mark_m.y()};
@@ -230,13 +234,12 @@ std::vector<skills::ZoneMarker> outcome_markers(const json& report, const std::s
   for (const json& e : report["episodes"]) {
     if (e["config"] != config) continue;
     skills::ZoneMarker m;
-    // Where it was judged: against the stance the paws stood in (stance_offset_m) if known.
-    const json& judged = e.contains("stance_offset_m") ? e["stance_offset_m"] : json();
-    const Eigen::Vector2d offset =
-        judged.is_array() ? Eigen::Vector2d(judged[0].get<double>(), judged[1].get<double>())
-                          : world_offset_m;
-    m.floor_m =
-        Eigen::Vector2d(e["mark_m"][0].get<double>(), e["mark_m"][1].get<double>()) - offset;
+    // Where it was judged (judged_floor_m: in the stance the paws stood in) if known.
+    const json& judged = e.contains("judged_floor_m") ? e["judged_floor_m"] : json();
+    const Eigen::Vector2d mark(e["mark_m"][0].get<double>(), e["mark_m"][1].get<double>());
+    m.floor_m = judged.is_array()
+                    ? Eigen::Vector2d(judged[0].get<double>(), judged[1].get<double>())
+                    : Eigen::Vector2d(mark - world_offset_m);
     m.rgb = outcome_colour(e, success_mm);
     out.push_back(m);
   }

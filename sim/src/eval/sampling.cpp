@@ -12,6 +12,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <Eigen/Geometry>
+
 #include "pawprint/core/clock.hpp"
 #include "pawprint/core/config_node.hpp"
 #include "pawprint/core/errors.hpp"
@@ -379,8 +381,20 @@ StanceJudgement judge_in_stance(const EpisodeSpec& spec, const SamplingZone& zon
   StanceJudgement j;
   j.spec = spec;
   j.drawn_as = spec.kind;
-  j.offset_m = zone_world_offset(zone.zone, {front_paws_world_m[0], front_paws_world_m[1]});
-  const Eigen::Vector2d p = spec.mark_m - j.offset_m;
+  // The rigid motion (yaw, then offset) that takes the zone's two front contacts onto where the
+  // paws stood: a robot turned by something it met is judged in its turned stance.
+  const Eigen::Vector2d zone_lf_rf = zone.zone.paws[0].contact_m - zone.zone.paws[1].contact_m;
+  const Eigen::Vector2d world_lf_rf = front_paws_world_m[0] - front_paws_world_m[1];
+  j.yaw_rad =
+      std::atan2(world_lf_rf.y(), world_lf_rf.x()) - std::atan2(zone_lf_rf.y(), zone_lf_rf.x());
+  j.yaw_rad = std::atan2(std::sin(j.yaw_rad), std::cos(j.yaw_rad));
+  const Eigen::Rotation2Dd turn(j.yaw_rad);
+  const Eigen::Vector2d zone_mid =
+      0.5 * (zone.zone.paws[0].contact_m + zone.zone.paws[1].contact_m);
+  const Eigen::Vector2d world_mid = 0.5 * (front_paws_world_m[0] + front_paws_world_m[1]);
+  j.offset_m = world_mid - zone_mid;
+  const Eigen::Vector2d p = zone_mid + turn.inverse() * (spec.mark_m - world_mid);
+  j.floor_m = p;
   j.zone_distance_m = zone.distance_to_usable_m(p);
   if (spec.kind == MarkKind::far) return j;
   EpisodeSpec& s = j.spec;

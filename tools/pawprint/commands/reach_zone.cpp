@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // `pawprint reach-zone --config C [--posture P] [--json] [--png FILE] [--cell-mm X]
-//                      [--extent-mm X] [--mark-mm X] [--head T,P,N]...`
+//                      [--extent-mm X] [--mark-mm X] [--reach-margin-mm X] [--head T,P,N]...`
 // `pawprint reach-zone --config C --search [--json] [--top N]`
 // The reach zone of a posture (plugins/skills/support/include/pawprint/skills/reach_zone.hpp):
 // per front paw the floor area it can reach (balance shift, the whole lift → hover → lower path by
@@ -37,6 +37,7 @@ struct Options {
   double cell_mm = 2.5;
   double extent_mm = 100.0;
   double mark_mm = 40.0;
+  double reach_margin_mm = skills::ReachZoneOptions{}.reach_margin_m * 1e3;
   double px_per_m = 2500.0;
   std::vector<std::string> heads;
   bool json = false;
@@ -257,13 +258,16 @@ void run_search(const Options& o, const RobotModel& robot, const skills::SolverL
   const auto& postures = robot.description().postures;
   const JointVector seed =
       postures.count("reach_crouch") != 0 ? robot.posture("reach_crouch") : robot.default_posture();
+  so.transition_from = robot.default_posture();  // where the robot stands up in
   const skills::StanceSearch r = skills::search_stances(robot, solvers, so, seed);
   nlohmann::json best = nlohmann::json::array();
   if (!o.json) {
     std::printf(
         "stance search: %zu candidates, %zu with every leg inside its limits, %zu with the "
-        "%.0f mm balance margin; best by the smaller paw's usable area (%.1f mm cells):\n",
-        r.candidates, r.built, r.balanced, so.balance_margin_m * 1e3, so.fine_cell_m * 1e3);
+        "%.0f mm balance margin; %zu of the best dropped (no planted transition from the "
+        "default posture '%s'); best by the smaller paw's usable area (%.1f mm cells):\n",
+        r.candidates, r.built, r.balanced, so.balance_margin_m * 1e3, r.no_transition,
+        robot.description().default_posture.c_str(), so.fine_cell_m * 1e3);
   }
   for (std::size_t i = 0; i < r.best.size(); ++i) {
     const skills::StanceResult& s = r.best[i];
@@ -286,6 +290,7 @@ void run_search(const Options& o, const RobotModel& robot, const skills::SolverL
                     {"reachable_cm2", s.reachable_cm2},
                     {"visible_cm2", s.visible_cm2},
                     {"shift_m", s.shift_m},
+                    {"transition_stages", s.transition_stages},
                     {"feet_floor_m", feet_j},
                     {"joints_rad", joints}});
     if (!o.json) {
@@ -293,12 +298,12 @@ void run_search(const Options& o, const RobotModel& robot, const skills::SolverL
           "%zu. usable LF %.1f / RF %.1f cm2 (reachable %.1f / %.1f, visible %.1f / %.1f; "
           "coarse %.1f): body %.1f mm, pitch %.3f rad, front paws %+.1f mm from J1, %+.1f "
           "mm out, hind paws %.1f mm behind the origin; margin %.1f mm; shift LF %.1f / RF "
-          "%.1f mm\n",
+          "%.1f mm; planted transition in %d step(s) per foot\n",
           i + 1, s.usable_cm2[0], s.usable_cm2[1], s.reachable_cm2[0], s.reachable_cm2[1],
           s.visible_cm2[0], s.visible_cm2[1], s.coarse_min_usable_cm2, s.params.body_height_m * 1e3,
           s.params.pitch_rad, s.params.front_x_m * 1e3, s.params.front_out_m * 1e3,
           s.params.hind_x_m * 1e3, s.four_foot_margin_m * 1e3, s.shift_m[0] * 1e3,
-          s.shift_m[1] * 1e3);
+          s.shift_m[1] * 1e3, s.transition_stages);
       for (const Leg leg : kAllLegs) {
         const LegAngles q = leg_angles(s.joints, leg);
         std::printf("     %s: %.4f %.4f %.4f rad\n", std::string(leg_name(leg)).c_str(), q[0], q[1],
@@ -310,6 +315,7 @@ void run_search(const Options& o, const RobotModel& robot, const skills::SolverL
     cli::print_json({{"candidates", r.candidates},
                      {"built", r.built},
                      {"balanced", r.balanced},
+                     {"no_transition", r.no_transition},
                      {"coarse_cell_m", so.coarse_cell_m},
                      {"fine_cell_m", so.fine_cell_m},
                      {"best", best}});
@@ -329,6 +335,7 @@ void run(const Options& o) {
   zo.cell_m = o.cell_mm * 1e-3;
   zo.extent_m = o.extent_mm * 1e-3;
   zo.mark_size_m = o.mark_mm * 1e-3;
+  zo.reach_margin_m = o.reach_margin_mm * 1e-3;
   if (hints.margin_m) zo.margin_m = *hints.margin_m;
   if (hints.lift_m) zo.path.lift_m = *hints.lift_m;
   if (hints.press_m) zo.path.press_m = *hints.press_m;
@@ -384,6 +391,10 @@ void setup(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--mark-mm", o->mark_mm, "mark size (mm; seen whole: its circumscribed disc)")
       ->check(CLI::Range(1.0, 200.0))
+      ->capture_default_str();
+  cmd->add_option("--reach-margin-mm", o->reach_margin_mm,
+                  "a cell is reachable only if every cell centre this close is (mm)")
+      ->check(CLI::Range(0.0, 50.0))
       ->capture_default_str();
   cmd->add_option("--head", o->heads,
                   "TILT,PAN,NOD (rad): see only from these head poses (repeatable; default: any "

@@ -424,6 +424,9 @@ ReachZone compute_reach_zone(const RobotModel& model, const JointVector& posture
   if (!(options.cell_m > 0.0) || !(options.extent_m > 0.0)) {
     throw std::invalid_argument("reach zone: cell_m and extent_m must be > 0");
   }
+  if (!(options.reach_margin_m >= 0.0) || !(options.reach_margin_m <= options.extent_m)) {
+    throw std::invalid_argument("reach zone: reach_margin_m must be in [0, extent_m]");
+  }
   ReachZone zone;
   zone.joints = posture;
   zone.stance = compute_stance(model, posture);
@@ -451,40 +454,62 @@ ReachZone compute_reach_zone(const RobotModel& model, const JointVector& posture
           std::string(leg_name(z.leg)) + ": no reach instance for " + std::string(leg_name(z.leg));
     }
     std::string failure;  // why a cell's shift failed (the reason if no cell is reachable)
+    // Pass 1: can the paw reach each cell's centre (from the ideal posture)?
+    std::vector<std::uint8_t> reaches(z.cells.size(), 0);
+    std::vector<LiftShift> shift_of(z.cells.size());
+    for (int iy = 0; iy < z.ny && solver != nullptr; ++iy) {
+      for (int ix = 0; ix < z.nx; ++ix) {
+        const std::size_t i = static_cast<std::size_t>(iy * z.nx + ix);
+        const Eigen::Vector3d target = floor_point(zone.floor, z.centre(ix, iy));
+        const JointVector joints = zone_decision_joints(model, posture, target, options);
+        const HeadAngles h = head_angles(joints);
+        const std::array<long, 3> key{std::lround(h.tilt_rad * 1e4), std::lround(h.pan_rad * 1e4),
+                                      std::lround(h.nod_rad * 1e4)};
+        auto it = shifts.find(key);
+        if (it == shifts.end())
+          it = shifts
+                   .emplace(key, shifted_start(model, *solver, joints, z.leg, options.margin_m, {}))
+                   .first;
+        const ShiftedStart& s = it->second;
+        if (!s.ok || !s.follow_fail.empty()) {
+          if (failure.empty()) failure = s.ok ? s.follow_fail : s.reason;
+          continue;
+        }
+        PawReach r;
+        r.leg = z.leg;
+        r.distance_m = (zone.stance.contact_m[li] - target).norm();
+        check_target(model, *solver, joints, s, target, options.path, {}, r);
+        reaches[i] = r.ok ? 1 : 0;
+        shift_of[i] = s.balance;
+      }
+    }
+    // Pass 2: a cell is reachable only if every cell centre within reach_margin_m is (cells
+    // beyond the grid count as not reachable), then the visibility.
+    const int m = static_cast<int>(std::floor(options.reach_margin_m / options.cell_m + 1e-9));
+    const auto reachable_with_margin = [&](int ix, int iy) {
+      for (int dy = -m; dy <= m; ++dy) {
+        for (int dx = -m; dx <= m; ++dx) {
+          if (std::hypot(dx, dy) * options.cell_m > options.reach_margin_m + 1e-9) continue;
+          const int x = ix + dx, y = iy + dy;
+          if (x < 0 || y < 0 || x >= z.nx || y >= z.ny) return false;
+          if (reaches[static_cast<std::size_t>(y * z.nx + x)] == 0) return false;
+        }
+      }
+      return true;
+    };
     for (int iy = 0; iy < z.ny; ++iy) {
       for (int ix = 0; ix < z.nx; ++ix) {
-        const Eigen::Vector2d c = z.centre(ix, iy);
+        const std::size_t i = static_cast<std::size_t>(iy * z.nx + ix);
         std::uint8_t flags = 0;
-        if (solver != nullptr) {
-          const Eigen::Vector3d target = floor_point(zone.floor, c);
-          const JointVector joints = zone_decision_joints(model, posture, target, options);
-          const HeadAngles h = head_angles(joints);
-          const std::array<long, 3> key{std::lround(h.tilt_rad * 1e4), std::lround(h.pan_rad * 1e4),
-                                        std::lround(h.nod_rad * 1e4)};
-          auto it = shifts.find(key);
-          if (it == shifts.end())
-            it = shifts
-                     .emplace(key,
-                              shifted_start(model, *solver, joints, z.leg, options.margin_m, {}))
-                     .first;
-          const ShiftedStart& s = it->second;
-          if (!s.ok || !s.follow_fail.empty()) {
-            if (failure.empty()) failure = s.ok ? s.follow_fail : s.reason;
-          } else {
-            PawReach r;
-            r.leg = z.leg;
-            r.distance_m = (zone.stance.contact_m[li] - target).norm();
-            check_target(model, *solver, joints, s, target, options.path, {}, r);
-            if (r.ok) {
-              flags |= kReachable;
-              if (s.balance.shift_m.norm() >= z.balance.shift_m.norm()) z.balance = s.balance;
-            }
-          }
+        if (reaches[i] != 0 && reachable_with_margin(ix, iy)) {
+          flags |= kReachable;
+          if (shift_of[i].shift_m.norm() >= z.balance.shift_m.norm()) z.balance = shift_of[i];
         }
-        if ((options.visibility_everywhere || (flags & kReachable) != 0) && visibility.visible(c)) {
+        if ((options.visibility_everywhere || (flags & kReachable) != 0) &&
+            visibility.visible(z.centre(ix, iy))) {
           flags |= kVisible;
         }
-        z.cells[static_cast<std::size_t>(iy * z.nx + ix)] = flags;
+        z.cells[i] = flags;
         if (flags & kReachable) z.reachable_cm2 += cell_cm2;
         if (flags & kVisible) z.visible_cm2 += cell_cm2;
         if ((flags & kUsable) == kUsable) z.usable_cm2 += cell_cm2;

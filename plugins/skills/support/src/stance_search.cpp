@@ -89,8 +89,17 @@ StanceSearch search_stances(const RobotModel& model, const SolverLookup& solvers
   ReachZoneOptions fine = o.zone;
   fine.cell_m = o.fine_cell_m;
   fine.visibility_everywhere = true;
-  for (std::size_t i = 0; i < fine_n; ++i) {
+  for (std::size_t i = 0; i < ranked.size() && out.best.size() < fine_n; ++i) {
     StanceResult& r = ranked[i];
+    if (o.transition_from) {
+      const PostureTransition t =
+          plan_posture_transition(model, *o.transition_from, r.joints, o.transition);
+      if (!t.ok()) {
+        ++out.no_transition;
+        continue;
+      }
+      r.transition_stages = t.stages;
+    }
     const ReachZone z = compute_reach_zone(model, r.joints, solvers, fine);
     for (int k = 0; k < 2; ++k) {
       const PawZone& pz = z.paws[static_cast<std::size_t>(k)];

@@ -145,15 +145,19 @@ struct EpisodeSpec {
 };
 
 /// A zone or near-miss mark judged against the stance the robot actually stood in: the zone is
-/// a property of the stance, and the transition into it may let the planted front paws creep a
-/// few millimetres from where the sampling assumed them (world_offset_m). The mark's floor point
-/// is its world point minus the offset measured from `front_paws_world_m` (ground truth, LF, RF:
-/// EpisodeResult::front_paws_in_stance_m); kind, reachable and quarter follow from the zone there.
-/// Far marks are returned unchanged.
+/// a property of the stance, and the robot may not stand where the sampling assumed it
+/// (world_offset_m): the transition into the stance lets the planted front paws creep a few
+/// millimetres, and a ball or box under its lowered head can turn it by several degrees. The
+/// mark's floor point follows from the rigid motion (yaw about the vertical, then offset) that
+/// takes the zone's front contacts onto `front_paws_world_m` (ground truth, LF, RF:
+/// EpisodeResult::front_paws_at_locate_m, else front_paws_in_stance_m); kind, reachable and
+/// quarter follow from the zone there. Far marks keep their kind.
 struct StanceJudgement {
   EpisodeSpec spec;  ///< kind, reachable, quarter as judged in the stance
   MarkKind drawn_as = MarkKind::zone;
-  Eigen::Vector2d offset_m = Eigen::Vector2d::Zero();  ///< the measured world offset
+  Eigen::Vector2d offset_m = Eigen::Vector2d::Zero();  ///< mid-paw world − mid-paw zone
+  double yaw_rad = 0.0;                                ///< the stance's turn against the zone's
+  Eigen::Vector2d floor_m = Eigen::Vector2d::Zero();   ///< the mark, zone floor coordinates
   double zone_distance_m = 0.0;  ///< to the nearest usable cell (0 inside the zone)
 };
 StanceJudgement judge_in_stance(const EpisodeSpec& spec, const SamplingZone& zone,

@@ -80,7 +80,13 @@ struct ReachZoneOptions {
   double extent_m = 0.10;     ///< half-width of the square window around each front paw
   double mark_size_m = 0.04;  ///< the mark (any yaw) must be seen whole: its circumscribed disc
   double margin_m = 0.015;    ///< balance margin of the lift (locate_mark's margin_m)
-  ReachPathRequest path;      ///< lift_m, press_m, ... of the checked path (start/target filled in)
+  /// A cell counts as reachable only if the paw reaches every cell centre within this distance
+  /// (an erosion of the reachable cells, at the grid's resolution). Why: the zone is computed
+  /// from the ideal posture and the cell centre, the robot decides and reaches from its measured,
+  /// servo-sagged posture and a mark located to within about 3 mm; without it, marks just inside
+  /// the reach edge failed (docs/reach_mark.md, "Why the reach edge has a margin").
+  double reach_margin_m = 0.0025;
+  ReachPathRequest path;  ///< lift_m, press_m, ... of the checked path (start/target filled in)
   /// Head poses the behaviour may look from; empty: any pose inside the head limits.
   std::vector<HeadAngles> head_poses;
   /// The nod locate_mark looks with before it decides (the search's nod): the reach is checked
@@ -136,7 +142,8 @@ JointVector zone_decision_joints(const RobotModel& model, const JointVector& pos
 /// Throws std::invalid_argument for a posture outside the joint limits, whose four feet are not
 /// on one plane (within 3 mm), or a description without link shapes (naming the missing ones).
 /// Reachable cells: check_paw_reach from the posture with the head at locate_head_pose for the
-/// cell (options.head_poses, locate_nod_rad), the shift computed once per head pose. Visible cells:
+/// cell (options.head_poses, locate_nod_rad), the shift computed once per head pose, and every cell
+/// centre within options.reach_margin_m reachable too. Visible cells:
 /// every point of the mark's disc (outline and inside) projects at least image_margin_px inside the
 /// image and no robot shape (posture, pre-shift: where locate looks from) is on its line to the
 /// camera, from one of options.head_poses, or (empty) from look_at the cell at five nod values

@@ -2,7 +2,8 @@
 // The stance search: postures built by the exact leg IK with the four feet on one floor plane
 // (body height, pitch, where the front and hind paws stand), kept if inside the joint limits and
 // the balance margin, ranked by the smaller of the two front paws' usable reach zone
-// (reach_zone.hpp): coarse cells over every candidate, then the best few again at fine cells.
+// (reach_zone.hpp): coarse cells over every candidate, then the best few again at fine cells,
+// among those the robot can get into without dragging a foot (posture_transition.hpp).
 // `pawprint reach-zone --search` runs it.
 #pragma once
 
@@ -14,6 +15,7 @@
 #include <vector>
 
 #include "pawprint/kinematics/robot_model.hpp"
+#include "pawprint/skills/posture_transition.hpp"
 #include "pawprint/skills/reach_zone.hpp"
 
 namespace pawprint::skills {
@@ -46,6 +48,11 @@ struct StanceSearchOptions {
   double fine_cell_m = 0.0025;
   int keep = 5;           ///< how many are re-computed at fine cells and returned
   ReachZoneOptions zone;  ///< the zone's options (cell_m is set per stage)
+  /// The posture the robot gets into the stance from (e.g. the description's default): a
+  /// stance counts only if the planted-feet transition from it plans (posture_transition.hpp:
+  /// no foot dragged). Unset: not checked.
+  std::optional<JointVector> transition_from;
+  TransitionOptions transition;  ///< that plan's options (go_to_posture's defaults)
   /// Called after each coarse candidate (done, total), e.g. for a progress line.
   std::function<void(std::size_t, std::size_t)> progress;
 };
@@ -59,12 +66,16 @@ struct StanceResult {
   std::array<double, 2> reachable_cm2{};  ///< at fine cells
   std::array<double, 2> visible_cm2{};    ///< at fine cells
   std::array<double, 2> shift_m{};        ///< weight shift per front paw
+  int transition_stages = 0;              ///< k of the planted transition into it (0: not checked)
   double min_usable_cm2() const { return std::min(usable_cm2[0], usable_cm2[1]); }
 };
 struct StanceSearch {
-  std::size_t candidates = 0;      ///< parameter combinations tried
-  std::size_t built = 0;           ///< with an IK solution for every leg
-  std::size_t balanced = 0;        ///< and the balance margin
+  std::size_t candidates = 0;  ///< parameter combinations tried
+  std::size_t built = 0;       ///< with an IK solution for every leg
+  std::size_t balanced = 0;    ///< and the balance margin
+  /// Of the best by the coarse zone, how many were dropped because the planted transition into
+  /// them does not plan (StanceSearchOptions::transition_from).
+  std::size_t no_transition = 0;
   std::vector<StanceResult> best;  ///< best first (by min_usable_cm2 at fine cells)
 };
 StanceSearch search_stances(const RobotModel& model, const SolverLookup& solvers,

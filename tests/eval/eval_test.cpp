@@ -472,10 +472,12 @@ TEST(EvalReport, OutcomeColoursOnTheZonePicture) {
   EXPECT_NEAR(markers[0].floor_m.x(), 0.14, 1e-12);
   EXPECT_NEAR(markers[0].floor_m.y(), 0.062, 1e-12);
   EXPECT_EQ(markers[0].rgb, green);
-  // Judged in the stance: the measured offset wins over the planned one.
-  r["episodes"][0]["stance_offset_m"] = {0.012, 0.0};
-  EXPECT_NEAR(outcome_markers(r, "a.yaml", Eigen::Vector2d(0.01, -0.002))[0].floor_m.y(), 0.06,
-              1e-12);
+  // Judged in the stance: where it was judged (judged_floor_m) wins over the planned offset.
+  r["episodes"][0]["judged_floor_m"] = {0.137, 0.061};
+  const Eigen::Vector2d judged =
+      outcome_markers(r, "a.yaml", Eigen::Vector2d(0.01, -0.002))[0].floor_m;
+  EXPECT_NEAR(judged.x(), 0.137, 1e-12);
+  EXPECT_NEAR(judged.y(), 0.061, 1e-12);
 }
 
 TEST(EvalVariations, WorldVariantReplacesFloorAndLightingAndAddsDistractors) {
@@ -804,6 +806,38 @@ TEST(EvalTargets, NearMissTrulyReachedIsRightAndCountedApart) {
   EXPECT_EQ(s["near_miss_reached"], 1);
   EXPECT_NEAR(s["near_miss_reached_max_outside_m"].get<double>(), 0.0015, 1e-12);
   EXPECT_EQ(s["claimed_success_missed"], 1);
+}
+
+// A robot turned by 10 degrees about its mid-paw point (e.g. by a box under its lowered head) is
+// judged in its turned stance: the point that a usable cell of LF moves to with the robot is
+// judged back onto that cell (and quarter), and the mark left where the sampling put it is
+// judged where it lies in the turned frame, written out here with cos and sin.
+TEST(EvalZoneSampling, ATurnedRobotIsJudgedInItsTurnedStance) {
+  const skills::ReachZone zone = hand_zone();
+  const SamplingZone z = prepare_sampling_zone(zone, zone_world_offset(zone, kStartFeet), 0.03);
+  const double a = 10.0 * 3.14159265358979323846 / 180.0;
+  const Eigen::Vector2d mid_world(0.09, 0.0);  // of kStartFeet's front paws
+  const Eigen::Vector2d mid_zone = 0.5 * (zone.paws[0].contact_m + zone.paws[1].contact_m);
+  const auto turn = [&](const Eigen::Vector2d& v, double t) {
+    return Eigen::Vector2d(std::cos(t) * v.x() - std::sin(t) * v.y(),
+                           std::sin(t) * v.x() + std::cos(t) * v.y());
+  };
+  const std::array<Eigen::Vector2d, 2> paws{mid_world + turn(Eigen::Vector2d(0.0, 0.07), a),
+                                            mid_world + turn(Eigen::Vector2d(0.0, -0.07), a)};
+  const Eigen::Vector2d cell = z.paws[0].usable.back();
+  EpisodeSpec drawn;
+  drawn.kind = MarkKind::zone;
+  drawn.mark_m = mid_world + turn(cell - mid_zone, a);  // the cell, carried along by the turn
+  StanceJudgement j = judge_in_stance(drawn, z, paws);
+  EXPECT_NEAR(j.yaw_rad, a, 1e-12);
+  EXPECT_LT((j.floor_m - cell).norm(), 1e-12);
+  EXPECT_EQ(j.spec.kind, MarkKind::zone);
+  EXPECT_EQ(j.spec.quarter, z.quarter(0, cell));
+  drawn.mark_m = cell + z.world_offset_m;  // where the sampling put it, the robot unturned
+  j = judge_in_stance(drawn, z, paws);
+  const Eigen::Vector2d expect = mid_zone + turn(drawn.mark_m - mid_world, -a);
+  EXPECT_LT((j.floor_m - expect).norm(), 1e-12);
+  EXPECT_GT((j.floor_m - cell).norm(), 0.005);  // the turn moves it by more than a cell
 }
 
 // Zone and near-miss marks are judged against where the front paws stood in the stance: paws

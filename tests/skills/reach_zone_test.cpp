@@ -152,6 +152,7 @@ TEST(ReachZone, AnAllReachableGridHasTheWholeArea) {
   skills::ReachZoneOptions o;
   o.cell_m = 0.002;
   o.extent_m = 0.004;
+  o.reach_margin_m = 0.0;  // the margin would drop the border cells (their neighbours are off-grid)
   const skills::ReachZone zone =
       skills::compute_reach_zone(*model(), crouch(), skills::solvers_of(stages()), o);
   for (const skills::PawZone& z : zone.paws) {
@@ -160,6 +161,49 @@ TEST(ReachZone, AnAllReachableGridHasTheWholeArea) {
     for (const std::uint8_t f : z.cells) ASSERT_NE(f & skills::kReachable, 0);
     EXPECT_NEAR(z.reachable_cm2, z.nx * z.ny * o.cell_m * o.cell_m * 1e4, 1e-9);
   }
+}
+
+// The reach margin: with a margin of one cell, a cell is reachable exactly when it and its four
+// neighbours (the cell centres within the margin; the diagonals are farther) are reachable
+// without a margin, cells at the grid's border never (their neighbours are off the grid). The
+// erosion is written out here on the margin-free zone.
+TEST(ReachZone, TheReachMarginKeepsACellOnlyIfTheCellsAroundItAreReachedToo) {
+  skills::ReachZoneOptions o;
+  o.cell_m = 0.005;
+  o.extent_m = 0.09;
+  o.reach_margin_m = 0.0;
+  o.visibility_everywhere = false;
+  const skills::ReachZone raw =
+      skills::compute_reach_zone(*model(), crouch(), skills::solvers_of(stages()), o);
+  o.reach_margin_m = 0.005;
+  const skills::ReachZone kept =
+      skills::compute_reach_zone(*model(), crouch(), skills::solvers_of(stages()), o);
+  for (std::size_t k = 0; k < 2; ++k) {
+    const skills::PawZone& a = raw.paws[k];
+    const skills::PawZone& b = kept.paws[k];
+    ASSERT_EQ(a.nx, b.nx);
+    const auto reached = [&](int ix, int iy) {
+      return ix >= 0 && iy >= 0 && ix < a.nx && iy < a.ny &&
+             (a.cells[static_cast<std::size_t>(iy * a.nx + ix)] & skills::kReachable) != 0;
+    };
+    int eroded = 0;
+    for (int iy = 0; iy < a.ny; ++iy) {
+      for (int ix = 0; ix < a.nx; ++ix) {
+        const bool expect = reached(ix, iy) && reached(ix - 1, iy) && reached(ix + 1, iy) &&
+                            reached(ix, iy - 1) && reached(ix, iy + 1);
+        const bool got =
+            (b.cells[static_cast<std::size_t>(iy * b.nx + ix)] & skills::kReachable) != 0;
+        ASSERT_EQ(got, expect) << leg_name(b.leg) << " cell " << ix << "," << iy;
+        eroded += reached(ix, iy) && !got;
+      }
+    }
+    EXPECT_GT(eroded, 0) << leg_name(b.leg);
+    EXPECT_GT(b.reachable_cm2, 0.0);
+    EXPECT_LT(b.reachable_cm2, a.reachable_cm2);
+  }
+  o.reach_margin_m = -0.001;
+  EXPECT_THROW(skills::compute_reach_zone(*model(), crouch(), skills::solvers_of(stages()), o),
+               std::invalid_argument);
 }
 
 // From one given head pose: every visible cell's mark disc (64 points on its outline, denser
@@ -289,6 +333,53 @@ TEST(StanceSearch, BuildStancePutsTheFeetWhereAsked) {
   const Eigen::Vector2d j1 = f.to_2d(model()->leg(Leg::LF).joints[0].point_m);
   EXPECT_NEAR(lf.x() - j1.x(), p.front_x_m, 1e-6);
   EXPECT_NEAR(lf.y(), model()->leg(Leg::LF).ball_centre_m.y() + p.front_out_m, 1e-6);
+}
+
+// The search keeps only stances the robot can get into without dragging a foot: among eight
+// around reach_stance (some taller and more nose-down, which the planted transition from the
+// default posture cannot plan), it returns reach_stance's parameters and drops at least one;
+// the plan of every kept stance, and the failure of every dropped one, is checked again here.
+TEST(StanceSearch, StancesWithoutAPlantedTransitionAreDropped) {
+  skills::StanceSearchOptions o;
+  o.body_heights_m = {0.1125, 0.1175};
+  o.pitches_rad = {0.25, 0.325};
+  o.front_x_m = {0.025, 0.035};
+  o.front_out_m = {0.0};
+  o.hind_x_m = {0.015};
+  o.fine_cell_m = 0.005;
+  o.keep = 8;
+  const JointVector from = model()->default_posture();
+  const skills::StanceSearch all =
+      skills::search_stances(*model(), skills::solvers_of(stages()), o, crouch());
+  o.transition_from = from;
+  const skills::StanceSearch s =
+      skills::search_stances(*model(), skills::solvers_of(stages()), o, crouch());
+  EXPECT_EQ(all.no_transition, 0u);
+  EXPECT_GT(s.no_transition, 0u);
+  EXPECT_EQ(s.best.size() + s.no_transition, all.best.size());
+  bool found_reach_stance = false;
+  for (const skills::StanceResult& r : s.best) {
+    EXPECT_GE(r.transition_stages, 1);
+    EXPECT_TRUE(skills::plan_posture_transition(*model(), from, r.joints).ok());
+    found_reach_stance = found_reach_stance || (std::fabs(r.params.body_height_m - 0.1125) < 1e-9 &&
+                                                std::fabs(r.params.pitch_rad - 0.25) < 1e-9 &&
+                                                std::fabs(r.params.front_x_m - 0.035) < 1e-9);
+  }
+  EXPECT_TRUE(found_reach_stance);
+  // Every stance the unchecked search returned and the checked one dropped has no plan.
+  const auto same = [](const skills::StanceParams& a, const skills::StanceParams& b) {
+    return std::fabs(a.body_height_m - b.body_height_m) < 1e-9 &&
+           std::fabs(a.pitch_rad - b.pitch_rad) < 1e-9 &&
+           std::fabs(a.front_x_m - b.front_x_m) < 1e-9;
+  };
+  for (const skills::StanceResult& r : all.best) {
+    const bool kept = std::any_of(s.best.begin(), s.best.end(), [&](const skills::StanceResult& k) {
+      return same(k.params, r.params);
+    });
+    if (!kept) {
+      EXPECT_FALSE(skills::plan_posture_transition(*model(), from, r.joints).ok());
+    }
+  }
 }
 
 // `pawprint reach-zone`, run as a user would.

@@ -677,6 +677,79 @@ TEST(ReachPaw, SaysMissedWhenItsOwnMeasurementCannotJustifySuccess) {
         << "error " << error * 1e3 << " mm, tolerance " << tolerance * 1e3 << ": " << r.reason;
   }
 }
+
+// A re-location that moves the mark (two looks that disagree) adds that move to the uncertainty:
+// a perfect robot on the located point, frames not spread: 0 + 3 (mapper floor) + 2 <= 6 mm
+// succeeds, + 4 mm does not.
+TEST(ReachPaw, ARelocationThatMovedTheMarkCountsInTheUncertainty) {
+  const auto reach_after = [](double change_m) {
+    const JointVector start = reach_stance();
+    Harness h(start);
+    locate_for_lf(h, start, near_paw(Leg::LF, 0.015, 0.01), 0.0);
+    h.blackboard.set(skills::key::kRelocateChange, change_m);
+    auto shift = make_skill("shift_weight");
+    EXPECT_EQ(h.run(*shift, 1000).status, BehaviorStatus::succeeded);
+    auto reach = make_skill("reach_paw");
+    return h.run(*reach, 3000);
+  };
+  const SkillResult small = reach_after(0.002);
+  EXPECT_EQ(small.outcome, "succeeded") << small.reason;
+  EXPECT_NE(small.reason.find("uncertainty 5.0 mm"), std::string::npos) << small.reason;
+  EXPECT_NE(small.reason.find("re-location's change 2.0 mm"), std::string::npos) << small.reason;
+  const SkillResult large = reach_after(0.004);
+  EXPECT_EQ(large.outcome, "missed") << large.reason;
+  EXPECT_NE(large.reason.find("exceeds the tolerance 6.0 mm"), std::string::npos) << large.reason;
+}
+
+// Re-locating (keep_paw), locate_mark writes how far its location is from the previous one
+// carried along with the three standing feet; computed here from the definition: the previous
+// point plus the mean move of the feet other than the chosen paw (LF). A first location writes 0.
+TEST(LocateMark, ARelocationWritesHowFarItMovedTheMark) {
+  const JointVector now = reach_stance();
+  Harness h(now);
+  const Eigen::Vector3d seen = near_paw(Leg::LF, 0.015, 0.01);
+  // The previous location, made with the body 6 mm further back over the feet.
+  std::array<Eigen::Vector3d, 4> feet_then = skills::paw_contacts(*model(), now);
+  for (auto& f : feet_then) f += Eigen::Vector3d(0.006, 0.0, 0.0);
+  const Eigen::Vector3d before = seen + Eigen::Vector3d(0.009, 0.002, 0.0);
+  h.blackboard.set(skills::key::kTarget, before);
+  h.blackboard.set(skills::key::kFeetAtLocate, feet_then);
+  h.blackboard.set(skills::key::kLeg, Leg::LF);
+  auto skill =
+      make_skill("locate_mark",
+                 {{"frames", std::int64_t{1}}, {"centre_tolerance_px", 0.0}, {"keep_paw", true}});
+  CameraFrame frame;
+  const SkillResult r = h.run(*skill, 10, [&](int) {
+    h.perception = Perception{};
+    h.perception.frame = &frame;
+    FloorPoint p;
+    p.point_m = seen;
+    h.perception.target = p;
+  });
+  ASSERT_EQ(r.status, BehaviorStatus::succeeded) << r.reason;
+  const auto feet_now = skills::paw_contacts(*model(), now);
+  Eigen::Vector3d moved = Eigen::Vector3d::Zero();
+  for (const Leg l : {Leg::RF, Leg::LH, Leg::RH})
+    moved += (feet_now[static_cast<std::size_t>(l)] - feet_then[static_cast<std::size_t>(l)]) / 3.0;
+  const Eigen::Vector3d carried = before + moved;  // (−6 mm in x: 3 mm ahead of `seen`)
+  EXPECT_NEAR(h.blackboard.get(skills::key::kRelocateChange), (seen - carried).head<2>().norm(),
+              1e-12);
+  EXPECT_NEAR(h.blackboard.get(skills::key::kRelocateChange), std::hypot(0.003, 0.002), 1e-9);
+  // A first location (no keep_paw) writes 0.
+  auto first =
+      make_skill("locate_mark", {{"frames", std::int64_t{1}}, {"centre_tolerance_px", 0.0}});
+  ASSERT_EQ(h.run(*first, 10,
+                  [&](int) {
+                    h.perception = Perception{};
+                    h.perception.frame = &frame;
+                    FloorPoint p;
+                    p.point_m = seen;
+                    h.perception.target = p;
+                  })
+                .status,
+            BehaviorStatus::succeeded);
+  EXPECT_EQ(h.blackboard.get(skills::key::kRelocateChange), 0.0);
+}
 }  // namespace
 }  // namespace pawprint
 

@@ -102,6 +102,9 @@ class LocateMark final : public Skill {
         .writes(skills::key::kTargetSpread,
                 "the spread of the averaged frames (RMS distance from their mean along the floor)")
         .writes(skills::key::kFeetAtLocate, "the four paw contact points when it was located")
+        .writes(skills::key::kRelocateChange,
+                "with keep_paw: how far this location moves the mark from the previous one "
+                "carried along with the standing feet (0 on a first location)")
         .writes(skills::key::kLeg, "the paw that reaches it")
         .writes(skills::key::kSolver, "the reach instance of that paw")
         .writes(skills::key::kChoiceReason, "why this paw")
@@ -254,6 +257,17 @@ class LocateMark final : public Skill {
     // Re-locating (keep_paw), a failed decision leaves the first location on the blackboard, so
     // the behaviour may still reach with it.
     if (!settings_.keep_paw || d.leg) {
+      // A re-location: how far it moves the mark from the previous location carried along with
+      // the standing feet (reach_paw counts it in the uncertainty of its success check).
+      double change_m = 0.0;
+      const Eigen::Vector3d* before = t.blackboard.find(skills::key::kTarget);
+      const auto* feet_before = t.blackboard.find(skills::key::kFeetAtLocate);
+      if (settings_.keep_paw && d.leg && before != nullptr && feet_before != nullptr) {
+        const Eigen::Vector3d carried = skills::reanchor_to_standing_feet(
+            *before, *feet_before, skills::paw_contacts(model, measured), *d.leg);
+        change_m = (target - carried).head<2>().norm();
+      }
+      t.blackboard.set(skills::key::kRelocateChange, change_m);
       t.blackboard.set(skills::key::kTarget, target);
       t.blackboard.set(skills::key::kTargetSpread, skills::target_spread_m(located_));
       t.blackboard.set(skills::key::kFeetAtLocate, skills::paw_contacts(model, measured));

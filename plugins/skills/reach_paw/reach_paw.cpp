@@ -9,7 +9,8 @@
 // the joint encoders, is steered onto the mark (track_gain, at most max_correction_m).
 // At the end it judges itself: succeeded only if the measured contact point's distance to the
 // re-anchored mark plus the location's uncertainty (the spread of the frames locate_mark averaged,
-// blackboard mark.target_spread_m, plus the stated mapper floor mapper_floor_m) is within
+// blackboard mark.target_spread_m, plus the stated mapper floor mapper_floor_m, plus how far a
+// re-location moved the mark, mark.relocate_change_m) is within
 // success_tolerance_m; otherwise `missed`, with those numbers in the reason.
 // Outcomes: succeeded, missed, unreachable (the solver fails along the path).
 #include <algorithm>
@@ -48,10 +49,11 @@ class ReachPaw final : public Skill {
     s.number("max_correction_m", &S::max_correction_m, "largest such correction").range(0.0, 0.02);
     s.number("hold_s", &S::hold_s, "hold the paw on the mark this long before succeeding")
         .range(0.0, 60.0);
-    s.number("success_tolerance_m", &S::success_tolerance_m,
-             "succeed only if the measured contact point (joint encoders) is within this of the "
-             "re-anchored mark after adding the location's uncertainty (the located frames' "
-             "spread plus mapper_floor_m); else outcome missed")
+    s.number(
+         "success_tolerance_m", &S::success_tolerance_m,
+         "succeed only if the measured contact point (joint encoders) is within this of the "
+         "re-anchored mark after adding the location's uncertainty (the located frames' "
+         "spread, mapper_floor_m and how far a re-location moved the mark); else outcome missed")
         .range(0.0, 0.05);
     s.number("mapper_floor_m", &S::mapper_floor_m,
              "the location error the spread of the frames cannot show (the mapping's systematic "
@@ -74,6 +76,9 @@ class ReachPaw final : public Skill {
         .reads(skills::key::kFeetAtLocate, "the paw contact points then (to re-anchor the mark)")
         .reads(skills::key::kTargetSpread,
                "the spread of the located frames: part of the uncertainty of its success check")
+        .may_read(skills::key::kRelocateChange,
+                  "how far a re-location moved the mark: added to the uncertainty of its success "
+                  "check")
         .reads(skills::key::kPath,
                "the reach path locate_mark checked: its lift_m (hover height, lowered in 5 mm "
                "steps to min_lift_m where the leg's limits need it) and press_m (how far below "
@@ -140,13 +145,16 @@ class ReachPaw final : public Skill {
       std::snprintf(buf, sizeof buf, "; tracking correction %.1f mm", correction_.norm() * 1e3);
       const std::string report = self_check(t, model, sent) + buf;
       const double measured_m = measured_error_m(model, t.tick.sensors.joint_rad);
-      const double uncertainty_m = spread_m_ + settings_.mapper_floor_m;
-      char verdict[224];
+      // Plus how far a re-location moved the mark: two looks at one mark that disagree mean one
+      // was wrong, and it may be the one used (normally it moves the mark by under 1 mm).
+      const double uncertainty_m = spread_m_ + settings_.mapper_floor_m + relocate_change_m_;
+      char verdict[288];
       std::snprintf(
           verdict, sizeof verdict,
-          "; measured %.1f mm + uncertainty %.1f mm (located frames' spread %.1f mm, "
-          "mapper floor %.1f mm) %s tolerance %.1f mm",
+          "; measured %.1f mm + uncertainty %.1f mm (located frames' spread %.1f mm, mapper "
+          "floor %.1f mm, re-location's change %.1f mm) %s tolerance %.1f mm",
           measured_m * 1e3, uncertainty_m * 1e3, spread_m_ * 1e3, settings_.mapper_floor_m * 1e3,
+          relocate_change_m_ * 1e3,
           measured_m + uncertainty_m <= settings_.success_tolerance_m ? "within" : "exceeds the",
           settings_.success_tolerance_m * 1e3);
       if (measured_m + uncertainty_m > settings_.success_tolerance_m)
@@ -179,6 +187,8 @@ class ReachPaw final : public Skill {
     target_then_ = t.blackboard.get(skills::key::kTarget);
     feet_then_ = t.blackboard.get(skills::key::kFeetAtLocate);
     spread_m_ = t.blackboard.get(skills::key::kTargetSpread);
+    const double* change = t.blackboard.find(skills::key::kRelocateChange);
+    relocate_change_m_ = change != nullptr ? *change : 0.0;
     const JointVector start = skills::commanded_joints(t);
     const Eigen::Vector3d target = reanchored_target(model, t.tick.sensors.joint_rad);
     const Eigen::Vector3d moved = target - target_then_;
@@ -214,14 +224,8 @@ class ReachPaw final : public Skill {
   /// The located mark moved with the three standing feet (which stay put on the floor): where
   /// the mark is now in the body frame, from the measured joints.
   Eigen::Vector3d reanchored_target(const RobotModel& model, const JointVector& measured) const {
-    const auto feet_now = skills::paw_contacts(model, measured);
-    Eigen::Vector3d moved = Eigen::Vector3d::Zero();
-    for (Leg l : kAllLegs) {
-      if (l == leg_) continue;
-      const auto i = static_cast<std::size_t>(l);
-      moved += (feet_now[i] - feet_then_[i]) / 3.0;
-    }
-    return target_then_ + moved;
+    return skills::reanchor_to_standing_feet(target_then_, feet_then_,
+                                             skills::paw_contacts(model, measured), leg_);
   }
 
   /// The measured contact point (joint encoders) to the re-anchored mark, along the floor.
@@ -262,6 +266,7 @@ class ReachPaw final : public Skill {
   Eigen::Vector3d correction_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d target_then_ = Eigen::Vector3d::Zero();
   double spread_m_ = 0.0;  ///< the located frames' spread (blackboard mark.target_spread_m)
+  double relocate_change_m_ = 0.0;  ///< mark.relocate_change_m (0 if not re-located)
   std::array<Eigen::Vector3d, 4> feet_then_;
   bool planned_ = false;
   Leg leg_ = Leg::LF;

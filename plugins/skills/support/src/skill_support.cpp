@@ -43,6 +43,19 @@ std::array<Eigen::Vector3d, 4> paw_contacts(const RobotModel& model, const Joint
   return out;
 }
 
+Eigen::Vector3d reanchor_to_standing_feet(const Eigen::Vector3d& point_then,
+                                          const std::array<Eigen::Vector3d, 4>& feet_then,
+                                          const std::array<Eigen::Vector3d, 4>& feet_now,
+                                          Leg lifted) {
+  Eigen::Vector3d moved = Eigen::Vector3d::Zero();
+  for (Leg l : kAllLegs) {
+    if (l == lifted) continue;
+    const auto i = static_cast<std::size_t>(l);
+    moved += (feet_now[i] - feet_then[i]) / 3.0;
+  }
+  return point_then + moved;
+}
+
 const RobotModel& robot_of(const Plugin& skill) {
   if (!skill.context().robot) {
     throw PluginError(skill.context().plugin + " (" + skill.context().instance +

@@ -31,6 +31,12 @@ inline const Key<double> kTargetSpread{"mark.target_spread_m"};
 /// The four paw contact points (body frame, measured joints) when the mark was located:
 /// reach_paw re-anchors the target to the standing feet with them.
 inline const Key<std::array<Eigen::Vector3d, 4>> kFeetAtLocate{"mark.feet_m"};
+/// How far a re-location (locate_mark with keep_paw) moved the mark from the previous location
+/// re-anchored to the standing feet (metres along the floor; 0 after a first location). Two
+/// looks at one mark that disagree by more than the mapping's error mean one of them is wrong
+/// (e.g. a ball rolled over part of the mark), so reach_paw adds it to the location's
+/// uncertainty; locate_mark → reach_paw.
+inline const Key<double> kRelocateChange{"mark.relocate_change_m"};
 /// The mark's pixel in the last frame it was seen; head_sweep, locate_mark.
 inline const Key<Eigen::Vector2d> kPixel{"mark.pixel"};
 /// The paw that reaches; locate_mark → shift_weight, reach_paw.
@@ -60,6 +66,14 @@ JointVector send_joints(SkillTick& t, const RobotModel& model, const JointVector
 
 /// The four paw contact points (body frame) of a joint vector.
 std::array<Eigen::Vector3d, 4> paw_contacts(const RobotModel& model, const JointVector& joints);
+
+/// A floor point located when the feet stood at `feet_then` (body frame), carried along with the
+/// three feet other than `lifted` (which stay put on the floor) to where the body is now
+/// (`feet_now`): the point plus their centroid's move. reach_paw re-anchors the mark with it.
+Eigen::Vector3d reanchor_to_standing_feet(const Eigen::Vector3d& point_then,
+                                          const std::array<Eigen::Vector3d, 4>& feet_then,
+                                          const std::array<Eigen::Vector3d, 4>& feet_now,
+                                          Leg lifted);
 
 /// The spread of located floor points: RMS of their distances from their mean in the body x-y
 /// plane (the floor, up to the body's small pitch). 0 for fewer than two points.

@@ -234,20 +234,17 @@ std::string build_mjcf(const RobotModel& model, const World& world, const SimOpt
       // aside when its head or a paw meets it. (A fixed one turned the robot by up to 13 degrees
       // when the lowered head met it, so the robot no longer stood where it had been judged.)
       case DistractorKind::ball:
+      case DistractorKind::box: {
+        const bool ball = d.kind == DistractorKind::ball;
+        const std::string size = ball ? num(r) : num(r) + " " + num(r) + " " + num(r);
         x << "    <body name=\"" << d.name << "_body\" pos=\"" << at << num(r) << "\">\n"
           << "      <freejoint/>\n"
-          << "      <geom name=\"" << d.name << "\" type=\"sphere\" size=\"" << num(r)
-          << "\" mass=\"" << num(kLooseObjectKg) << "\" rgba=\"" << rgba(d.colour) << "\"/>\n"
+          << "      <geom name=\"" << d.name << "\" type=\"" << (ball ? "sphere" : "box")
+          << "\" size=\"" << size << "\" mass=\"" << num(kLooseObjectKg) << "\" rgba=\""
+          << rgba(d.colour) << "\"/>\n"
           << "    </body>\n";
         break;
-      case DistractorKind::box:
-        x << "    <body name=\"" << d.name << "_body\" pos=\"" << at << num(r) << "\">\n"
-          << "      <freejoint/>\n"
-          << "      <geom name=\"" << d.name << "\" type=\"box\" size=\"" << num(r) << " " << num(r)
-          << " " << num(r) << "\" mass=\"" << num(kLooseObjectKg) << "\" rgba=\"" << rgba(d.colour)
-          << "\"/>\n"
-          << "    </body>\n";
-        break;
+      }
     }
   }
 

@@ -388,12 +388,12 @@ StanceJudgement judge_in_stance(const EpisodeSpec& spec, const SamplingZone& zon
   j.yaw_rad =
       std::atan2(world_lf_rf.y(), world_lf_rf.x()) - std::atan2(zone_lf_rf.y(), zone_lf_rf.x());
   j.yaw_rad = std::atan2(std::sin(j.yaw_rad), std::cos(j.yaw_rad));
-  const Eigen::Rotation2Dd turn(j.yaw_rad);
+  j.offset_m = zone_world_offset(zone.zone, {front_paws_world_m[0], front_paws_world_m[1]});
+  // Turned back about the paws' midpoint (the zone's midpoint + the offset).
   const Eigen::Vector2d zone_mid =
       0.5 * (zone.zone.paws[0].contact_m + zone.zone.paws[1].contact_m);
-  const Eigen::Vector2d world_mid = 0.5 * (front_paws_world_m[0] + front_paws_world_m[1]);
-  j.offset_m = world_mid - zone_mid;
-  const Eigen::Vector2d p = zone_mid + turn.inverse() * (spec.mark_m - world_mid);
+  const Eigen::Vector2d p =
+      zone_mid + Eigen::Rotation2Dd(-j.yaw_rad) * (spec.mark_m - j.offset_m - zone_mid);
   j.floor_m = p;
   j.zone_distance_m = zone.distance_to_usable_m(p);
   if (spec.kind == MarkKind::far) return j;

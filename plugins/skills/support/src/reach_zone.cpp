@@ -455,8 +455,8 @@ ReachZone compute_reach_zone(const RobotModel& model, const JointVector& posture
     }
     std::string failure;  // why a cell's shift failed (the reason if no cell is reachable)
     // Pass 1: can the paw reach each cell's centre (from the ideal posture)?
-    std::vector<std::uint8_t> reaches(z.cells.size(), 0);
-    std::vector<LiftShift> shift_of(z.cells.size());
+    // Per cell: its shift (an entry of `shifts`, whose nodes stay put) if the paw reaches it.
+    std::vector<const LiftShift*> reached(z.cells.size(), nullptr);
     for (int iy = 0; iy < z.ny && solver != nullptr; ++iy) {
       for (int ix = 0; ix < z.nx; ++ix) {
         const std::size_t i = static_cast<std::size_t>(iy * z.nx + ix);
@@ -479,8 +479,7 @@ ReachZone compute_reach_zone(const RobotModel& model, const JointVector& posture
         r.leg = z.leg;
         r.distance_m = (zone.stance.contact_m[li] - target).norm();
         check_target(model, *solver, joints, s, target, options.path, {}, r);
-        reaches[i] = r.ok ? 1 : 0;
-        shift_of[i] = s.balance;
+        if (r.ok) reached[i] = &s.balance;
       }
     }
     // Pass 2: a cell is reachable only if every cell centre within reach_margin_m is (cells
@@ -492,7 +491,7 @@ ReachZone compute_reach_zone(const RobotModel& model, const JointVector& posture
           if (std::hypot(dx, dy) * options.cell_m > options.reach_margin_m + 1e-9) continue;
           const int x = ix + dx, y = iy + dy;
           if (x < 0 || y < 0 || x >= z.nx || y >= z.ny) return false;
-          if (reaches[static_cast<std::size_t>(y * z.nx + x)] == 0) return false;
+          if (reached[static_cast<std::size_t>(y * z.nx + x)] == nullptr) return false;
         }
       }
       return true;
@@ -501,9 +500,9 @@ ReachZone compute_reach_zone(const RobotModel& model, const JointVector& posture
       for (int ix = 0; ix < z.nx; ++ix) {
         const std::size_t i = static_cast<std::size_t>(iy * z.nx + ix);
         std::uint8_t flags = 0;
-        if (reaches[i] != 0 && reachable_with_margin(ix, iy)) {
+        if (reached[i] != nullptr && reachable_with_margin(ix, iy)) {
           flags |= kReachable;
-          if (shift_of[i].shift_m.norm() >= z.balance.shift_m.norm()) z.balance = shift_of[i];
+          if (reached[i]->shift_m.norm() >= z.balance.shift_m.norm()) z.balance = *reached[i];
         }
         if ((options.visibility_everywhere || (flags & kReachable) != 0) &&
             visibility.visible(z.centre(ix, iy))) {

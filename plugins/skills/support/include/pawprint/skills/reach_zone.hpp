@@ -84,7 +84,7 @@ struct ReachZoneOptions {
   /// (an erosion of the reachable cells, at the grid's resolution). Why: the zone is computed
   /// from the ideal posture and the cell centre, the robot decides and reaches from its measured,
   /// servo-sagged posture and a mark located to within about 3 mm; without it, marks just inside
-  /// the reach edge failed (docs/reach_mark.md, "Why the reach edge has a margin").
+  /// the reach edge failed (docs/reach_mark.md, "The reach zone": the reach margin).
   double reach_margin_m = 0.0025;
   ReachPathRequest path;  ///< lift_m, press_m, ... of the checked path (start/target filled in)
   /// Head poses the behaviour may look from; empty: any pose inside the head limits.

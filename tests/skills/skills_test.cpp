@@ -9,6 +9,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 
 #include "pawprint/kinematics/balance.hpp"
 #include "pawprint/kinematics/camera_geometry.hpp"
@@ -18,6 +19,8 @@
 #include "pawprint/locate_mark/locate_core.hpp"  // plugins/skills/locate_mark
 #include "pawprint/runtime/registry.hpp"
 #include "pawprint/skills/posture_transition.hpp"
+#include "pawprint/skills/reach_path.hpp"
+#include "pawprint/skills/reach_zone.hpp"
 #include "pawprint/skills/skill_support.hpp"
 #include "reach_stages.hpp"
 #include "robot_fixture.hpp"
@@ -627,6 +630,61 @@ TEST(ReachPaw, TrackingCorrectionPutsTheMeasuredContactOnTheMark) {
               with * 1e3);
   EXPECT_GT(without, 0.002);
   EXPECT_LT(with, 0.0006);
+}
+
+// reach_paw plans its path on the floor the measured joints give, as locate_mark's check does
+// (check_paw_reach from the measured joints): under load the servos sag, and the commanded
+// posture's floor is tilted from the real one. A target at the edge of the leg's reach that the
+// check reaches from the measured joints but the commanded floor puts out of reach (a lookup-table
+// eval mark at the zone's front edge ended `unreachable` so) is reached.
+TEST(ReachPaw, PlansOnTheFloorTheMeasuredJointsGive) {
+  const JointVector start = reach_stance();
+  Harness h(start);
+  locate_for_lf(h, start, near_paw(Leg::LF, 0.015, 0.01));
+  auto shift = make_skill("shift_weight");
+  ASSERT_EQ(h.run(*shift, 1000).status, BehaviorStatus::succeeded);
+  const JointVector commanded = h.sensors.joint_rad;
+  // The hind knees sag under the shifted weight: the body pitches over the floor.
+  JointVector measured = commanded;
+  for (const Leg l : {Leg::LH, Leg::RH}) measured[index_of(leg_joint(l, 2))] += 0.03;
+  const LegSolver& solver = *h.stages.leg_solver("left_front");
+  skills::ReachPathRequest path;
+  path.lift_m = 0.03;
+  path.press_m = 0.002;
+  const auto plan_on = [&](const JointVector& floor_from, const Eigen::Vector3d& target) {
+    skills::ReachPathRequest r = path;
+    r.start_rad = leg_angles(commanded, Leg::LF);
+    r.floor_normal = skills::standing_floor_normal(*model(), floor_from, Leg::LF);
+    r.target_m = target;
+    r.ball_radius_m = model()->ball_radius_m();
+    return skills::plan_reach_path(solver, r).ok();
+  };
+  // Around the paw (every 10 degrees), the farthest target (0.5 mm steps) the check reaches from
+  // the measured joints; the first of these the commanded floor puts out of reach.
+  const Stance floor = compute_stance(*model(), measured, {false, true, true, true});
+  const Eigen::Vector3d paw = skills::paw_contacts(*model(), commanded)[0];
+  std::optional<Eigen::Vector3d> target;
+  for (int deg = 0; deg < 360 && !target; deg += 10) {
+    const double a = deg * M_PI / 180.0;
+    Eigen::Vector3d edge = Eigen::Vector3d::Zero();
+    for (double d = 0.0; d < 0.15; d += 0.0005) {
+      Eigen::Vector3d p = paw + d * Eigen::Vector3d(std::cos(a), std::sin(a), 0.0);
+      p -= (floor.floor.normal.dot(p) - floor.floor.offset_m) * floor.floor.normal;
+      if (!skills::check_paw_reach(*model(), solver, measured, Leg::LF, p, 0.015, path, true).ok)
+        break;
+      edge = p;
+    }
+    if (edge.norm() > 0.0 && plan_on(measured, edge) && !plan_on(commanded, edge)) target = edge;
+  }
+  ASSERT_TRUE(target) << "no target where the sag matters";
+  h.sensors.joint_rad = measured;
+  h.blackboard.set(skills::key::kCommanded, commanded);
+  h.blackboard.set(skills::key::kTarget, *target);
+  h.blackboard.set(skills::key::kFeetAtLocate, skills::paw_contacts(*model(), measured));
+  auto reach = make_skill("reach_paw");
+  const SkillResult r = h.run(*reach, 3000);
+  EXPECT_NE(r.outcome, "unreachable") << r.reason;
+  EXPECT_EQ(r.status, BehaviorStatus::succeeded) << r.reason;
 }
 
 // reach_paw says succeeded only when its own measurement justifies it: the measured contact

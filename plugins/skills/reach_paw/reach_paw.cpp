@@ -195,7 +195,10 @@ class ReachPaw final : public Skill {
     // The path locate_mark checked (its lift and press), from where the paw is now.
     skills::ReachPathRequest request = t.blackboard.get(skills::key::kPath);
     request.start_rad = leg_angles(start, leg_);
-    request.floor_normal = skills::standing_floor_normal(model, start, leg_);
+    // The floor as the measured joints put it, as locate_mark's check had it: under load the
+    // servos sag, and the commanded posture's floor is tilted from the real one by enough to
+    // put a mark the check reached at the edge of the leg's reach out of it.
+    request.floor_normal = skills::standing_floor_normal(model, t.tick.sensors.joint_rad, leg_);
     request.target_m = target;
     request.ball_radius_m = model.ball_radius_m();
     const skills::ReachPath path = skills::plan_reach_path(*solver_, request);

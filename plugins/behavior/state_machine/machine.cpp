@@ -160,7 +160,7 @@ bool Machine::go_to(int index, const std::string& last_reason, double time_s) {
   }
 }
 
-void Machine::leave(BehaviorStatus status, double time_s) {
+void Machine::leave(BehaviorStatus status, double time_s, const std::string& why) {
   const std::size_t index = static_cast<std::size_t>(current_);
   const State& state = definition_.states[index];
   const std::string name = prefix_ + state.name;
@@ -174,8 +174,9 @@ void Machine::leave(BehaviorStatus status, double time_s) {
     finish(SkillResult::failed("fault", what), time_s);
     throw PluginError(what);
   }
-  logger().info("{}: state '{}' left at {:.3f} s after {:.3f} s ({})", owner_.instance, name,
-                time_s, time_s - entered_at_s_, behavior_status_name(status));
+  logger().info("{}: state '{}' left at {:.3f} s after {:.3f} s ({}{}{})", owner_.instance, name,
+                time_s, time_s - entered_at_s_, behavior_status_name(status),
+                why.empty() ? "" : ": ", why);
   if (owner_.events != nullptr) owner_.events->state_exited(name, status);
 }
 
@@ -240,7 +241,10 @@ SkillResult Machine::tick(TickContext& context, Blackboard& blackboard) {
                     : fmt::format("state '{}' left after {:.3f} s ({})", name,
                                   skill_tick.time_in_state_s, trigger_text(t));
     }
-    leave(r.status, context.time_s);
+    std::string why;  // the outcome where it says more than the status, and the reason
+    if (done && r.outcome != behavior_status_name(r.status)) why = r.outcome;
+    if (done && !r.reason.empty()) why += (why.empty() ? "" : ", ") + r.reason;
+    leave(r.status, context.time_s, why);
     if (!t.next.finish.empty()) {
       finish(finish_result(t.next.finish, reason), context.time_s);
       return result_;

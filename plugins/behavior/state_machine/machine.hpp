@@ -48,7 +48,8 @@ class Machine {
   /// Returns false if the machine finished instead.
   bool go_to(int index, const std::string& last_reason, double time_s);
   void enter(int index, double time_s);
-  void leave(BehaviorStatus status, double time_s);
+  /// `why`: the skill's outcome and reason when it finished (logged with the exit; "": none).
+  void leave(BehaviorStatus status, double time_s, const std::string& why = {});
   void finish(SkillResult result, double time_s);
 
   Definition definition_;

@@ -5,8 +5,11 @@
 // variation really changes what the head camera sees.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <functional>
 #include <set>
 
@@ -18,6 +21,7 @@
 #include "pawprint/sim/eval/sampling.hpp"
 #include "pawprint/sim/eval/statistics.hpp"
 #include "pawprint/skills/reach_report.hpp"
+#include "tool_run.hpp"
 
 namespace pawprint::sim {
 namespace {
@@ -895,6 +899,79 @@ TEST(EvalReport, ZoneOffsetIsCheckedAgainstTheFrontPawsAtLocate) {
   EXPECT_NEAR(k["measured_median_m"][0].get<double>(), -0.027, 1e-12);  // 0.093 − 0.12
   EXPECT_NEAR(k["measured_median_m"][1].get<double>(), 0.0, 1e-12);
   EXPECT_NEAR(k["difference_mm"].get<double>(), 7.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace pawprint::sim
+
+namespace pawprint::sim {
+namespace {
+
+// `pawprint eval merge` draws each config's zone picture with the marks of every shard, when the
+// zone computed again from the config is the one the eval sampled from; a config whose zone
+// changed since gets no picture (a shard's own picture is not carried over) and says why.
+TEST(EvalMerge, DrawsTheZonePictureWithEveryShardsMarks) {
+  const std::string config = std::string(PAWPRINT_SOURCE_DIR) + "/configs/reach_mark.yaml";
+  Diagnostics d;
+  const auto region = load_sampling_region(default_sampling_region_path(), d);
+  ASSERT_TRUE(region) << d.to_string();
+  const SamplingZone zone = sampling_zone_for(config, *region, start_geometry(config));
+  const auto shard = [&](int index, const std::string& name, double cm2_off) {
+    json e = record(index, config, true, "succeeded", 2.0, "grey");
+    e["kind"] = "zone";
+    e["quarter"] = zone_quarter_names()[0];
+    const Eigen::Vector2d mark = zone.paws[0].usable.front() + zone.world_offset_m;
+    e["mark_m"] = {mark.x(), mark.y()};
+    json r = {{"configs", {config}},
+              {"seed", 1},
+              {"episodes_requested", 2},
+              {"shard", name},
+              {"success_mm", 10.0},
+              {"unreachable_share", 0.2},
+              {"max_time_s", 60.0},
+              {"world_variations", "none"},
+              {"region", {{"file", default_sampling_region_path().string()}}},
+              {"episodes", {e}}};
+    json paws = json::array();
+    for (std::size_t k = 0; k < 2; ++k)
+      paws.push_back({{"leg", std::string(leg_name(zone.zone.paws[k].leg))},
+                      {"usable_cm2", zone.zone.paws[k].usable_cm2 + cm2_off},
+                      {"usable_cells", zone.paws[k].usable.size()},
+                      {"median_x_m", zone.paws[k].median_x_m},
+                      {"median_abs_y_m", zone.paws[k].median_abs_y_m}});
+    r["zones"][config] = {{"posture", zone.zone.posture},
+                          {"world_offset_m", {zone.world_offset_m.x(), zone.world_offset_m.y()}},
+                          {"picture", "eval.png"},
+                          {"paws", paws}};
+    complete_report(r);
+    return r;
+  };
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("pawprint_merge_" + std::to_string(getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const auto merge = [&](double cm2_off, const std::string& out) {
+    std::ofstream(dir / "a.json") << shard(0, "0/2", cm2_off).dump();
+    std::ofstream(dir / "b.json") << shard(1, "1/2", cm2_off).dump();
+    return test::run_tool("eval merge " + (dir / "a.json").string() + " " +
+                              (dir / "b.json").string() + " --out " + (dir / out).string(),
+                          test::Stderr::capture);
+  };
+  const test::ToolRun same = merge(0.0, "same");
+  EXPECT_TRUE(std::filesystem::is_regular_file(dir / "same" / "eval.png")) << same.err;
+  ASSERT_TRUE(std::filesystem::is_regular_file(dir / "same" / "eval.json")) << same.err;
+  json merged;
+  std::ifstream(dir / "same" / "eval.json") >> merged;
+  EXPECT_EQ(merged["zones"][config]["picture"], "eval.png");
+  EXPECT_EQ(merged["episodes"].size(), 2u);
+
+  const test::ToolRun changed = merge(1.0, "changed");
+  EXPECT_FALSE(std::filesystem::exists(dir / "changed" / "eval.png"));
+  EXPECT_NE(changed.err.find("no zone picture for " + config), std::string::npos) << changed.err;
+  EXPECT_NE(changed.err.find("the config changed since"), std::string::npos) << changed.err;
+  std::ifstream(dir / "changed" / "eval.json") >> merged;
+  EXPECT_FALSE(merged["zones"][config].contains("picture"));
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -120,6 +120,21 @@ void write_reports(const json& report, const std::string& out) {
     throw pawprint::cli::CommandExit{1, "eval: a target failed (see the report)"};
 }
 
+/// Where each config's paws start and, when the region has a zone reference, its sampling
+/// zone. Throws ConfigError or std::invalid_argument (naming the config).
+void zones_of(const std::vector<std::string>& configs, const sim::SamplingRegion& region,
+              std::map<std::string, sim::StartGeometry>& starts,
+              std::map<std::string, sim::SamplingZone>& zones) {
+  for (const std::string& config : configs) {
+    try {
+      starts[config] = sim::start_geometry(config);
+      if (region.zone) zones[config] = sim::sampling_zone_for(config, region, starts[config]);
+    } catch (const std::invalid_argument& err) {
+      throw std::invalid_argument(config + ": " + err.what());
+    }
+  }
+}
+
 void run_eval(const Options& o) {
   int shard = 0, shards = 1;
   if (std::sscanf(o.shard.c_str(), "%d/%d", &shard, &shards) != 2 || shards < 1 || shard < 0 ||
@@ -141,15 +156,10 @@ void run_eval(const Options& o) {
   // Per config: where its paws start and, with a zone reference, its zone (computed once).
   std::map<std::string, sim::StartGeometry> starts;
   std::map<std::string, sim::SamplingZone> zones;
-  for (const std::string& config : o.configs) {
-    try {
-      starts[config] = sim::start_geometry(config);
-      if (region->zone) zones[config] = sim::sampling_zone_for(config, *region, starts[config]);
-    } catch (const pawprint::ConfigError& err) {
-      throw pawprint::cli::CommandExit{2, err.what()};
-    } catch (const std::invalid_argument& err) {
-      throw pawprint::cli::CommandExit{2, config + ": " + err.what()};
-    }
+  try {
+    zones_of(o.configs, *region, starts, zones);
+  } catch (const std::exception& err) {
+    throw pawprint::cli::CommandExit{2, err.what()};
   }
 
   std::vector<int> indices;
@@ -223,6 +233,39 @@ void merge(const Options& o) {
     merged = sim::merge_reports(reports, o.merge_inputs);
   } catch (const std::exception& e) {
     throw pawprint::cli::CommandExit{2, e.what()};
+  }
+  // A shard's picture holds only its own marks (and lies in its own folder).
+  if (merged.contains("zones"))
+    for (auto& [config, z] : merged["zones"].items()) z.erase("picture");
+  // The zone pictures with every shard's marks: the zones computed again from the configs and
+  // the sampling region the report names (paths as the eval was run; none drawn if they do not
+  // load here).
+  try {
+    pawprint::Diagnostics d;
+    const auto region = sim::load_sampling_region(merged["region"]["file"].get<std::string>(), d);
+    if (!region) throw std::invalid_argument(d.to_string());
+    std::map<std::string, sim::StartGeometry> starts;
+    std::map<std::string, sim::SamplingZone> zones;
+    zones_of(merged["configs"].get<std::vector<std::string>>(), *region, starts, zones);
+    for (auto it = zones.begin(); it != zones.end();) {  // the zone the episodes came from?
+      const json& sampled = merged["zones"][it->first]["paws"];
+      bool same = true;
+      for (std::size_t k = 0; k < 2; ++k) {
+        const double then = sampled.at(k).at("usable_cm2").get<double>();
+        const double now = it->second.zone.paws[k].usable_cm2;
+        if (std::fabs(then - now) > 1e-6) {
+          std::cerr << "eval merge: no zone picture for " << it->first
+                    << ": its zone is not the one the eval sampled from (" << now << " against "
+                    << then << " cm2): the config changed since\n";
+          same = false;
+          break;
+        }
+      }
+      it = same ? std::next(it) : zones.erase(it);
+    }
+    draw_pictures(merged, zones, o.out);
+  } catch (const std::exception& e) {
+    std::cerr << "eval merge: no zone picture drawn: " << e.what() << "\n";
   }
   write_reports(merged, o.out);
 }

@@ -441,6 +441,85 @@ TEST(LocateMark, AveragesTheMappedFramesAndWritesTheBlackboard) {
   EXPECT_EQ(h.blackboard.get(skills::key::kSolver), "right_front");
 }
 
+// Only detections the size of the whole mark are averaged (min_area_ratio, max_area_ratio): the
+// centre of a part of the mark (a colour mask that accepted only some of it, as on a dim wood
+// floor in the eval: located 24 mm off, and the paw sent there claimed success) is not its centre.
+// The whole mark's pixel area here is independent of locate_mark's estimate: the 40 mm square's
+// corners projected through the camera, and the polygon's area.
+TEST(LocateMark, AveragesOnlyDetectionsTheSizeOfTheWholeMark) {
+  JointVector q = reach_stance();
+  const Eigen::Vector3d centre = near_paw(Leg::RF, 0.01, -0.005);
+  set_head_angles(q, locate_mark::look_at(*model(), centre, head_angles(q), -0.2));  // aimed at it
+  const ViewGeometry view = view_geometry(*model(), q, head_angles(q));
+  std::vector<Eigen::Vector2d> corners;
+  for (const auto& [dx, dy] :
+       {std::pair{0.02, 0.02}, {-0.02, 0.02}, {-0.02, -0.02}, {0.02, -0.02}}) {
+    const Eigen::Vector3d p_cam = view.camera.axes.transpose() *
+                                  (centre + Eigen::Vector3d(dx, dy, 0.0) - view.camera.position_m);
+    const auto px = project(model()->camera().intrinsics(), p_cam);
+    ASSERT_TRUE(px);
+    corners.push_back(*px);
+  }
+  double area_px = 0.0;  // shoelace
+  for (std::size_t i = 0; i < 4; ++i) {
+    const Eigen::Vector2d& a = corners[i];
+    const Eigen::Vector2d& b = corners[(i + 1) % 4];
+    area_px += 0.5 * (a.x() * b.y() - b.x() * a.y());
+  }
+  area_px = std::fabs(area_px);
+  ASSERT_GT(area_px, 50.0);
+  const auto locate = [&](double share) {
+    Harness h(q);
+    auto skill = make_skill("locate_mark", {{"frames", std::int64_t{3}},
+                                            {"centre_tolerance_px", 0.0},
+                                            {"max_view_changes", std::int64_t{0}},
+                                            {"min_area_ratio", 0.6},
+                                            {"max_area_ratio", 1.6}});
+    CameraFrame frame;
+    return h.run(*skill, 20, [&](int) {
+      h.perception = Perception{};
+      h.perception.frame = &frame;
+      Detection d;
+      d.pixel_count = static_cast<int>(std::lround(share * area_px));
+      h.perception.detections = {d};
+      FloorPoint p;
+      p.point_m = centre;
+      h.perception.target = p;
+    });
+  };
+  const SkillResult whole = locate(1.0);
+  EXPECT_EQ(whole.status, BehaviorStatus::succeeded) << whole.reason;
+  // locate_mark's estimate of the area agrees with the projection within 10 %.
+  double lo = 0.0, hi = 0.0;
+  ASSERT_EQ(std::sscanf(whole.reason.c_str() + whole.reason.find("floor area "),
+                        "floor area %lf..%lf", &lo, &hi),
+            2)
+      << whole.reason;
+  EXPECT_NEAR(lo, 1.0, 0.1) << whole.reason;
+  EXPECT_NEAR(hi, 1.0, 0.1) << whole.reason;
+  for (const double share : {0.3, 2.5}) {
+    const SkillResult r = locate(share);
+    EXPECT_EQ(r.outcome, "unreachable") << share << ": " << r.reason;
+    EXPECT_NE(r.reason.find("not the size of a whole mark"), std::string::npos) << r.reason;
+  }
+  // Without the check (the defaults), a part is averaged.
+  Harness h(q);
+  auto unchecked =
+      make_skill("locate_mark", {{"frames", std::int64_t{3}}, {"centre_tolerance_px", 0.0}});
+  CameraFrame frame;
+  const SkillResult part = h.run(*unchecked, 20, [&](int) {
+    h.perception = Perception{};
+    h.perception.frame = &frame;
+    Detection d;
+    d.pixel_count = static_cast<int>(std::lround(0.3 * area_px));
+    h.perception.detections = {d};
+    FloorPoint p;
+    p.point_m = centre;
+    h.perception.target = p;
+  });
+  EXPECT_EQ(part.status, BehaviorStatus::succeeded) << part.reason;
+}
+
 TEST(LocateMark, ReportsUnreachableWithTheReason) {
   Harness h(reach_stance());
   auto skill =

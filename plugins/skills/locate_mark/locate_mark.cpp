@@ -18,6 +18,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -46,6 +47,9 @@ struct LocateMarkSettings {
   double lift_m = 0.03;
   double press_m = 0.002;
   int max_view_changes = 4;
+  double mark_size_m = 0.04;
+  double min_area_ratio = 0.0;  ///< 0: off
+  double max_area_ratio = 0.0;  ///< 0: off
 };
 
 class LocateMark final : public Skill {
@@ -88,6 +92,21 @@ class LocateMark final : public Skill {
               "head poses tried after the mark was seen partly hidden, before outcome "
               "unreachable (bounds the time locate takes: each costs a head move and frames)")
         .range(0, 50);
+    s.number("mark_size_m", &S::mark_size_m,
+             "side of the square mark (a disc's diameter): its floor area, the side squared, is "
+             "what max_area_ratio compares a detection with")
+        .range(0.005, 0.5);
+    s.number("min_area_ratio", &S::min_area_ratio,
+             "a frame whose detection covers less than this times the mark's area on the floor "
+             "(its pixels times (distance / focal length)^2 over the cosine of the ray's "
+             "incidence) is not averaged, as a partly hidden one is not: only part of the mark "
+             "was detected (a shadow, dim light, something in front of it), and the centre of a "
+             "part is not the mark's; 0: no check")
+        .range(0.0, 1.0);
+    s.number("max_area_ratio", &S::max_area_ratio,
+             "likewise a detection covering more than this times the mark's floor area: the "
+             "region holds more than the mark (another red thing joined to it); 0: no check")
+        .range(0.0, 100.0);
     return s;
   }
   static ParamSchema schema() { return settings_schema().schema(); }
@@ -185,34 +204,44 @@ class LocateMark final : public Skill {
     }
     const Detection* best_seen =
         t.tick.perception.detections.empty() ? nullptr : &t.tick.perception.detections.front();
-    if (mapped && best_seen != nullptr && best_seen->partly_hidden) {
+    // The detection's area on the floor against the mark's: a region that holds only part of the
+    // mark, or more than it, is not the mark, and its centre is not the mark's.
+    const double area_m2 = mapped && best_seen != nullptr
+                               ? floor_area_m2(model, skills::commanded_joints(t), *best_seen,
+                                               t.tick.perception.target->point_m)
+                               : 0.0;
+    const double area_ratio = area_m2 / (settings_.mark_size_m * settings_.mark_size_m);
+    const bool wrong_size =
+        (settings_.max_area_ratio > 0.0 && area_ratio > settings_.max_area_ratio) ||
+        (settings_.min_area_ratio > 0.0 && area_ratio < settings_.min_area_ratio);
+    if (mapped && best_seen != nullptr && (best_seen->partly_hidden || wrong_size)) {
       // Not averaged; frames averaged here before are dropped too (only an unbroken run of
       // frames that see the mark whole is used).
       missed_ = 0;
       sum_.setZero();
       count_ = 0;
-      hidden_by_ = best_seen->hidden_by;
+      located_.clear();
+      ratios_ = {1e9, 0.0};
+      if (best_seen->partly_hidden) {
+        hidden_by_ = best_seen->hidden_by;
+      } else {
+        char why[96];
+        std::snprintf(why, sizeof why, "%s%.2f times the mark's floor area", kWrongSize,
+                      area_ratio);
+        hidden_by_ = why;
+      }
       hidden_at_m_ = t.tick.perception.target->point_m;
-      {
-        // The mark's size from its visible area on the floor (pixels × (distance / f)², over
-        // the cosine of the ray's incidence): the circumscribed radius of a square of that area
-        // (it holds the square at any yaw, and a disc of that area), the largest seen here;
-        // for the next pose's visibility check (the zone's: a 40 mm square's 28.3 mm disc).
-        const PinholeIntrinsics& k = model.camera().intrinsics();
-        const JointVector now = skills::commanded_joints(t);
-        const ViewGeometry view = view_geometry(model, now, head_angles(now));
-        const Eigen::Vector3d ray = hidden_at_m_ - view.camera.position_m;
-        const double distance_m = ray.norm();
-        const double incidence = std::max(0.2, std::fabs(view.floor.normal.dot(ray) / distance_m));
-        const double area_m2 = std::max(1, best_seen->pixel_count) * distance_m * distance_m /
-                               (k.fx_px * k.fy_px) / incidence;
+      // The mark's size from its visible area on the floor: the circumscribed radius of a square
+      // of that area (it holds the square at any yaw, and a disc of that area), the largest seen
+      // here; for the next pose's visibility check (the zone's: a 40 mm square's 28.3 mm disc).
+      if (best_seen->partly_hidden)
         mark_radius_m_ =
             std::max(mark_radius_m_, std::clamp(std::sqrt(area_m2 / 2.0), 0.01, 0.045));
-      }
       if (++hidden_frames_ < settings_.frames) return SkillResult::running();
       return look_from_another_pose(t, model, t.tick.perception.target->point_m);
     }
     if (mapped) {
+      ratios_ = {std::min(ratios_.first, area_ratio), std::max(ratios_.second, area_ratio)};
       sum_ += t.tick.perception.target->point_m;
       located_.push_back(t.tick.perception.target->point_m);
       ++count_;
@@ -273,8 +302,10 @@ class LocateMark final : public Skill {
       t.blackboard.set(skills::key::kFeetAtLocate, skills::paw_contacts(model, measured));
       t.blackboard.set(skills::key::kChoiceReason, d.reason);
     }
-    char where[96];
-    std::snprintf(where, sizeof where, "mark at (%.3f, %.3f) m: ", target.x(), target.y());
+    char where[128];
+    std::snprintf(where, sizeof where,
+                  "mark at (%.3f, %.3f) m (floor area %.2f..%.2f of the mark's): ", target.x(),
+                  target.y(), ratios_.first, ratios_.second);
     if (!d.leg) return SkillResult::failed("unreachable", where + d.reason);
     t.blackboard.set(skills::key::kLeg, *d.leg);
     t.blackboard.set(skills::key::kSolver, d.solver);
@@ -313,6 +344,7 @@ class LocateMark final : public Skill {
     tried_.clear();
     last_mapped_m_.reset();
     mark_radius_m_ = 0.0;
+    ratios_ = {1e9, 0.0};
     maps_off_poses_ = false;
   }
 
@@ -337,6 +369,10 @@ class LocateMark final : public Skill {
     // What kept it from being located whole: what hid it last, or the detector losing it.
     const auto not_whole = [&] {
       if (hidden_by_.empty()) return std::string("the mark, seen before, is not detected");
+      if (hidden_by_.rfind(kWrongSize, 0) == 0)
+        return "the detected region is not the size of a whole mark (" +
+               hidden_by_.substr(std::string(kWrongSize).size()) +
+               ", outside min_area_ratio .. max_area_ratio)";
       return "the mark is partly hidden by " + (hidden_by_.rfind("robot: ", 0) == 0
                                                     ? "the robot (" + hidden_by_.substr(7) + ")"
                                                     : "the " + hidden_by_);
@@ -432,6 +468,20 @@ class LocateMark final : public Skill {
     return SkillResult::running();
   }
 
+  /// hidden_by_ of a region not the mark's size (min/max_area_ratio), before the ratio.
+  static constexpr const char* kWrongSize = "wrong size: ";
+  /// A detection's area on the floor: its pixels × (distance / f)², over the cosine of the
+  /// incidence of the ray to `point_m` (its mapped floor point), from the camera at `joints`.
+  static double floor_area_m2(const RobotModel& model, const JointVector& joints,
+                              const Detection& d, const Eigen::Vector3d& point_m) {
+    const PinholeIntrinsics& k = model.camera().intrinsics();
+    const ViewGeometry view = view_geometry(model, joints, head_angles(joints));
+    const Eigen::Vector3d ray = point_m - view.camera.position_m;
+    const double distance_m = ray.norm();
+    const double incidence = std::max(0.2, std::fabs(view.floor.normal.dot(ray) / distance_m));
+    return std::max(1, d.pixel_count) * distance_m * distance_m / (k.fx_px * k.fy_px) / incidence;
+  }
+
   static constexpr int kReaimNods = 5;  ///< nod angles considered, evenly over the nod limits
   /// Where the ray through `pixel` meets the floor of the current stance (head-chain geometry).
   static std::optional<Eigen::Vector3d> kinematic_floor_point(const RobotModel& model,
@@ -458,8 +508,10 @@ class LocateMark final : public Skill {
   std::string hidden_by_;  ///< what hid it last
   Eigen::Vector3d hidden_at_m_ = Eigen::Vector3d::Zero();  ///< where it was mapped then
   std::optional<Eigen::Vector3d> last_mapped_m_;  ///< the last mapped target of this activation
-  bool maps_off_poses_ = false;    ///< the mapper mapped the mark away from the locate poses
-  double mark_radius_m_ = 0.0;     ///< its estimated circumscribed radius (visible extent)
+  bool maps_off_poses_ = false;  ///< the mapper mapped the mark away from the locate poses
+  double mark_radius_m_ = 0.0;   ///< its estimated circumscribed radius (visible extent)
+  /// Smallest and largest floor-area ratio (to the mark's) of the frames averaged.
+  std::pair<double, double> ratios_{1e9, 0.0};
   std::vector<HeadAngles> tried_;  ///< head poses that saw the mark only partly hidden
 };
 

@@ -468,13 +468,15 @@ TEST(LocateMark, AveragesOnlyDetectionsTheSizeOfTheWholeMark) {
   }
   area_px = std::fabs(area_px);
   ASSERT_GT(area_px, 50.0);
-  const auto locate = [&](double share) {
+  const std::map<std::string, ParamValue> checked = {{"frames", std::int64_t{3}},
+                                                     {"centre_tolerance_px", 0.0},
+                                                     {"max_view_changes", std::int64_t{0}},
+                                                     {"min_area_ratio", 0.6},
+                                                     {"max_area_ratio", 1.6}};
+  // Locates a mark detected with `share` of the whole mark's pixels.
+  const auto locate = [&](double share, const std::map<std::string, ParamValue>& params) {
     Harness h(q);
-    auto skill = make_skill("locate_mark", {{"frames", std::int64_t{3}},
-                                            {"centre_tolerance_px", 0.0},
-                                            {"max_view_changes", std::int64_t{0}},
-                                            {"min_area_ratio", 0.6},
-                                            {"max_area_ratio", 1.6}});
+    auto skill = make_skill("locate_mark", params);
     CameraFrame frame;
     return h.run(*skill, 20, [&](int) {
       h.perception = Perception{};
@@ -487,7 +489,7 @@ TEST(LocateMark, AveragesOnlyDetectionsTheSizeOfTheWholeMark) {
       h.perception.target = p;
     });
   };
-  const SkillResult whole = locate(1.0);
+  const SkillResult whole = locate(1.0, checked);
   EXPECT_EQ(whole.status, BehaviorStatus::succeeded) << whole.reason;
   // locate_mark's estimate of the area agrees with the projection within 10 %.
   double lo = 0.0, hi = 0.0;
@@ -498,25 +500,12 @@ TEST(LocateMark, AveragesOnlyDetectionsTheSizeOfTheWholeMark) {
   EXPECT_NEAR(lo, 1.0, 0.1) << whole.reason;
   EXPECT_NEAR(hi, 1.0, 0.1) << whole.reason;
   for (const double share : {0.3, 2.5}) {
-    const SkillResult r = locate(share);
+    const SkillResult r = locate(share, checked);
     EXPECT_EQ(r.outcome, "unreachable") << share << ": " << r.reason;
     EXPECT_NE(r.reason.find("not the size of a whole mark"), std::string::npos) << r.reason;
   }
   // Without the check (the defaults), a part is averaged.
-  Harness h(q);
-  auto unchecked =
-      make_skill("locate_mark", {{"frames", std::int64_t{3}}, {"centre_tolerance_px", 0.0}});
-  CameraFrame frame;
-  const SkillResult part = h.run(*unchecked, 20, [&](int) {
-    h.perception = Perception{};
-    h.perception.frame = &frame;
-    Detection d;
-    d.pixel_count = static_cast<int>(std::lround(0.3 * area_px));
-    h.perception.detections = {d};
-    FloorPoint p;
-    p.point_m = centre;
-    h.perception.target = p;
-  });
+  const SkillResult part = locate(0.3, {{"frames", std::int64_t{3}}, {"centre_tolerance_px", 0.0}});
   EXPECT_EQ(part.status, BehaviorStatus::succeeded) << part.reason;
 }
 

@@ -26,7 +26,7 @@ const HeadAngles kHead{-1.0, 0.0, 0.0};  // the pose of configs/tables/ers7_head
 
 struct Setup {
   SimClock clock;
-  std::unique_ptr<Pipeline> calibration, table, table_nearest;
+  std::unique_ptr<Pipeline> calibration, table, table_nearest, table_as_built;
   ViewGeometry view;
   std::vector<Eigen::Vector2d> pixels;
   // Every pixel both mappers map, in row-major (scan) order, a quarter pixel off the centres so
@@ -45,6 +45,13 @@ struct Setup {
                                            "tables/ers7_head_-1.0_0_0.lut], "
                                            "interpolation: nearest}\n",
                                        "bench_mapping (nearest)", clock);
+    // And with `follow_view: false`: the table's points as built, without following the view.
+    table_as_built = load_pipeline_text(
+        "schema_version: 1\nrobot: {description: " + dir +
+            "robots/ers7.yaml}\npipeline:\n  detection: {plugin: color_mask}\n  mapping:\n    "
+            "plugin: lookup_table\n    params: {tables: [" +
+            dir + "tables/ers7_head_-1.0_0_0.lut], follow_view: false}\n",
+        "bench_mapping (as built)", clock);
     JointVector joints = calibration->robot()->default_posture();
     set_head_angles(joints, kHead);
     view = view_geometry(*calibration->robot(), joints, kHead);
@@ -108,6 +115,11 @@ void BM_LookupTable_Nearest(benchmark::State& state) {
   run_batch(state, setup().table_nearest->mapper());
 }
 BENCHMARK(BM_LookupTable_Nearest);
+
+void BM_LookupTable_AsBuilt(benchmark::State& state) {
+  run_batch(state, setup().table_as_built->mapper());
+}
+BENCHMARK(BM_LookupTable_AsBuilt);
 
 void BM_Calibration_Scan(benchmark::State& state) {
   run_batch(state, setup().calibration->mapper(), setup().scan);
@@ -182,6 +194,8 @@ class Reporter : public benchmark::ConsoleReporter {
                 verdict("BM_LookupTable", 5.0));
     std::printf("  lookup_table, interpolation: nearest  %6.2f ns   target <= 5 ns    %s\n",
                 ns("BM_LookupTable_Nearest"), verdict("BM_LookupTable_Nearest", 5.0));
+    std::printf("  lookup_table, follow_view: false  %6.2f ns   (the table's points as built)\n",
+                ns("BM_LookupTable_AsBuilt"));
     std::printf("Per pixel, to_floor_batch over the image's floor pixels in scan order:\n");
     std::printf("  calibration   %6.2f ns\n  lookup_table  %6.2f ns\n", ns("BM_Calibration_Scan"),
                 ns("BM_LookupTable_Scan"));
@@ -197,6 +211,10 @@ class Reporter : public benchmark::ConsoleReporter {
       std::printf("  calibration / baseline      %6.2f\n  lookup_table / baseline     %6.2f\n",
                   ns("BM_Calibration") / ns("BM_Baseline_ReadPixels"),
                   ns("BM_LookupTable") / ns("BM_Baseline_ReadPixels"));
+      if (ns("BM_LookupTable_AsBuilt") > 0)
+        std::printf(
+            "  lookup_table / follow_view: false  %6.2f   (the cost of following the view)\n",
+            ns("BM_LookupTable") / ns("BM_LookupTable_AsBuilt"));
     }
   }
 

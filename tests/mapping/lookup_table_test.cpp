@@ -241,8 +241,9 @@ TEST(LookupTable, PicksTheTableOfTheHeadPoseAndElseReportsPoseNotCalibrated) {
     const ViewGeometry view = view_geometry(*test::robot(), stand, head);
     const FloorPoint f = mapper->to_floor({104.0, 140.0}, view);
     ASSERT_TRUE(f.ok()) << f.reason;
-    // Within tolerance the table of the nearby pose is used: a 9 mrad tilt moves the point a bit.
-    EXPECT_LT((f.point_m - calibration->to_floor({104.0, 140.0}, view).point_m).norm(), 0.01);
+    // Within tolerance the table of the nearby pose is used, in the view's camera (follow_view):
+    // as the pinhole model maps, to the table's interpolation error.
+    EXPECT_LT((f.point_m - calibration->to_floor({104.0, 140.0}, view).point_m).norm(), 5e-4);
   }
   // The calibration mapper follows a pose the tables do not have; the table mapper says so.
   for (const HeadAngles& head : {HeadAngles{kHead.tilt_rad + 0.02, kHead.pan_rad, kHead.nod_rad},
@@ -275,6 +276,76 @@ TEST(LookupTable, PicksTheTableOfTheHeadPoseAndElseReportsPoseNotCalibrated) {
   EXPECT_TRUE(calibration->fixed_head_poses().empty());
   fs::remove(a);
   fs::remove(b);
+}
+
+// Within the tolerances the view is not the table's: the head servos sag (~0.016 rad) and a
+// weight shift tilts and lowers the body. With follow_view the table, built in the standing
+// posture at kHead, must map as the pinhole model does in the view as it is; with it off it keeps
+// the table's view and is millimetres off.
+TEST(LookupTable, FollowsTheViewItMapsIn) {
+  const fs::path file = temp_file("s.lut");
+  synthetic_table(kHead).write(file);
+  const std::string tables = "{ tables: [" + file.string() + "], head_tolerance_rad: 0.02";
+  auto follows = test::make_mapper("lookup_table", tables + " }");
+  auto as_built = test::make_mapper("lookup_table", tables + ", follow_view: false }");
+  auto calibration = test::make_mapper("calibration", "{}");
+  const JointVector stand = test::robot()->default_posture();
+  // The head sagged 0.016 rad in tilt and off by 0.012 rad in pan.
+  ViewGeometry sagged =
+      view_geometry(*test::robot(), stand,
+                    HeadAngles{kHead.tilt_rad - 0.016, kHead.pan_rad + 0.012, kHead.nod_rad});
+  // 0.012 rad nose down and rolled 0.008 rad, body 3 mm lower (offset is −height).
+  ViewGeometry shifted = view_geometry(*test::robot(), stand, kHead);
+  shifted.floor.normal = (Eigen::AngleAxisd(0.012, Eigen::Vector3d::UnitY()) *
+                          Eigen::AngleAxisd(0.008, Eigen::Vector3d::UnitX()) * shifted.floor.normal)
+                             .normalized();
+  shifted.floor.offset_m += 0.003;
+  ViewGeometry both = sagged;
+  both.floor = shifted.floor;
+  for (const ViewGeometry* view : {&sagged, &shifted, &both}) {
+    double worst_follow = 0.0, worst_built = 0.0;
+    int compared = 0;
+    for (double u = 20.0; u <= 188.0; u += 12.0) {
+      for (double v = 90.0; v <= 155.0; v += 8.0) {
+        const FloorPoint truth = calibration->to_floor({u, v}, *view);
+        const FloorPoint a = follows->to_floor({u, v}, *view);
+        const FloorPoint b = as_built->to_floor({u, v}, *view);
+        if (!truth.ok() || truth.point_m.head<2>().norm() > 0.4) continue;
+        ASSERT_TRUE(a.ok()) << a.reason;
+        ASSERT_TRUE(b.ok()) << b.reason;
+        // On the view's floor, as the truth is.
+        EXPECT_NEAR(view->floor.normal.dot(a.point_m), view->floor.offset_m, 1e-9);
+        worst_follow = std::max(worst_follow, (a.point_m - truth.point_m).norm());
+        worst_built = std::max(worst_built, (b.point_m - truth.point_m).norm());
+        ++compared;
+      }
+    }
+    EXPECT_GT(compared, 50);
+    EXPECT_LT(worst_follow, 5e-4);  // the table's own interpolation error (the first test's bound)
+    EXPECT_GT(worst_built, 3e-3);   // the table's own view, not this one
+  }
+  fs::remove(file);
+}
+
+// follow_view places the table's camera from the robot description; a mapper configured without
+// one says so (and how to do without).
+TEST(LookupTable, FollowViewWithoutARobotDescriptionIsAClearError) {
+  const fs::path file = temp_file("r.lut");
+  synthetic_table(kHead).write(file);
+  auto mapper = Registry::instance().create<FloorMapper>("lookup_table");
+  const PluginInfo* info = Registry::instance().find("mapping", "lookup_table");
+  Diagnostics d;
+  auto root = load_yaml_text("params: { tables: [" + file.string() + "] }\n", "test.yaml", d);
+  const ParamSet p = validate_params((*root)["params"], info->schema(), "lookup_table");
+  try {
+    mapper->configure(p, PluginContext{});
+    ADD_FAILURE() << "configured without a robot description";
+  } catch (const PluginError& e) {
+    EXPECT_NE(std::string(e.what()).find("follow_view needs the robot description"),
+              std::string::npos)
+        << e.what();
+  }
+  fs::remove(file);
 }
 
 TEST(LookupTable, FileRoundTripsHeaderAndCells) {

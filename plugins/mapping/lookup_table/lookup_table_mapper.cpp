@@ -2,8 +2,11 @@
 // lookup_table: the origin report's correspondence matrices (docs/background.md §8). Each table
 // (lookup_table.hpp) holds the
 // floor point of every pixel at one head pose and stance; the mapper uses the table whose pose
-// matches the current one, and reports pose_not_calibrated when none does. Build tables with
-// `pawprint build-lut` (docs/mapping.md).
+// matches the current one, and reports pose_not_calibrated when none does. The view it maps in
+// differs a little from the one the table was built in (the head servos sag by 0.01-0.016 rad, a
+// weight shift tilts the body: within the tolerances), so by default (follow_view) the table
+// gives the pixel's ray in the camera, and the view's camera pose and floor place it. Build
+// tables with `pawprint build-lut` (docs/mapping.md).
 #include <cmath>
 
 #if defined(__x86_64__) && defined(__GNUC__)
@@ -13,6 +16,7 @@
 
 #include "pawprint/core/errors.hpp"
 #include "pawprint/core/settings_schema.hpp"
+#include "pawprint/kinematics/camera_geometry.hpp"
 #include "pawprint/lookup_table/table.hpp"
 #include "pawprint/runtime/registry.hpp"
 
@@ -28,6 +32,7 @@ struct LookupTableSettings {
   double attitude_tolerance_rad = 0.02;
   double max_range_m = 1.0;
   Interpolation interpolation = Interpolation::bilinear;
+  bool follow_view = true;
 };
 
 class LookupTableMapper final : public FloorMapper {
@@ -56,6 +61,14 @@ class LookupTableMapper final : public FloorMapper {
              "bilinear between the four cells around the point (sub-pixel), or the cell of the "
              "pixel that contains it (the seed report's matrices; coarser; per call about twice as "
              "fast)");
+    s.boolean("follow_view", &S::follow_view,
+              "map in the view as measured: the table's floor point fixes the pixel's ray in the "
+              "camera at the table's head pose (from the robot description), and that ray is "
+              "followed from the camera where the measured head angles put it to the floor the "
+              "measured stance gives. Within the tolerances the view is not the table's: the "
+              "head servos sag 0.01-0.016 rad, a weight shift tilts the body ~0.01 rad, either of "
+              "which moves a point 20 cm away by a few mm; false: the table's point as built "
+              "(the seed report's matrices)");
     return s;
   }
   static ParamSchema schema() { return settings_schema().schema(); }
@@ -75,6 +88,7 @@ class LookupTableMapper final : public FloorMapper {
     }
     out.status = nearest_ ? map_pixel<true>(*table, pixel, out.point_m)
                           : map_pixel<false>(*table, pixel, out.point_m);
+    if (out.status == MappingStatus::ok) out.status = in_view(*table, view, out.point_m);
     switch (out.status) {
       case MappingStatus::ok:
         break;
@@ -108,14 +122,18 @@ class LookupTableMapper final : public FloorMapper {
       for (std::size_t i = 0; i < count; ++i) {
         out[i].status = map_pixel<true>(*table, pixels[i], out[i].point_m);
       }
-      return;
-    }
-    std::size_t done = 0;
+    } else {
+      std::size_t done = 0;
 #ifdef PAWPRINT_LUT_AVX2
-    if (avx2_) done = bilinear_batch_avx2(*table, pixels, count, out);
+      if (avx2_) done = bilinear_batch_avx2(*table, pixels, count, out);
 #endif
-    for (std::size_t i = done; i < count; ++i) {
-      out[i].status = map_pixel<false>(*table, pixels[i], out[i].point_m);
+      for (std::size_t i = done; i < count; ++i) {
+        out[i].status = map_pixel<false>(*table, pixels[i], out[i].point_m);
+      }
+    }
+    // As to_floor does, point by point (the same function, so the same bits).
+    for (std::size_t i = 0; i < count; ++i) {
+      if (out[i].status == MappingStatus::ok) out[i].status = in_view(*table, view, out[i].point_m);
     }
   }
 
@@ -138,6 +156,15 @@ class LookupTableMapper final : public FloorMapper {
         throw PluginError("tables: " + file.string() + ": floor normal is nearly horizontal");
       }
       tables_.push_back(make_table(std::move(cells)));
+      if (settings_.follow_view) {
+        if (!context().robot) {
+          throw PluginError(
+              "follow_view needs the robot description (where the camera was for each table's "
+              "head pose): add `robot: { description: robots/ers7.yaml }` to the config, or set "
+              "follow_view: false");
+        }
+        tables_.back().camera = context().robot->camera_pose(tables_.back().cells.header().head);
+      }
     }
     if (tables_.empty()) {
       throw PluginError("tables: give at least one table file (pawprint build-lut --out FILE)");
@@ -154,11 +181,12 @@ class LookupTableMapper final : public FloorMapper {
   struct Table {
     LookupTable cells;
     double z0 = 0.0, dz_dx = 0.0, dz_dy = 0.0;
+    CameraPose camera;  ///< at the table's head pose (follow_view)
   };
   static Table make_table(LookupTable cells) {
     const FloorPlane f = cells.header().floor;  // normal.z() is not ~0 (checked by the caller)
     return {std::move(cells), f.offset_m / f.normal.z(), -f.normal.x() / f.normal.z(),
-            -f.normal.y() / f.normal.z()};
+            -f.normal.y() / f.normal.z(), CameraPose{}};
   }
 
   std::vector<HeadAngles> fixed_head_poses() const override {
@@ -184,6 +212,25 @@ class LookupTableMapper final : public FloorMapper {
       }
     }
     return nullptr;
+  }
+
+  // With follow_view: the pixel's ray, camera to the table's floor point, turned from the table's
+  // camera into the view's (the camera pose in the body frame depends on the head angles only),
+  // met with the view's floor. The point is zeroed unless ok.
+#if defined(__GNUC__)
+  __attribute__((always_inline))
+#endif
+  MappingStatus
+  in_view(const Table& t, const ViewGeometry& view, Eigen::Vector3d& point) const {
+    if (!settings_.follow_view) return MappingStatus::ok;
+    const Eigen::Vector3d ray_cam = t.camera.axes.transpose() * (point - t.camera.position_m);
+    const auto p = ray_floor_point(view, view.camera.axes * ray_cam);
+    if (!p) {  // cannot happen within the tolerances; kept a status, never a NaN
+      point.setZero();
+      return MappingStatus::above_horizon;
+    }
+    point = *p;
+    return MappingStatus::ok;
   }
 
   // The one pixel → floor computation behind to_floor and to_floor_batch (so both give the same

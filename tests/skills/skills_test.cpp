@@ -563,6 +563,43 @@ TEST(LocateMark, AMarkTheLocatePosesCannotMapIsUnreachable) {
   EXPECT_EQ(without.outcome, "lost") << without.reason;
 }
 
+// A re-location starts at the fixed pose the first location was made from. A mark seen partly
+// hidden there is looked at from another of the fixed poses: mapping at a fixed pose does not
+// make the mapper one that maps anywhere (a lookup-table config was taken for one, re-aimed
+// between its tables and mapped through a neighbouring table, 3-4 mm off).
+TEST(LocateMark, AtAFixedPoseItLooksFromAnotherFixedPoseNotAReaim) {
+  const HeadAngles first{-1.30, 0.33, -0.2}, other{-1.0, 0.45, -0.2};
+  JointVector start = reach_stance();
+  set_head_angles(start, first);
+  Harness h(start);
+  auto skill = make_skill(
+      "locate_mark",
+      {{"locate_poses_rad", std::vector<double>{first.tilt_rad, first.pan_rad, first.nod_rad,
+                                                other.tilt_rad, other.pan_rad, other.nod_rad}}});
+  const auto distance = [](const HeadAngles& a, const HeadAngles& b) {
+    return std::max({std::fabs(a.tilt_rad - b.tilt_rad), std::fabs(a.pan_rad - b.pan_rad),
+                     std::fabs(a.nod_rad - b.nod_rad)});
+  };
+  CameraFrame frame;
+  const SkillResult r = h.run(*skill, 3000, [&](int) {
+    h.perception = Perception{};
+    h.perception.frame = &frame;
+    const HeadAngles now = head_angles(h.sensors.joint_rad);
+    Detection d;
+    d.centre_px = Eigen::Vector2d(103.5, 79.5);
+    d.pixel_count = 400;
+    d.partly_hidden = distance(now, first) < 1e-9;  // hidden from the first pose
+    h.perception.detections = {d};
+    FloorPoint p;
+    p.point_m = near_paw(Leg::LF, 0.04, 0.03);
+    h.perception.target = p;
+  });
+  EXPECT_NE(r.status, BehaviorStatus::running) << r.reason;
+  const HeadAngles end = head_angles(h.sensors.joint_rad);
+  EXPECT_LT(distance(end, other), 1e-9)
+      << "ended at " << end.tilt_rad << ", " << end.pan_rad << ", " << end.nod_rad;
+}
+
 // A mark mapped once and then no longer detected (a head move brought the leg in front of it, and
 // a shape detector rejects what is left) is looked at from other head poses, at most
 // max_view_changes of them, and then `unreachable` with the reason: not `lost`, which would send

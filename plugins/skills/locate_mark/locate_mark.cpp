@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <utility>
 #include <vector>
@@ -149,7 +150,6 @@ class LocateMark final : public Skill {
     const bool settled = !head_move_ || head_age >= head_move_->duration_s() + settings_.settle_s;
     if (!settled) return SkillResult::running();
     const bool mapped = t.tick.perception.target && t.tick.perception.target->ok();
-    if (mapped && at_fixed_pose_ == nullptr) maps_off_poses_ = true;
     if (mapped) last_mapped_m_ = t.tick.perception.target->point_m;
     if (!poses_.empty() && !head_move_ && !t.tick.perception.detections.empty()) {
       // At one of the fixed poses: locate from here, no centring (the mapper may work only
@@ -165,6 +165,11 @@ class LocateMark final : public Skill {
         }
       }
     }
+    // After the check above: a re-location starts at the fixed pose the first location was made
+    // from, and mapping there says nothing about mapping off the poses (in the other order a
+    // lookup-table config was taken for one that maps anywhere, and its next views were re-aims
+    // between the tables, which map only where a table's head tolerance happens to reach).
+    if (mapped && at_fixed_pose_ == nullptr) maps_off_poses_ = true;
     if (!poses_.empty() && !head_move_ && centring_ && !mapped &&
         !t.tick.perception.detections.empty()) {
       const JointVector now = skills::commanded_joints(t);

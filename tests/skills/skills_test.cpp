@@ -656,6 +656,39 @@ TEST(ShiftWeight, PutsTheComInsideTheTriangleWithTheMarginWithoutMovingAFoot) {
   EXPECT_LE(h.worst_speed_ratio(start, 0.6), 1.0 + 1e-9);
 }
 
+// The shift is the one locate_mark's paw decision predicts (check_paw_reach on the measured
+// joints): with the servos sagging (the measured joints off the commanded ones), a shift planned
+// on the commanded joints is another one, and a mark at the edge of the paw's reach that the
+// decision reached is then out of it.
+TEST(ShiftWeight, ShiftsByWhatThePawDecisionPredictedFromTheMeasuredJoints) {
+  const JointVector commanded = reach_stance();
+  // The front knees sag under the head's weight.
+  const auto sagged = [](JointVector q) {
+    for (const Leg l : {Leg::LF, Leg::RF}) q[index_of(leg_joint(l, 2))] += 0.03;
+    return q;
+  };
+  const JointVector measured = sagged(commanded);
+  Harness h(measured);
+  h.blackboard.set(skills::key::kCommanded, commanded);
+  h.blackboard.set(skills::key::kLeg, Leg::LF);
+  const LegSolver& solver = *h.stages.leg_solver("left_front");
+  skills::ReachPathRequest path;
+  const skills::PawReach predicted = skills::check_paw_reach(
+      *model(), solver, measured, Leg::LF, near_paw(Leg::LF, 0.015, 0.01), 0.015, path, false);
+  ASSERT_TRUE(predicted.ok) << predicted.reason;
+  auto skill = make_skill("shift_weight", {{"margin_m", 0.015}});
+  // Every tick the encoders read the command plus the sag.
+  const SkillResult r = h.run(*skill, 1000, [&](int tick) {
+    if (tick > 0) h.sensors.joint_rad = sagged(h.sensors.joint_rad);
+  });
+  ASSERT_EQ(r.status, BehaviorStatus::succeeded) << r.reason;
+  const Eigen::Vector3d shift = h.blackboard.get(skills::key::kShift);
+  EXPECT_LT((shift - predicted.balance.shift_m).norm(), 1e-9)
+      << shift.transpose() << " vs " << predicted.balance.shift_m.transpose();
+  // The commanded joints would have given another shift (so this can fail).
+  EXPECT_GT((shift_for_lift(*model(), commanded, Leg::LF).shift_m - shift).norm(), 5e-4);
+}
+
 // What locate_mark leaves on the blackboard for a reach of LF to `target`, located at `start`,
 // with a reach path pressing `press_m` below the floor; all but the key named `skip`.
 void locate_for_lf(Harness& h, const JointVector& start, const Eigen::Vector3d& target,

@@ -2,8 +2,12 @@
 // shift_weight: before the paw in `reach.leg` leaves the floor, moves the body (by moving all
 // four feet in the body frame, so none of them slides) until the centre of mass lies inside the
 // triangle of the other three feet by `margin_m`. The shift comes from the kinematics'
-// shift_for_lift; the path is a straight body translation, eased in and out, every foot solved
-// with the exact IK each tick, and rate-limited. Outcomes: succeeded, unbalanced (no such shift).
+// shift_for_lift on the measured joints, as locate_mark's paw decision predicted it: the servos
+// sag under load, so the real centre of mass and feet are the measured ones, and a shift planned
+// on the commanded joints (1–1.5 mm longer in the eval) moves the shoulder farther from a mark
+// than the decision allowed for. It is applied to the commanded feet. The path is a straight body
+// translation, eased in and out, every foot solved with the exact IK each tick, and rate-limited.
+// Outcomes: succeeded, unbalanced (no such shift).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -59,8 +63,8 @@ class ShiftWeight final : public Skill {
     if (!planned_) {
       const Leg leg = t.blackboard.get(skills::key::kLeg);
       start_ = skills::commanded_joints(t);
-      const LiftShift plan =
-          shift_for_lift(model, start_, leg, settings_.margin_m, settings_.max_lower_m);
+      const LiftShift plan = shift_for_lift(model, t.tick.sensors.joint_rad, leg,
+                                            settings_.margin_m, settings_.max_lower_m);
       if (!plan.ok()) {
         return SkillResult::failed(
             "unbalanced", std::string(leg_name(leg)) + " cannot be lifted: " + plan.reason);

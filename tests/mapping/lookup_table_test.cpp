@@ -332,13 +332,8 @@ TEST(LookupTable, FollowsTheViewItMapsIn) {
 TEST(LookupTable, FollowViewWithoutARobotDescriptionIsAClearError) {
   const fs::path file = temp_file("r.lut");
   synthetic_table(kHead).write(file);
-  auto mapper = Registry::instance().create<FloorMapper>("lookup_table");
-  const PluginInfo* info = Registry::instance().find("mapping", "lookup_table");
-  Diagnostics d;
-  auto root = load_yaml_text("params: { tables: [" + file.string() + "] }\n", "test.yaml", d);
-  const ParamSet p = validate_params((*root)["params"], info->schema(), "lookup_table");
   try {
-    mapper->configure(p, PluginContext{});
+    test::make_mapper("lookup_table", "{ tables: [" + file.string() + "] }", false);
     ADD_FAILURE() << "configured without a robot description";
   } catch (const PluginError& e) {
     EXPECT_NE(std::string(e.what()).find("follow_view needs the robot description"),

@@ -18,9 +18,11 @@ namespace pawprint::test {
 
 inline std::shared_ptr<const RobotModel> robot() { return ers7(); }
 
-/// A mapper `name` configured with `params_yaml` (a YAML map) and the ERS-7 description.
+/// A mapper `name` configured with `params_yaml` (a YAML map) and the ERS-7 description (none
+/// with with_robot false).
 inline std::unique_ptr<FloorMapper> make_mapper(const std::string& name,
-                                                const std::string& params_yaml = "{}") {
+                                                const std::string& params_yaml = "{}",
+                                                bool with_robot = true) {
   auto mapper = Registry::instance().create<FloorMapper>(name);
   const PluginInfo* info = Registry::instance().find("mapping", name);
   Diagnostics d;
@@ -28,7 +30,7 @@ inline std::unique_ptr<FloorMapper> make_mapper(const std::string& name,
   ParamSet p = validate_params((*root)["params"], info->schema(), name);
   EXPECT_FALSE(d.has_errors()) << d.to_string();
   PluginContext context;
-  context.robot = robot();
+  if (with_robot) context.robot = robot();
   mapper->configure(p, context);
   return mapper;
 }

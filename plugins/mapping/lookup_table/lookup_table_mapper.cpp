@@ -88,7 +88,8 @@ class LookupTableMapper final : public FloorMapper {
     }
     out.status = nearest_ ? map_pixel<true>(*table, pixel, out.point_m)
                           : map_pixel<false>(*table, pixel, out.point_m);
-    if (out.status == MappingStatus::ok) out.status = in_view(*table, view, out.point_m);
+    if (out.status == MappingStatus::ok && settings_.follow_view)
+      out.status = in_view(*table, view, out.point_m);
     switch (out.status) {
       case MappingStatus::ok:
         break;
@@ -132,6 +133,7 @@ class LookupTableMapper final : public FloorMapper {
       }
     }
     // As to_floor does, point by point (the same function, so the same bits).
+    if (!settings_.follow_view) return;
     for (std::size_t i = 0; i < count; ++i) {
       if (out[i].status == MappingStatus::ok) out[i].status = in_view(*table, view, out[i].point_m);
     }
@@ -222,7 +224,6 @@ class LookupTableMapper final : public FloorMapper {
 #endif
   MappingStatus
   in_view(const Table& t, const ViewGeometry& view, Eigen::Vector3d& point) const {
-    if (!settings_.follow_view) return MappingStatus::ok;
     const Eigen::Vector3d ray_cam = t.camera.axes.transpose() * (point - t.camera.position_m);
     const auto p = ray_floor_point(view, view.camera.axes * ray_cam);
     if (!p) {  // cannot happen within the tolerances; kept a status, never a NaN

@@ -45,6 +45,7 @@ states:
       - { on: succeeded, to: shift_weight }
       - { on: unreachable, finish: unreachable }
       - { on: lost, to: search }
+      - { on: unsteady, to: search }    # something kept moving over the mark (max_unsteady_s): look again
       - { on: timeout, to: search }
   - name: shift_weight
     skill: shift_weight
@@ -65,11 +66,12 @@ states:
       min_area_ratio: 0.6
       max_area_ratio: 1.6
       keep_paw: true
-    timeout_s: 5
+    timeout_s: 8                    # max_unsteady_s (5 s) and the frames
     transitions:
       - { on: succeeded, to: reach }
       - { on: unreachable, to: reach }  # the new estimate is out of reach: keep the first location
       - { on: lost, to: reach }         # (reach_paw re-anchors it to the standing feet)
+      - { on: unsteady, to: reach }
       - { on: timeout, to: reach }
   - name: reach
     skill: reach_paw

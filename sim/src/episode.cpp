@@ -94,7 +94,13 @@ EpisodeResult run_episode(const std::filesystem::path& config_file, const Episod
                                           : Eigen::Vector2d(paws[k].ball_centre_m.head<2>());
           return front;
         };
-        if (!r.front_paws_in_stance_m) r.front_paws_in_stance_m = front_paws();
+        if (!r.front_paws_in_stance_m) {
+          r.front_paws_in_stance_m = front_paws();
+          if (o.lay_mark_in_stance) {
+            r.mark_laid = o.lay_mark_in_stance(*r.front_paws_in_stance_m);
+            sim->place_mark(marks.front(), r.mark_laid->first, r.mark_laid->second);
+          }
+        }
         if (!r.locate_error_m && o.probe) {
           // The target first appears when the state that located it is left: the body's pose
           // now is the one it was located with.

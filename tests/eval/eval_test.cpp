@@ -844,6 +844,41 @@ TEST(EvalZoneSampling, ATurnedRobotIsJudgedInItsTurnedStance) {
   EXPECT_GT((j.floor_m - cell).norm(), 0.005);  // the turn moves it by more than a cell
 }
 
+// A mark is laid by the robot as it stands (lay_in_stance): paws 4 mm further back and 2 mm to
+// the right of the planned stance, turned 3 degrees, carry the drawn mark along, so it is judged
+// (judge_in_stance, the inverse motion) at the very cell it was drawn in, with its kind and
+// quarter, and its yaw turns with the paws. The expected place is built by hand from the cell's
+// offset to the paws' midpoint, turned.
+TEST(EvalZoneSampling, AMarkLaidByTheStandingRobotIsJudgedWhereItWasDrawn) {
+  const skills::ReachZone zone = hand_zone();
+  const SamplingZone z = prepare_sampling_zone(zone, zone_world_offset(zone, kStartFeet), 0.03);
+  const double a = 3.0 * 3.14159265358979323846 / 180.0;
+  const Eigen::Vector2d mid_world(0.09 - 0.004, -0.002);
+  const Eigen::Vector2d mid_zone = 0.5 * (zone.paws[0].contact_m + zone.paws[1].contact_m);
+  const auto turn = [&](const Eigen::Vector2d& v, double t) {
+    return Eigen::Vector2d(std::cos(t) * v.x() - std::sin(t) * v.y(),
+                           std::sin(t) * v.x() + std::cos(t) * v.y());
+  };
+  const std::array<Eigen::Vector2d, 2> paws{mid_world + turn(Eigen::Vector2d(0.0, 0.07), a),
+                                            mid_world + turn(Eigen::Vector2d(0.0, -0.07), a)};
+  for (const Eigen::Vector2d& cell : {z.paws[0].usable.front(), z.paws[1].usable.back()}) {
+    EpisodeSpec drawn;
+    drawn.kind = MarkKind::zone;
+    drawn.reachable = true;
+    drawn.mark_m = cell + z.world_offset_m;  // where the sampling draws it
+    drawn.mark_yaw_rad = 0.4;
+    const auto [laid, yaw] = lay_in_stance(drawn, z, paws);
+    EXPECT_LT((laid - (mid_world + turn(cell - mid_zone, a))).norm(), 1e-12);
+    EXPECT_NEAR(yaw, 0.4 + a, 1e-12);
+    EpisodeSpec as_laid = drawn;
+    as_laid.mark_m = laid;
+    const StanceJudgement j = judge_in_stance(as_laid, z, paws);
+    EXPECT_LT((j.floor_m - cell).norm(), 1e-12);
+    EXPECT_EQ(j.spec.kind, MarkKind::zone);
+    EXPECT_EQ(j.spec.quarter, z.quarter(cell.y() > 0.0 ? 0 : 1, cell));
+  }
+}
+
 // Zone and near-miss marks are judged against where the front paws stood in the stance: paws
 // 3 mm further forward than planned move the zone 3 mm forward, so a mark drawn 1.5 mm inside
 // RF's back edge is 1.5 mm outside it; paws 3 mm to the left bring a near miss 2.5 mm right of

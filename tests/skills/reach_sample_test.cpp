@@ -52,6 +52,9 @@ TEST(ReachCiSample, TenZoneEpisodesNeverClaimAMissFallOrClamp) {
     o.mark_position_m = spec.mark_m;
     o.mark_yaw_rad = spec.mark_yaw_rad;
     o.seed = spec.sim_seed;
+    o.lay_mark_in_stance = [&](const std::array<Eigen::Vector2d, 2>& paws) {
+      return lay_in_stance(spec, zone, paws);
+    };
     const EpisodeResult r = run_episode(config, o);
     report["episodes"].push_back(episode_record(spec, config, r, &zone));
     (spec.reachable ? reachable : far)++;

@@ -509,6 +509,65 @@ TEST(LocateMark, AveragesOnlyDetectionsTheSizeOfTheWholeMark) {
   EXPECT_EQ(part.status, BehaviorStatus::succeeded) << part.reason;
 }
 
+// Only frames whose detection holds still are averaged (steady_count_ratio, steady_centre_px): in
+// the eval a ball the robot had pushed rolled across the near side of a mark, the detection
+// shrank 4 % and moved 1.4 px per frame with the head still, and the average of five such frames
+// was 3.6 mm off. Here the detection shrinks and moves for 8 frames (its floor point with it),
+// then holds still on the truth: the target is the truth, from the still frames only.
+TEST(LocateMark, AveragesOnlyFramesWhoseDetectionHoldsStill) {
+  const Eigen::Vector3d truth = near_paw(Leg::RF, 0.01, -0.005);
+  // Frame i's detection and floor point: moving until frame `still_from`, then still. `noise`
+  // adds an alternating +-1 % count and +-0.2 px centre wobble (inside the defaults).
+  const auto scene = [&](Harness& h, int i, int still_from, bool noise) {
+    h.perception = Perception{};
+    static CameraFrame frame;
+    h.perception.frame = &frame;
+    const int moving = std::max(0, still_from - i);
+    Detection d;
+    const double wobble = noise ? (i % 2 == 0 ? 1.0 : -1.0) : 0.0;
+    d.pixel_count = static_cast<int>(std::lround(5000.0 * (1.0 + 0.04 * moving + 0.01 * wobble)));
+    d.centre_px = Eigen::Vector2d(100.0 + 0.2 * wobble, 80.0 - 1.4 * moving);
+    h.perception.detections = {d};
+    FloorPoint p;
+    p.point_m = truth + Eigen::Vector3d(0.0007 * moving, 0.0, 0.0);
+    h.perception.target = p;
+  };
+  const std::map<std::string, ParamValue> params = {{"frames", std::int64_t{5}},
+                                                    {"centre_tolerance_px", 0.0}};
+  {
+    Harness h(reach_stance());
+    auto skill = make_skill("locate_mark", params);
+    const SkillResult r = h.run(*skill, 100, [&](int i) { scene(h, i, 8, false); });
+    ASSERT_EQ(r.status, BehaviorStatus::succeeded) << r.reason;
+    EXPECT_EQ(h.tick_count, 13u);  // frames 8..12 are the first five still ones
+    EXPECT_LT((h.blackboard.get(skills::key::kTarget) - truth).norm(), 1e-12);
+    EXPECT_LT(h.blackboard.get(skills::key::kTargetSpread), 1e-12);
+  }
+  {
+    // A wobble inside the tolerances is averaged at once.
+    Harness h(reach_stance());
+    auto skill = make_skill("locate_mark", params);
+    const SkillResult r = h.run(*skill, 100, [&](int i) { scene(h, i, 0, true); });
+    ASSERT_EQ(r.status, BehaviorStatus::succeeded) << r.reason;
+    EXPECT_EQ(h.tick_count, 5u);
+  }
+  {
+    // Never still: outcome unsteady once max_unsteady_s has passed since the first full window.
+    Harness h(reach_stance());
+    std::map<std::string, ParamValue> p = params;
+    p["max_unsteady_s"] = 0.5;
+    auto skill = make_skill("locate_mark", p);
+    const SkillResult r = h.run(*skill, 1000, [&](int i) { scene(h, i, 100000, false); });
+    EXPECT_EQ(r.outcome, "unsteady") << r.reason;
+    EXPECT_NE(r.reason.find("does not hold still"), std::string::npos) << r.reason;
+    EXPECT_NE(r.reason.find("steady_count_ratio"), std::string::npos) << r.reason;
+    // The first full window is at tick 4 (t = 0.128 s); unsteady at the first tick past 0.5 s on.
+    const double first_full_s = 4 * h.period;
+    EXPECT_GT((h.tick_count - 1) * h.period, first_full_s + 0.5);
+    EXPECT_LE((h.tick_count - 2) * h.period, first_full_s + 0.5);
+  }
+}
+
 TEST(LocateMark, ReportsUnreachableWithTheReason) {
   Harness h(reach_stance());
   auto skill =

@@ -14,9 +14,16 @@
 // which moves the camera, that the link shapes predict to see the mark whole; then its other
 // locate_poses_rad. A mark seen only partly hidden from every pose it may use, or from
 // max_view_changes + 1 poses, ends `unreachable` with the reason.
+// The frames averaged must also hold still (steady_count_ratio, steady_centre_px): with the head
+// still, a detection that grows, shrinks or moves means something moves over or near the mark (in
+// the eval: a ball the robot had pushed, rolling across it) or the mark moves; the oldest frame is
+// dropped and the look goes on until `frames` frames agree, for at most max_unsteady_s (then
+// outcome `unsteady`).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <deque>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -50,6 +57,9 @@ struct LocateMarkSettings {
   double mark_size_m = 0.04;
   double min_area_ratio = 0.0;  ///< 0: off
   double max_area_ratio = 0.0;  ///< 0: off
+  double steady_count_ratio = 0.02;
+  double steady_centre_px = 0.3;
+  double max_unsteady_s = 5.0;
 };
 
 class LocateMark final : public Skill {
@@ -107,12 +117,24 @@ class LocateMark final : public Skill {
              "likewise a detection covering more than this times the mark's floor area: the "
              "region holds more than the mark (another red thing joined to it); 0: no check")
         .range(0.0, 100.0);
+    s.number("steady_count_ratio", &S::steady_count_ratio,
+             "the frames averaged must hold still: each detection's pixel count within this share "
+             "of their mean (with the head still, a detection that grows or shrinks means "
+             "something moves over the mark); 0: no check")
+        .range(0.0, 1.0);
+    s.number("steady_centre_px", &S::steady_centre_px,
+             "likewise each detection's centre within this many pixels of their mean; 0: no check")
+        .range(0.0, 100.0);
+    s.number("max_unsteady_s", &S::max_unsteady_s,
+             "how long to wait for `frames` frames that hold still before outcome unsteady")
+        .range(0.0, 60.0);
     return s;
   }
   static ParamSchema schema() { return settings_schema().schema(); }
   static const char* description() {
-    return "map the mark to the floor (averaged), choose the nearest front paw that reaches it "
-           "and can be lifted stably; outcomes: succeeded, unreachable, lost";
+    return "map the mark to the floor (averaged over frames that hold still), choose the nearest "
+           "front paw that reaches it and can be lifted stably; outcomes: succeeded, unreachable, "
+           "lost, unsteady";
   }
   static SkillPorts ports() {
     return SkillPorts()
@@ -222,10 +244,7 @@ class LocateMark final : public Skill {
       // Not averaged; frames averaged here before are dropped too (only an unbroken run of
       // frames that see the mark whole is used).
       missed_ = 0;
-      sum_.setZero();
-      count_ = 0;
-      located_.clear();
-      ratios_ = {1e9, 0.0};
+      window_.clear();
       if (best_seen->partly_hidden) {
         hidden_by_ = best_seen->hidden_by;
       } else {
@@ -245,10 +264,10 @@ class LocateMark final : public Skill {
       return look_from_another_pose(t, model, t.tick.perception.target->point_m);
     }
     if (mapped) {
-      ratios_ = {std::min(ratios_.first, area_ratio), std::max(ratios_.second, area_ratio)};
-      sum_ += t.tick.perception.target->point_m;
-      located_.push_back(t.tick.perception.target->point_m);
-      ++count_;
+      Sample sample{t.tick.perception.target->point_m, area_ratio, std::nullopt};
+      if (best_seen != nullptr) sample.detection = {best_seen->pixel_count, best_seen->centre_px};
+      window_.push_back(sample);
+      if (static_cast<int>(window_.size()) > settings_.frames) window_.pop_front();
       missed_ = 0;
       if (!t.tick.perception.detections.empty())
         t.blackboard.set(skills::key::kPixel, t.tick.perception.detections.front().centre_px);
@@ -280,9 +299,29 @@ class LocateMark final : public Skill {
       return SkillResult::failed(
           "lost", "the mark was not mapped in " + std::to_string(missed_) + " frames");
     }
-    if (count_ < settings_.frames) return SkillResult::running();
+    if (static_cast<int>(window_.size()) < settings_.frames) return SkillResult::running();
+    if (const std::optional<std::string> unsteady = how_unsteady()) {
+      // Not averaged yet: the next frame replaces the oldest (the window slides).
+      if (!unsteady_since_s_) unsteady_since_s_ = t.time_in_state_s;
+      if (t.time_in_state_s - *unsteady_since_s_ <= settings_.max_unsteady_s)
+        return SkillResult::running();
+      char why[96];
+      std::snprintf(why, sizeof why, " for %.1f s (max_unsteady_s %.1f)",
+                    t.time_in_state_s - *unsteady_since_s_, settings_.max_unsteady_s);
+      return SkillResult::failed(
+          "unsteady", "the detected mark does not hold still with the head still: " + *unsteady +
+                          why + "; something moves over or near the mark, or the mark moves");
+    }
 
-    const Eigen::Vector3d target = sum_ / count_;
+    Eigen::Vector3d target = Eigen::Vector3d::Zero();
+    std::vector<Eigen::Vector3d> located;
+    std::pair<double, double> ratios{1e9, 0.0};  // smallest and largest floor-area ratio
+    for (const Sample& f : window_) {
+      target += f.point_m;
+      located.push_back(f.point_m);
+      ratios = {std::min(ratios.first, f.area_ratio), std::max(ratios.second, f.area_ratio)};
+    }
+    target /= static_cast<double>(window_.size());
     const JointVector& measured = t.tick.sensors.joint_rad;
     const PawDecision d =
         decide_paw(model, t.tick.stages, measured, target, settings_.margin_m, path_,
@@ -302,14 +341,14 @@ class LocateMark final : public Skill {
       }
       t.blackboard.set(skills::key::kRelocateChange, change_m);
       t.blackboard.set(skills::key::kTarget, target);
-      t.blackboard.set(skills::key::kTargetSpread, skills::target_spread_m(located_));
+      t.blackboard.set(skills::key::kTargetSpread, skills::target_spread_m(located));
       t.blackboard.set(skills::key::kFeetAtLocate, skills::paw_contacts(model, measured));
       t.blackboard.set(skills::key::kChoiceReason, d.reason);
     }
     char where[128];
     std::snprintf(where, sizeof where,
                   "mark at (%.3f, %.3f) m (floor area %.2f..%.2f of the mark's): ", target.x(),
-                  target.y(), ratios_.first, ratios_.second);
+                  target.y(), ratios.first, ratios.second);
     if (!d.leg) return SkillResult::failed("unreachable", where + d.reason);
     t.blackboard.set(skills::key::kLeg, *d.leg);
     t.blackboard.set(skills::key::kSolver, d.solver);
@@ -333,9 +372,8 @@ class LocateMark final : public Skill {
     path_.press_m = settings_.press_m;
   }
   void on_activate() override {
-    sum_.setZero();
-    located_.clear();
-    count_ = 0;
+    window_.clear();
+    unsteady_since_s_.reset();
     missed_ = 0;
     centring_ = settings_.centre_tolerance_px > 0.0;
     moves_ = 0;
@@ -348,7 +386,6 @@ class LocateMark final : public Skill {
     tried_.clear();
     last_mapped_m_.reset();
     mark_radius_m_ = 0.0;
-    ratios_ = {1e9, 0.0};
     maps_off_poses_ = false;
   }
 
@@ -370,6 +407,8 @@ class LocateMark final : public Skill {
     const HeadAngles here = head_angles(now);
     tried_.push_back(here);
     hidden_frames_ = 0;
+    window_.clear();
+    unsteady_since_s_.reset();
     // What kept it from being located whole: what hid it last, or the detector losing it.
     const auto not_whole = [&] {
       if (hidden_by_.empty()) return std::string("the mark, seen before, is not detected");
@@ -472,6 +511,42 @@ class LocateMark final : public Skill {
     return SkillResult::running();
   }
 
+  /// Why the frames in window_ do not hold still (steady_count_ratio, steady_centre_px), or none.
+  /// Frames without a detection (a mapper fed directly, in tests) say nothing either way.
+  std::optional<std::string> how_unsteady() const {
+    double count = 0.0;
+    Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+    int n = 0;
+    for (const Sample& f : window_) {
+      if (!f.detection) continue;
+      count += f.detection->first;
+      centre += f.detection->second;
+      ++n;
+    }
+    if (n < 2) return std::nullopt;
+    count /= n;
+    centre /= n;
+    double count_off = 0.0, centre_off_px = 0.0;
+    for (const Sample& f : window_) {
+      if (!f.detection) continue;
+      count_off = std::max(count_off, std::fabs(f.detection->first - count) / std::max(count, 1.0));
+      centre_off_px = std::max(centre_off_px, (f.detection->second - centre).norm());
+    }
+    const bool count_moves =
+        settings_.steady_count_ratio > 0.0 && count_off > settings_.steady_count_ratio;
+    const bool centre_moves =
+        settings_.steady_centre_px > 0.0 && centre_off_px > settings_.steady_centre_px;
+    if (!count_moves && !centre_moves) return std::nullopt;
+    char why[224];
+    std::snprintf(why, sizeof why,
+                  "over its last %d frames the pixel count is up to %.1f %% off their mean "
+                  "(steady_count_ratio %.1f %%) and the centre up to %.2f px (steady_centre_px "
+                  "%.2f)",
+                  n, 100.0 * count_off, 100.0 * settings_.steady_count_ratio, centre_off_px,
+                  settings_.steady_centre_px);
+    return std::string(why);
+  }
+
   /// hidden_by_ of a region not the mark's size (min/max_area_ratio), before the ratio.
   static constexpr const char* kWrongSize = "wrong size: ";
   /// A detection's area on the floor: its pixels × (distance / f)², over the cosine of the
@@ -504,18 +579,22 @@ class LocateMark final : public Skill {
   std::optional<JointTrajectory> head_move_;
   double head_move_s_ = 0.0;
   skills::ReachPathRequest path_;
-  Eigen::Vector3d sum_ = Eigen::Vector3d::Zero();
-  std::vector<Eigen::Vector3d> located_;  ///< the frames averaged into sum_ (for their spread)
-  int count_ = 0;
+  /// One mapped frame of a look: its floor point, floor-area ratio to the mark's, and the
+  /// detection's pixel count and centre (none when the frame came with no detection).
+  struct Sample {
+    Eigen::Vector3d point_m;
+    double area_ratio;
+    std::optional<std::pair<int, Eigen::Vector2d>> detection;
+  };
+  std::deque<Sample> window_;  ///< the last `frames` mapped frames seen whole at this head pose
+  std::optional<double> unsteady_since_s_;  ///< when window_ first held `frames` unsteady frames
   int missed_ = 0;
   int hidden_frames_ = 0;  ///< frames at this pose whose best mark was partly hidden
   std::string hidden_by_;  ///< what hid it last
   Eigen::Vector3d hidden_at_m_ = Eigen::Vector3d::Zero();  ///< where it was mapped then
   std::optional<Eigen::Vector3d> last_mapped_m_;  ///< the last mapped target of this activation
-  bool maps_off_poses_ = false;  ///< the mapper mapped the mark away from the locate poses
-  double mark_radius_m_ = 0.0;   ///< its estimated circumscribed radius (visible extent)
-  /// Smallest and largest floor-area ratio (to the mark's) of the frames averaged.
-  std::pair<double, double> ratios_{1e9, 0.0};
+  bool maps_off_poses_ = false;    ///< the mapper mapped the mark away from the locate poses
+  double mark_radius_m_ = 0.0;     ///< its estimated circumscribed radius (visible extent)
   std::vector<HeadAngles> tried_;  ///< head poses that saw the mark only partly hidden
 };
 

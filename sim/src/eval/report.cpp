@@ -10,9 +10,16 @@ namespace pawprint::sim {
 
 using nlohmann::json;
 
-json episode_record(const EpisodeSpec& drawn, const std::string& config, const EpisodeResult& r,
-                    const SamplingZone* zone) {
+json episode_record(const EpisodeSpec& drawn_spec, const std::string& config,
+                    const EpisodeResult& r, const SamplingZone* zone) {
   json j;
+  // The mark where it was laid by the standing robot (EpisodeOptions::lay_mark_in_stance).
+  EpisodeSpec drawn = drawn_spec;
+  if (r.mark_laid) {
+    drawn.mark_m = r.mark_laid->first;
+    drawn.mark_yaw_rad = r.mark_laid->second;
+    j["mark_drawn_m"] = {drawn_spec.mark_m.x(), drawn_spec.mark_m.y()};
+  }
   std::optional<StanceJudgement> judged;
   // Judged where the paws stood when the mark was located (what the decision was made from),
   // else when the first state was left.
@@ -43,6 +50,11 @@ json episode_record(const EpisodeSpec& drawn, const std::string& config, const E
       r.front_paws_at_locate_m
           ? json{{(*r.front_paws_at_locate_m)[0].x(), (*r.front_paws_at_locate_m)[0].y()},
                  {(*r.front_paws_at_locate_m)[1].x(), (*r.front_paws_at_locate_m)[1].y()}}
+          : json();
+  j["front_paws_in_stance_m"] =
+      r.front_paws_in_stance_m
+          ? json{{(*r.front_paws_in_stance_m)[0].x(), (*r.front_paws_in_stance_m)[0].y()},
+                 {(*r.front_paws_in_stance_m)[1].x(), (*r.front_paws_in_stance_m)[1].y()}}
           : json();
   j["fell"] = r.fell;
   j["clamped_targets"] = r.clamped_targets;

@@ -376,22 +376,52 @@ Eigen::Vector2d zone_world_offset(const skills::ReachZone& zone,
   return world - floor;
 }
 
+namespace {
+
+/// The rigid motion (yaw about the zone's mid-paw point, then offset) that takes the zone's two
+/// front contacts onto front paws standing at `front_paws_world_m`.
+struct StanceMotion {
+  double yaw_rad = 0.0;
+  Eigen::Vector2d offset_m = Eigen::Vector2d::Zero();
+  Eigen::Vector2d zone_mid_m = Eigen::Vector2d::Zero();
+};
+StanceMotion stance_motion(const SamplingZone& zone,
+                           const std::array<Eigen::Vector2d, 2>& front_paws_world_m) {
+  StanceMotion m;
+  const Eigen::Vector2d zone_lf_rf = zone.zone.paws[0].contact_m - zone.zone.paws[1].contact_m;
+  const Eigen::Vector2d world_lf_rf = front_paws_world_m[0] - front_paws_world_m[1];
+  m.yaw_rad =
+      std::atan2(world_lf_rf.y(), world_lf_rf.x()) - std::atan2(zone_lf_rf.y(), zone_lf_rf.x());
+  m.yaw_rad = std::atan2(std::sin(m.yaw_rad), std::cos(m.yaw_rad));
+  m.offset_m = zone_world_offset(zone.zone, {front_paws_world_m[0], front_paws_world_m[1]});
+  m.zone_mid_m = 0.5 * (zone.zone.paws[0].contact_m + zone.zone.paws[1].contact_m);
+  return m;
+}
+
+}  // namespace
+
+std::pair<Eigen::Vector2d, double> lay_in_stance(
+    const EpisodeSpec& spec, const SamplingZone& zone,
+    const std::array<Eigen::Vector2d, 2>& front_paws_world_m) {
+  const StanceMotion m = stance_motion(zone, front_paws_world_m);
+  const Eigen::Vector2d floor = spec.mark_m - zone.world_offset_m;  // drawn, zone coordinates
+  const Eigen::Vector2d world =
+      m.zone_mid_m + m.offset_m + Eigen::Rotation2Dd(m.yaw_rad) * (floor - m.zone_mid_m);
+  return {world, spec.mark_yaw_rad + m.yaw_rad};
+}
+
 StanceJudgement judge_in_stance(const EpisodeSpec& spec, const SamplingZone& zone,
                                 const std::array<Eigen::Vector2d, 2>& front_paws_world_m) {
   StanceJudgement j;
   j.spec = spec;
   j.drawn_as = spec.kind;
-  // The rigid motion (yaw, then offset) that takes the zone's two front contacts onto where the
-  // paws stood: a robot turned by something it met is judged in its turned stance.
-  const Eigen::Vector2d zone_lf_rf = zone.zone.paws[0].contact_m - zone.zone.paws[1].contact_m;
-  const Eigen::Vector2d world_lf_rf = front_paws_world_m[0] - front_paws_world_m[1];
-  j.yaw_rad =
-      std::atan2(world_lf_rf.y(), world_lf_rf.x()) - std::atan2(zone_lf_rf.y(), zone_lf_rf.x());
-  j.yaw_rad = std::atan2(std::sin(j.yaw_rad), std::cos(j.yaw_rad));
-  j.offset_m = zone_world_offset(zone.zone, {front_paws_world_m[0], front_paws_world_m[1]});
+  // The rigid motion that takes the zone's two front contacts onto where the paws stood: a
+  // robot turned by something it met is judged in its turned stance.
+  const StanceMotion m = stance_motion(zone, front_paws_world_m);
+  j.yaw_rad = m.yaw_rad;
+  j.offset_m = m.offset_m;
+  const Eigen::Vector2d zone_mid = m.zone_mid_m;
   // Turned back about the paws' midpoint (the zone's midpoint + the offset).
-  const Eigen::Vector2d zone_mid =
-      0.5 * (zone.zone.paws[0].contact_m + zone.zone.paws[1].contact_m);
   const Eigen::Vector2d p =
       zone_mid + Eigen::Rotation2Dd(-j.yaw_rad) * (spec.mark_m - j.offset_m - zone_mid);
   j.floor_m = p;

@@ -12,6 +12,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -52,6 +53,12 @@ struct EpisodeOptions {
   /// Place the world's first mark here (world frame) before the first tick.
   std::optional<Eigen::Vector2d> mark_position_m;
   double mark_yaw_rad = 0.0;
+  /// Set: when the first state is left (the robot stands in its posture), the first mark is
+  /// moved to the place this returns (world position, yaw) from the front paws' world (x, y),
+  /// LF then RF. The eval lays its marks so: a person lays a mark by the robot as it stands,
+  /// not where a planned stance would have put its paws (eval/sampling.hpp lay_in_stance).
+  std::function<std::pair<Eigen::Vector2d, double>(const std::array<Eigen::Vector2d, 2>&)>
+      lay_mark_in_stance;
   std::optional<std::uint64_t> seed;  ///< reset the simulator with this seed first
   /// Render pictures (head view with the detections drawn, third-person view) when each state is
   /// left and at the end. Costs ~50 ms each.
@@ -86,6 +93,8 @@ struct EpisodeResult {
   std::string reason;
   std::optional<Leg> leg;                            ///< chosen paw (EpisodeOptions::probe), if any
   Eigen::Vector2d mark_m = Eigen::Vector2d::Zero();  ///< ground truth, world
+  /// Where EpisodeOptions::lay_mark_in_stance laid it (position, yaw), if it did.
+  std::optional<std::pair<Eigen::Vector2d, double>> mark_laid;
   /// Horizontal distance from the chosen paw's contact point (ground truth) to the mark centre.
   std::optional<double> paw_to_mark_m;
   /// Located target (EpisodeOptions::probe) to the true mark centre (locate_error_m), with the

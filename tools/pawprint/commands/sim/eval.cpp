@@ -181,6 +181,12 @@ void run_eval(const Options& o) {
       e.mark_position_m = spec.mark_m;
       e.mark_yaw_rad = spec.mark_yaw_rad;
       e.seed = spec.sim_seed;
+      if (zone != zones.end()) {
+        // Laid by the robot as it stands (its front paws move in the posture transition).
+        e.lay_mark_in_stance = [&spec, &z = zone->second](const std::array<Eigen::Vector2d, 2>& p) {
+          return sim::lay_in_stance(spec, z, p);
+        };
+      }
       if (variations.any())
         e.world_variant = [&spec](const sim::Simulator& s) {
           return sim::world_variant(s.world(), spec);

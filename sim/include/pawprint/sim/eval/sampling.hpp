@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -162,6 +163,16 @@ struct StanceJudgement {
 };
 StanceJudgement judge_in_stance(const EpisodeSpec& spec, const SamplingZone& zone,
                                 const std::array<Eigen::Vector2d, 2>& front_paws_world_m);
+
+/// Where a person lays the drawn mark by the robot standing with its front paws at
+/// `front_paws_world_m`: at the same place relative to them as the drawn mark (spec.mark_m, yaw)
+/// is to the zone's front contacts put at world_offset_m, moved and turned with the paws (the
+/// inverse of judge_in_stance's motion). The posture transition moves the front paws (4.3 mm
+/// back in the median in the reach stance), so without this every mark lies that far forward of
+/// the zone the robot really has. Returns the world position and yaw.
+std::pair<Eigen::Vector2d, double> lay_in_stance(
+    const EpisodeSpec& spec, const SamplingZone& zone,
+    const std::array<Eigen::Vector2d, 2>& front_paws_world_m);
 
 /// The episode `index` of a run with `seed`. `feet_m`: where the paws stand (world x, y) at the
 /// start, kept clear of distractors. `unreachable_share`: the far marks' share; the region's

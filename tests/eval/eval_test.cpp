@@ -936,6 +936,29 @@ TEST(EvalReport, ZoneOffsetIsCheckedAgainstTheFrontPawsAtLocate) {
   EXPECT_NEAR(k["difference_mm"].get<double>(), 7.0, 1e-9);
 }
 
+// With marks laid by the standing robot (mark_drawn_m), the check is instead how far the front
+// paws' midpoint moved from laying (front_paws_in_stance_m) to locating: here 1, 3 and 5 mm.
+TEST(EvalReport, LaidMarksReportHowFarThePawsMovedBeforeTheLocate) {
+  json r = {{"configs", {"a.yaml"}}, {"success_mm", 10.0}, {"episodes", json::array()}};
+  const double moved_mm[3] = {3.0, 1.0, 5.0};
+  for (int i = 0; i < 3; ++i) {
+    json e = record(i, "a.yaml", true, "succeeded", 2.0, "grey");
+    e["mark_drawn_m"] = {0.12, 0.05};
+    e["front_paws_in_stance_m"] = {{0.095, 0.067}, {0.095, -0.067}};
+    const double d = moved_mm[i] * 1e-3 / std::sqrt(2.0);  // diagonally
+    e["front_paws_at_locate_m"] = {{0.095 - d, 0.067 + d}, {0.095 - d, -0.067 + d}};
+    r["episodes"].push_back(e);
+  }
+  r["zones"]["a.yaml"] = {{"world_offset_m", {-0.02, 0.0}}, {"front_contacts_mean_m", {0.12, 0.0}}};
+  complete_report(r);
+  const json& c = r["by_config"]["a.yaml"];
+  EXPECT_FALSE(c.contains("zone_offset_check"));
+  const json& k = c["laid_mark_check"];
+  EXPECT_EQ(k["episodes"].get<int>(), 3);
+  EXPECT_NEAR(k["paws_moved_median_mm"].get<double>(), 3.0, 1e-9);
+  EXPECT_NEAR(k["paws_moved_max_mm"].get<double>(), 5.0, 1e-9);
+}
+
 }  // namespace
 }  // namespace pawprint::sim
 

@@ -215,6 +215,16 @@ std::string report_markdown(const json& report) {
          << ") m: " << format_number("%.1f", k["difference_mm"].get<double>())
          << " mm apart (the marks are that far from where the zone puts them).\n";
     }
+    if (c.contains("laid_mark_check")) {
+      const json& k = c["laid_mark_check"];
+      md << "\nMarks laid by the robot as it stood when its first state ended; its front paws' "
+            "midpoint then moved by "
+         << format_number("%.1f", k["paws_moved_median_mm"].get<double>()) << " mm median, "
+         << format_number("%.1f", k["paws_moved_p95_mm"].get<double>()) << " p95, "
+         << format_number("%.1f", k["paws_moved_max_mm"].get<double>())
+         << " max, until the mark was located (" << k["episodes"].get<int>()
+         << " episodes; each mark is judged where they stood then).\n";
+    }
     if (c.contains("by_quarter") && !c["by_quarter"].empty())
       md << breakdown_table("quarter of the zone", c["by_quarter"]);
     md << breakdown_table("floor", c["by_floor"]) << breakdown_table("lighting", c["by_lighting"])

@@ -252,7 +252,25 @@ void complete_report(json& report, const Targets& targets) {
         dy.push_back(0.5 * (f[0][1].get<double>() + f[1][1].get<double>()) -
                      z["front_contacts_mean_m"][1].get<double>());
       }
-      if (!dx.empty()) {
+      // Marks laid by the standing robot (mark_drawn_m): how far its front paws moved from where
+      // they stood when it was laid to where they stood when it was located.
+      std::vector<double> moved;
+      for (const json& e : mine) {
+        const json f = field(e, "front_paws_at_locate_m");
+        const json s = field(e, "front_paws_in_stance_m");
+        if (!f.is_array() || !s.is_array() || !e.contains("mark_drawn_m")) continue;
+        moved.push_back(0.5 * std::hypot(f[0][0].get<double>() + f[1][0].get<double>() -
+                                             s[0][0].get<double>() - s[1][0].get<double>(),
+                                         f[0][1].get<double>() + f[1][1].get<double>() -
+                                             s[0][1].get<double>() - s[1][1].get<double>()));
+      }
+      if (!moved.empty()) {
+        c["laid_mark_check"] = {
+            {"episodes", moved.size()},
+            {"paws_moved_median_mm", percentile(moved, 0.5).get<double>() * 1e3},
+            {"paws_moved_p95_mm", percentile(moved, 0.95).get<double>() * 1e3},
+            {"paws_moved_max_mm", *std::max_element(moved.begin(), moved.end()) * 1e3}};
+      } else if (!dx.empty()) {
         const double mx = percentile(dx, 0.5).get<double>(), my = percentile(dy, 0.5).get<double>();
         const double ux = z["world_offset_m"][0].get<double>(),
                      uy = z["world_offset_m"][1].get<double>();

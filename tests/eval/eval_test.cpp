@@ -812,22 +812,28 @@ TEST(EvalTargets, NearMissTrulyReachedIsRightAndCountedApart) {
   EXPECT_EQ(s["claimed_success_missed"], 1);
 }
 
+// `v` turned by `t` about the vertical, written out with cos and sin.
+Eigen::Vector2d turn(const Eigen::Vector2d& v, double t) {
+  return Eigen::Vector2d(std::cos(t) * v.x() - std::sin(t) * v.y(),
+                         std::sin(t) * v.x() + std::cos(t) * v.y());
+}
+// Front paws 0.14 m apart about `mid_world`, turned by `t` (LF, RF).
+std::array<Eigen::Vector2d, 2> front_paws_turned(const Eigen::Vector2d& mid_world, double t) {
+  return {mid_world + turn(Eigen::Vector2d(0.0, 0.07), t),
+          mid_world + turn(Eigen::Vector2d(0.0, -0.07), t)};
+}
+
 // A robot turned by 10 degrees about its mid-paw point (e.g. by a box under its lowered head) is
 // judged in its turned stance: the point that a usable cell of LF moves to with the robot is
 // judged back onto that cell (and quarter), and the mark left where the sampling put it is
-// judged where it lies in the turned frame, written out here with cos and sin.
+// judged where it lies in the turned frame.
 TEST(EvalZoneSampling, ATurnedRobotIsJudgedInItsTurnedStance) {
   const skills::ReachZone zone = hand_zone();
   const SamplingZone z = prepare_sampling_zone(zone, zone_world_offset(zone, kStartFeet), 0.03);
   const double a = 10.0 * 3.14159265358979323846 / 180.0;
   const Eigen::Vector2d mid_world(0.09, 0.0);  // of kStartFeet's front paws
   const Eigen::Vector2d mid_zone = 0.5 * (zone.paws[0].contact_m + zone.paws[1].contact_m);
-  const auto turn = [&](const Eigen::Vector2d& v, double t) {
-    return Eigen::Vector2d(std::cos(t) * v.x() - std::sin(t) * v.y(),
-                           std::sin(t) * v.x() + std::cos(t) * v.y());
-  };
-  const std::array<Eigen::Vector2d, 2> paws{mid_world + turn(Eigen::Vector2d(0.0, 0.07), a),
-                                            mid_world + turn(Eigen::Vector2d(0.0, -0.07), a)};
+  const std::array<Eigen::Vector2d, 2> paws = front_paws_turned(mid_world, a);
   const Eigen::Vector2d cell = z.paws[0].usable.back();
   EpisodeSpec drawn;
   drawn.kind = MarkKind::zone;
@@ -855,12 +861,7 @@ TEST(EvalZoneSampling, AMarkLaidByTheStandingRobotIsJudgedWhereItWasDrawn) {
   const double a = 3.0 * 3.14159265358979323846 / 180.0;
   const Eigen::Vector2d mid_world(0.09 - 0.004, -0.002);
   const Eigen::Vector2d mid_zone = 0.5 * (zone.paws[0].contact_m + zone.paws[1].contact_m);
-  const auto turn = [&](const Eigen::Vector2d& v, double t) {
-    return Eigen::Vector2d(std::cos(t) * v.x() - std::sin(t) * v.y(),
-                           std::sin(t) * v.x() + std::cos(t) * v.y());
-  };
-  const std::array<Eigen::Vector2d, 2> paws{mid_world + turn(Eigen::Vector2d(0.0, 0.07), a),
-                                            mid_world + turn(Eigen::Vector2d(0.0, -0.07), a)};
+  const std::array<Eigen::Vector2d, 2> paws = front_paws_turned(mid_world, a);
   for (const Eigen::Vector2d& cell : {z.paws[0].usable.front(), z.paws[1].usable.back()}) {
     EpisodeSpec drawn;
     drawn.kind = MarkKind::zone;

@@ -51,9 +51,28 @@ TEST(HoughShape, LumaChannelFindsTheMarkOnACheckerFloorThroughTheGate) {
   ASSERT_EQ(found.size(), 1u);
   EXPECT_EQ(found[0].shape, "square");
   EXPECT_LT((found[0].centre_px - scene.truth[0].centre_px).norm(), 1.0);
-  int edge_pixels = 0;
-  for (std::uint8_t x : edges.data) edge_pixels += x == 255;
-  EXPECT_GT(edge_pixels, 100) << "tile edges around the mark are in the edge image";
+  // The accepted mask (what the self-occlusion test reads as the detection's pixels): with the
+  // gate only the edges of mark-coloured regions, so the mark's outline is in it and the tile
+  // edges elsewhere are not; without the gate every Canny edge is.
+  const PixelBox& b = found[0].box;
+  const auto count = [&](const Image& mask, bool near_mark) {
+    int n = 0;
+    for (int v = 0; v < mask.height; ++v)
+      for (int u = 0; u < mask.width; ++u) {
+        const bool near =
+            u >= b.u_min - 3 && u <= b.u_max + 3 && v >= b.v_min - 3 && v <= b.v_max + 3;
+        if (near == near_mark) n += mask.row(v)[u] == 255;
+      }
+    return n;
+  };
+  const int perimeter_px = 2 * (b.u_max - b.u_min + b.v_max - b.v_min);
+  EXPECT_GT(count(edges, true), 0.7 * perimeter_px) << "the mark's outline";
+  EXPECT_EQ(count(edges, false), 0) << "tile edges away from the mark";
+  HoughShapeSettings ungated = s;
+  ungated.color_gate = false;
+  Image all_edges;
+  (void)HoughShapeCore(ungated).detect(scene.rgb, &all_edges);
+  EXPECT_GT(count(all_edges, false), 100) << "every tile edge, without the gate";
 }
 
 TEST(HoughShape, NoMarkColouredPixelMeansNoSearch) {

@@ -254,10 +254,13 @@ TEST(LookupTable, PicksTheTableOfTheHeadPoseAndElseReportsPoseNotCalibrated) {
     EXPECT_EQ(f.status, MappingStatus::pose_not_calibrated);
     EXPECT_NE(f.reason.find("no lookup table"), std::string::npos);
   }
-  // A lower body (another stance) is not the table's either.
+  // As built (follow_view false), a lower body (another stance) is not the table's either.
+  auto as_built = test::make_mapper("lookup_table", "{ tables: [" + a.string() + ", " + b.string() +
+                                                        "], head_tolerance_rad: 0.01, "
+                                                        "follow_view: false }");
   ViewGeometry low = view_geometry(*test::robot(), stand, kHead);
   low.floor.offset_m += 0.02;
-  EXPECT_EQ(mapper->to_floor({104.0, 140.0}, low).status, MappingStatus::pose_not_calibrated);
+  EXPECT_EQ(as_built->to_floor({104.0, 140.0}, low).status, MappingStatus::pose_not_calibrated);
   // Nor is the same height pitched 0.05 rad nose down (reach_crouch and reach_stance are both
   // 110 mm high), while 0.01 rad is within the default attitude tolerance (0.02 rad).
   const auto pitched = [&](double pitch_rad) {
@@ -265,9 +268,16 @@ TEST(LookupTable, PicksTheTableOfTheHeadPoseAndElseReportsPoseNotCalibrated) {
     v.floor.normal = Eigen::AngleAxisd(pitch_rad, Eigen::Vector3d::UnitY()) * v.floor.normal;
     return v;
   };
-  EXPECT_EQ(mapper->to_floor({104.0, 140.0}, pitched(0.05)).status,
+  EXPECT_EQ(as_built->to_floor({104.0, 140.0}, pitched(0.05)).status,
             MappingStatus::pose_not_calibrated);
-  EXPECT_TRUE(mapper->to_floor({104.0, 140.0}, pitched(0.01)).ok());
+  EXPECT_TRUE(as_built->to_floor({104.0, 140.0}, pitched(0.01)).ok());
+  // Following the view (the default), the table fixes the pixel's ray and the ray meets the
+  // view's floor: a lower or pitched body maps as the pinhole model maps it there.
+  for (const ViewGeometry& v : {low, pitched(0.05)}) {
+    const FloorPoint f = mapper->to_floor({104.0, 140.0}, v);
+    ASSERT_TRUE(f.ok()) << f.reason;
+    EXPECT_LT((f.point_m - calibration->to_floor({104.0, 140.0}, v).point_m).norm(), 5e-4);
+  }
   // The mapper names the poses it maps from: its tables'.
   const std::vector<HeadAngles> poses = mapper->fixed_head_poses();
   ASSERT_EQ(poses.size(), 2u);

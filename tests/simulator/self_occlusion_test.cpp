@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <functional>
 #include <random>
+#include <string>
 
 #include <mujoco/mjdata.h>
 #include <mujoco/mjmodel.h>
@@ -140,7 +141,8 @@ TEST(SelfOcclusion, SilhouetteMatchesTheRenderedHeadView) {
 // `place` may move the mark after the crouch (given the simulator).
 std::vector<Detection> detect_after_crouch(const Eigen::Vector2d& mark_m, double yaw_rad,
                                            double size_m,
-                                           const std::function<void(Simulator&)>& place = nullptr) {
+                                           const std::function<void(Simulator&)>& place = nullptr,
+                                           const std::string& detector_name = "color_mask") {
   World world = green_floor();
   world.floor.colour = {0.5, 0.5, 0.5};
   Mark mark;
@@ -158,7 +160,7 @@ std::vector<Detection> detect_after_crouch(const Eigen::Vector2d& mark_m, double
   frame.image = sim.render_head();
   const JointVector q = sim.measured_joints();
   frame.head = head_angles(q);
-  auto detector = test::configured_plugin<Detector>("color_mask");
+  auto detector = test::configured_plugin<Detector>(detector_name);
   if (!detector) return {};
   Image accepted;
   std::vector<Detection> d = detector->detect(frame, &accepted);
@@ -169,10 +171,15 @@ std::vector<Detection> detect_after_crouch(const Eigen::Vector2d& mark_m, double
 TEST(SelfOcclusion, MarkPartlyUnderTheLeftFrontPawIsPartlyHidden) {
   // The eval episode of tests/simulator's HoughShapeFindsAMarkThePawPartlyHides: the left front
   // paw's ball stands on one corner of the 4 cm square.
-  const std::vector<Detection> d = detect_after_crouch({0.1025, 0.0543}, 1.53, 0.04);
-  ASSERT_FALSE(d.empty());
-  EXPECT_TRUE(d[0].partly_hidden);
-  EXPECT_EQ(d[0].hidden_by, "robot: lf_paw");
+  // Either detector's accepted pixels (hough_shape's: the edges of mark-coloured regions) touch
+  // the paw.
+  for (const char* detector : {"color_mask", "hough_shape"}) {
+    const std::vector<Detection> d =
+        detect_after_crouch({0.1025, 0.0543}, 1.53, 0.04, nullptr, detector);
+    ASSERT_FALSE(d.empty()) << detector;
+    EXPECT_TRUE(d[0].partly_hidden) << detector;
+    EXPECT_EQ(d[0].hidden_by, "robot: lf_paw") << detector;
+  }
 }
 
 TEST(SelfOcclusion, MarkInTheOpenIsWhole) {

@@ -605,6 +605,7 @@ TEST(LocateMark, AMarkTheLocatePosesCannotMapIsUnreachable) {
       h.perception.detections = {d};
       FloorPoint p;
       p.status = MappingStatus::pose_not_calibrated;
+      p.reason = "no lookup table for this head";
       h.perception.target = p;
     });
     return std::make_pair(r, head_angles(h.sensors.joint_rad));
@@ -612,6 +613,9 @@ TEST(LocateMark, AMarkTheLocatePosesCannotMapIsUnreachable) {
   const auto [with, head] = run(true);
   EXPECT_EQ(with.outcome, "unreachable") << with.reason;
   EXPECT_NE(with.reason.find("outside the region the locate poses cover"), std::string::npos)
+      << with.reason;
+  // With the mapper's own reason.
+  EXPECT_NE(with.reason.find("(the mapper: no lookup table for this head)"), std::string::npos)
       << with.reason;
   // It went to the locate pose nearest the mark (pan +0.33: the mark is seen to the left).
   EXPECT_NEAR(head.tilt_rad, -1.30, 1e-9);

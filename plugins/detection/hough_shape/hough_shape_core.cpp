@@ -466,8 +466,17 @@ std::vector<Detection> HoughShapeCore::detect(const Image& image, Image* edge_ma
   // could be a mark reaches them).
   cv::Canny(blurred_, edges_, settings_.canny_high / 2.0, settings_.canny_high);
   if (edge_mask != nullptr) {
+    // With the gate, only the edges of mark-coloured regions (within a pixel of one): the edges
+    // of other things inside a mark's box (a paw beside a turned square fills its box's
+    // corners) are not the mark's, and the self-occlusion test reads this mask as its pixels.
     *edge_mask = Image::make(w, h, PixelFormat::mono8);
-    edges_.copyTo(vision::as_mat(*edge_mask)(roi));
+    if (settings_.color_gate) {
+      cv::dilate(color_mask_(roi), near_colour_, cv::Mat());
+      cv::threshold(near_colour_, near_colour_, 0, 255, cv::THRESH_BINARY);  // 1 → 255
+      cv::bitwise_and(edges_, near_colour_, vision::as_mat(*edge_mask)(roi));
+    } else {
+      edges_.copyTo(vision::as_mat(*edge_mask)(roi));
+    }
   }
   edges_.copyTo(closed_);
   cv::Mat& closed = closed_;

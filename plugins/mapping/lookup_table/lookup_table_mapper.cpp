@@ -47,11 +47,12 @@ class LookupTableMapper final : public FloorMapper {
              "a table is used when every head angle is within this of the angle it was built at")
         .range(0.0, 1.0);
     s.number("body_height_tolerance_m", &S::body_height_tolerance_m,
-             "... and the floor plane's offset is within this of the table's")
+             "with follow_view false: ... and the floor plane's offset is within this of the "
+             "table's (follow_view maps to the measured floor, so any height is followed)")
         .range(0.0, 1.0);
     s.number("attitude_tolerance_rad", &S::attitude_tolerance_rad,
-             "... and the floor normal (the body's pitch and roll) within this angle of the "
-             "table's")
+             "with follow_view false: ... and the floor normal (the body's pitch and roll) "
+             "within this angle of the table's")
         .range(0.0, 0.5);
     s.number("max_range_m", &S::max_range_m,
              "floor points farther than this from the body are not mapped")
@@ -83,7 +84,8 @@ class LookupTableMapper final : public FloorMapper {
       out.status = MappingStatus::pose_not_calibrated;
       out.reason = "no lookup table for head (" + std::to_string(view.head.tilt_rad) + ", " +
                    std::to_string(view.head.pan_rad) + ", " + std::to_string(view.head.nod_rad) +
-                   ") rad at this body height and attitude";
+                   (settings_.follow_view ? std::string(") rad")
+                                          : std::string(") rad at this body height and attitude"));
       return out;
     }
     out.status = nearest_ ? map_pixel<true>(*table, pixel, out.point_m)
@@ -197,21 +199,26 @@ class LookupTableMapper final : public FloorMapper {
     return poses;
   }
 
-  // The table whose head pose, body height and body attitude (floor normal) match the view's, or
-  // null. The attitude matters: two stances of the same height but another pitch see the floor
-  // differently (reach_crouch and reach_stance are both 110 mm high).
+  // The table whose head pose matches the view's and, as built (follow_view off), whose body
+  // height and attitude (floor normal) do too, or null. As built the attitude matters: two stances
+  // of the same height but another pitch see the floor differently (reach_crouch and
+  // reach_stance are both 110 mm high). Following the view, the table only fixes the pixel's ray
+  // in the camera and the ray meets the measured floor, so the body's height and attitude are
+  // followed, not matched (a robot that a box under its chin left standing 0.021 rad off the
+  // stance found no table before).
   const Table* table_for(const ViewGeometry& view) const {
     for (const Table& t : tables_) {
       const TableHeader& h = t.cells.header();
       const double head_tolerance = settings_.head_tolerance_rad;
+      if (std::abs(h.head.tilt_rad - view.head.tilt_rad) > head_tolerance ||
+          std::abs(h.head.pan_rad - view.head.pan_rad) > head_tolerance ||
+          std::abs(h.head.nod_rad - view.head.nod_rad) > head_tolerance)
+        continue;
+      if (settings_.follow_view) return &t;
       const double normal_cos = h.floor.normal.normalized().dot(view.floor.normal.normalized());
-      if (std::abs(h.head.tilt_rad - view.head.tilt_rad) <= head_tolerance &&
-          std::abs(h.head.pan_rad - view.head.pan_rad) <= head_tolerance &&
-          std::abs(h.head.nod_rad - view.head.nod_rad) <= head_tolerance &&
-          std::abs(h.floor.offset_m - view.floor.offset_m) <= settings_.body_height_tolerance_m &&
-          normal_cos >= std::cos(settings_.attitude_tolerance_rad)) {
+      if (std::abs(h.floor.offset_m - view.floor.offset_m) <= settings_.body_height_tolerance_m &&
+          normal_cos >= std::cos(settings_.attitude_tolerance_rad))
         return &t;
-      }
     }
     return nullptr;
   }

@@ -172,6 +172,7 @@ class LocateMark final : public Skill {
     if (!settled) return SkillResult::running();
     const bool mapped = t.tick.perception.target && t.tick.perception.target->ok();
     if (mapped) last_mapped_m_ = t.tick.perception.target->point_m;
+    if (!mapped && t.tick.perception.target) not_mapped_why_ = t.tick.perception.target->reason;
     if (!poses_.empty() && !head_move_ && !t.tick.perception.detections.empty()) {
       // At one of the fixed poses: locate from here, no centring (the mapper may work only
       // there). Seen but not mapped elsewhere: go to the fixed pose nearest the mark (its floor
@@ -285,7 +286,9 @@ class LocateMark final : public Skill {
                       "frames: it lies outside the region the locate poses cover",
                       at_fixed_pose_->tilt_rad, at_fixed_pose_->pan_rad, at_fixed_pose_->nod_rad,
                       missed_);
-        return SkillResult::failed("unreachable", why);
+        return SkillResult::failed(
+            "unreachable",
+            why + (not_mapped_why_.empty() ? "" : " (the mapper: " + not_mapped_why_ + ")"));
       }
       if (last_mapped_m_) {
         // Mapped here before (e.g. before centring), not detected now: the head move may have
@@ -385,6 +388,7 @@ class LocateMark final : public Skill {
     hidden_by_.clear();
     tried_.clear();
     last_mapped_m_.reset();
+    not_mapped_why_.clear();
     mark_radius_m_ = 0.0;
     maps_off_poses_ = false;
   }
@@ -593,6 +597,7 @@ class LocateMark final : public Skill {
   std::string hidden_by_;  ///< what hid it last
   Eigen::Vector3d hidden_at_m_ = Eigen::Vector3d::Zero();  ///< where it was mapped then
   std::optional<Eigen::Vector3d> last_mapped_m_;  ///< the last mapped target of this activation
+  std::string not_mapped_why_;     ///< the mapper's reason the last time it did not map the mark
   bool maps_off_poses_ = false;    ///< the mapper mapped the mark away from the locate poses
   double mark_radius_m_ = 0.0;     ///< its estimated circumscribed radius (visible extent)
   std::vector<HeadAngles> tried_;  ///< head poses that saw the mark only partly hidden

@@ -266,7 +266,8 @@ class LocateMark final : public Skill {
     }
     if (mapped) {
       Sample sample{t.tick.perception.target->point_m, area_ratio, std::nullopt};
-      if (best_seen != nullptr) sample.detection = {best_seen->pixel_count, best_seen->centre_px};
+      if (best_seen != nullptr)
+        sample.detection = Seen{best_seen->pixel_count, best_seen->centre_px};
       window_.push_back(sample);
       if (static_cast<int>(window_.size()) > settings_.frames) window_.pop_front();
       missed_ = 0;
@@ -523,8 +524,8 @@ class LocateMark final : public Skill {
     int n = 0;
     for (const Sample& f : window_) {
       if (!f.detection) continue;
-      count += f.detection->first;
-      centre += f.detection->second;
+      count += f.detection->pixel_count;
+      centre += f.detection->centre_px;
       ++n;
     }
     if (n < 2) return std::nullopt;
@@ -533,8 +534,9 @@ class LocateMark final : public Skill {
     double count_off = 0.0, centre_off_px = 0.0;
     for (const Sample& f : window_) {
       if (!f.detection) continue;
-      count_off = std::max(count_off, std::fabs(f.detection->first - count) / std::max(count, 1.0));
-      centre_off_px = std::max(centre_off_px, (f.detection->second - centre).norm());
+      count_off =
+          std::max(count_off, std::fabs(f.detection->pixel_count - count) / std::max(count, 1.0));
+      centre_off_px = std::max(centre_off_px, (f.detection->centre_px - centre).norm());
     }
     const bool count_moves =
         settings_.steady_count_ratio > 0.0 && count_off > settings_.steady_count_ratio;
@@ -585,10 +587,14 @@ class LocateMark final : public Skill {
   skills::ReachPathRequest path_;
   /// One mapped frame of a look: its floor point, floor-area ratio to the mark's, and the
   /// detection's pixel count and centre (none when the frame came with no detection).
+  struct Seen {
+    int pixel_count;
+    Eigen::Vector2d centre_px;
+  };
   struct Sample {
     Eigen::Vector3d point_m;
     double area_ratio;
-    std::optional<std::pair<int, Eigen::Vector2d>> detection;
+    std::optional<Seen> detection;
   };
   std::deque<Sample> window_;  ///< the last `frames` mapped frames seen whole at this head pose
   std::optional<double> unsteady_since_s_;  ///< when window_ first held `frames` unsteady frames

@@ -102,13 +102,12 @@ class HoughShapeCore {
   std::vector<std::uint16_t> tmp_;
   cv::Mat channel_;  // evidence image computed from RGB
   cv::Mat blurred_;
-  cv::Rect roi_;   // the search region of the last frame
-  cv::Mat edges_;  // Canny edges of roi_
-  cv::Mat
-      near_colour_;  // the colour mask of roi_ grown by a pixel (the accepted mask with the gate)
-  cv::Mat closed_;   // edges with the frame border, dilated
-  cv::Mat region_;   // scratch for rasterising one shape
-  cv::Mat color_mask_;  // 1 where the mark colour test passes
+  cv::Rect roi_;         // the search region of the last frame
+  cv::Mat edges_;        // Canny edges of roi_
+  cv::Mat near_colour_;  // colour mask of roi_ grown by a pixel (gates the accepted mask)
+  cv::Mat closed_;       // edges with the frame border, dilated
+  cv::Mat region_;       // scratch for rasterising one shape
+  cv::Mat color_mask_;   // 1 where the mark colour test passes
   std::vector<cv::Vec4f> circles_;
   std::vector<int> row_hits_;
   std::vector<std::uint16_t> col_hits_;

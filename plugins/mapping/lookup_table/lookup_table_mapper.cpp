@@ -233,7 +233,7 @@ class LookupTableMapper final : public FloorMapper {
   in_view(const Table& t, const ViewGeometry& view, Eigen::Vector3d& point) const {
     const Eigen::Vector3d ray_cam = t.camera.axes.transpose() * (point - t.camera.position_m);
     const auto p = ray_floor_point(view, view.camera.axes * ray_cam);
-    if (!p) {  // cannot happen within the tolerances; kept a status, never a NaN
+    if (!p) {  // a ray the view's floor does not meet: a status, never a NaN
       point.setZero();
       return MappingStatus::above_horizon;
     }

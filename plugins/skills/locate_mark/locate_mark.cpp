@@ -585,12 +585,13 @@ class LocateMark final : public Skill {
   std::optional<JointTrajectory> head_move_;
   double head_move_s_ = 0.0;
   skills::ReachPathRequest path_;
-  /// One mapped frame of a look: its floor point, floor-area ratio to the mark's, and the
-  /// detection's pixel count and centre (none when the frame came with no detection).
+  /// A detection's pixel count and centre, as a look's frame saw it.
   struct Seen {
     int pixel_count;
     Eigen::Vector2d centre_px;
   };
+  /// One mapped frame of a look: its floor point, floor-area ratio to the mark's, and the
+  /// detection (none when the frame came with no detection).
   struct Sample {
     Eigen::Vector3d point_m;
     double area_ratio;

@@ -7,6 +7,7 @@
 #include <map>
 #include <set>
 #include <stdexcept>
+#include <utility>
 
 namespace pawprint::sim {
 
@@ -25,6 +26,12 @@ json percentile(std::vector<double> v, double p) {
 
 /// j[key], or null when absent.
 json field(const json& j, const char* key) { return j.contains(key) ? j[key] : json(); }
+
+/// The midpoint of a record's two front paws ({{x, y}, {x, y}}, world).
+std::pair<double, double> mid_paw(const json& paws) {
+  return {0.5 * (paws[0][0].get<double>() + paws[1][0].get<double>()),
+          0.5 * (paws[0][1].get<double>() + paws[1][1].get<double>())};
+}
 
 /// Breakdown keys of an episode: the floor, the lighting and the number of added distractors.
 std::string floor_key(const json& e) {
@@ -243,15 +250,6 @@ void complete_report(json& report, const Targets& targets) {
     // was located minus the zone's (median over the episodes), beside the offset the marks used.
     if (report.contains("zones") && report["zones"].contains(config.get<std::string>())) {
       const json& z = report["zones"][config.get<std::string>()];
-      std::vector<double> dx, dy;
-      for (const json& e : mine) {
-        const json f = field(e, "front_paws_at_locate_m");
-        if (!f.is_array() || !z.contains("front_contacts_mean_m")) continue;
-        dx.push_back(0.5 * (f[0][0].get<double>() + f[1][0].get<double>()) -
-                     z["front_contacts_mean_m"][0].get<double>());
-        dy.push_back(0.5 * (f[0][1].get<double>() + f[1][1].get<double>()) -
-                     z["front_contacts_mean_m"][1].get<double>());
-      }
       // Marks laid by the standing robot (mark_drawn_m): how far its front paws moved from where
       // they stood when it was laid to where they stood when it was located.
       std::vector<double> moved;
@@ -259,10 +257,21 @@ void complete_report(json& report, const Targets& targets) {
         const json f = field(e, "front_paws_at_locate_m");
         const json s = field(e, "front_paws_in_stance_m");
         if (!f.is_array() || !s.is_array() || !e.contains("mark_drawn_m")) continue;
-        moved.push_back(0.5 * std::hypot(f[0][0].get<double>() + f[1][0].get<double>() -
-                                             s[0][0].get<double>() - s[1][0].get<double>(),
-                                         f[0][1].get<double>() + f[1][1].get<double>() -
-                                             s[0][1].get<double>() - s[1][1].get<double>()));
+        const auto [fx, fy] = mid_paw(f);
+        const auto [sx, sy] = mid_paw(s);
+        moved.push_back(std::hypot(fx - sx, fy - sy));
+      }
+      // Else (marks placed from the planned stance) the offset the marks used against the one
+      // measured at locate.
+      std::vector<double> dx, dy;
+      if (moved.empty() && z.contains("front_contacts_mean_m")) {
+        for (const json& e : mine) {
+          const json f = field(e, "front_paws_at_locate_m");
+          if (!f.is_array()) continue;
+          const auto [fx, fy] = mid_paw(f);
+          dx.push_back(fx - z["front_contacts_mean_m"][0].get<double>());
+          dy.push_back(fy - z["front_contacts_mean_m"][1].get<double>());
+        }
       }
       if (!moved.empty()) {
         c["laid_mark_check"] = {

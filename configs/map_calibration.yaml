@@ -3,6 +3,7 @@
 #   pawprint locate --config configs/map_calibration.yaml IMAGE --head TILT,PAN,NOD
 #   pawprint map-accuracy --config configs/map_calibration.yaml --world WORLD --head TILT,PAN,NOD
 schema_version: 1
+mark: { shape: square, size_m: 0.04 }   # the floor check: locate says which detections can be the mark
 robot:
   description: robots/ers7.yaml
 pipeline:

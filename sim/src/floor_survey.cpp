@@ -11,6 +11,8 @@
 #include "pawprint/kinematics/camera_geometry.hpp"
 #include "pawprint/kinematics/robot_model.hpp"
 #include "pawprint/kinematics/stance.hpp"
+#include "pawprint/runtime/floor_check.hpp"
+#include "pawprint/runtime/self_occlusion.hpp"
 
 namespace pawprint::sim {
 namespace {
@@ -224,7 +226,7 @@ AccuracyReport measure_accuracy(FloorSurvey& survey, const FloorMapper& mapper, 
   const double y0 = std::min(shoulders[0].y(), shoulders[1].y()) - r;
   const double y1 = std::max(shoulders[0].y(), shoulders[1].y()) + r;
   AccuracyReport report;
-  std::vector<double> a, a_near, b, b_near;
+  std::vector<double> a, a_near, b, b_near, elongations, size_errors;
   const double radius = survey.target_size_m() / std::sqrt(2.0);  // a square's half-diagonal
   const long max_draws = 200L * options.samples + 1000;
   for (long draw = 0; draw < max_draws && report.placed < options.samples; ++draw) {
@@ -263,10 +265,23 @@ AccuracyReport measure_accuracy(FloorSurvey& survey, const FloorMapper& mapper, 
     CameraFrame cf;
     cf.image = frame;
     cf.head = view.head;
-    const auto found = detector->detect(cf, nullptr);
+    Image accepted;
+    auto found = detector->detect(cf, &accepted);
     if (found.empty()) {
       ++report.not_detected;
       continue;
+    }
+    if (options.mark != nullptr) {
+      if (accepted.empty()) accepted = Image::make(frame.width, frame.height, PixelFormat::mono8);
+      mark_self_occlusion(found, accepted, robot, survey.joints(), view.head);
+      Detection& d = found.front();
+      check_on_floor(d, mapper, view, *options.mark);
+      ++report.floor_checked;
+      report.floor_whole += d.floor.whole;
+      report.floor_plausible += d.floor.plausible;
+      if (!d.floor.plausible) report.floor_rejections.push_back(d.floor.why);
+      if (d.floor.from_outline) elongations.push_back(d.floor.elongation);
+      if (d.floor.whole) size_errors.push_back(std::fabs(d.floor.size_m - options.mark->size_m));
     }
     const FloorPoint fb = mapper.to_floor(found.front().centre_px, view);
     if (!fb.ok()) {
@@ -281,6 +296,8 @@ AccuracyReport measure_accuracy(FloorSurvey& survey, const FloorMapper& mapper, 
   report.true_pixel_near = stats(a_near);
   report.detected = stats(b);
   report.detected_near = stats(b_near);
+  report.floor_elongation = stats(elongations);
+  report.floor_size_error = stats(size_errors);
   return report;
 }
 

@@ -7,7 +7,7 @@ endforeach()
 pawprint_add_test(test_framework
   SOURCES fake_plugins.cpp registry_test.cpp params_test.cpp plugin_library_test.cpp
           config_errors_test.cpp pipeline_test.cpp scheduler_test.cpp simulator_commands_test.cpp
-          self_occlusion_test.cpp)
+          self_occlusion_test.cpp floor_check_test.cpp)
 add_dependencies(test_framework pawprint pawprint_example_plugin pawprint_test_lib_no_entry_point
                  pawprint_test_lib_wrong_api_version pawprint_test_lib_duplicate_name)
 # Build-folder paths only where they are used, so the other files compile alike in every build

@@ -2,6 +2,7 @@
 #include "fake_plugins.hpp"
 
 #include "pawprint/core/errors.hpp"
+#include "pawprint/core/floor_mapper.hpp"
 #include "pawprint/core/settings_schema.hpp"
 #include "pawprint/runtime/registry.hpp"
 
@@ -119,6 +120,22 @@ class TestRedDetector final : public Detector {
   void on_configure(const ParamSet&) override {}
 };
 
+// Maps pixel (u, v) to the floor point (u, v) millimetres, whatever the view: a floor seen
+// straight down at 1 mm per pixel (for the floor check, whose answers are then plain geometry).
+class TestFlatMapper final : public FloorMapper {
+ public:
+  static ParamSchema schema() { return {}; }
+  static const char* description() { return "test double: pixel (u, v) is floor (u, v) mm"; }
+  FloorPoint to_floor(const Eigen::Vector2d& pixel, const ViewGeometry&) const override {
+    FloorPoint f;
+    f.point_m = {pixel.x() / 1000.0, pixel.y() / 1000.0, 0.0};
+    return f;
+  }
+
+ protected:
+  void on_configure(const ParamSet&) override {}
+};
+
 class ThrowsInDetect final : public Detector {
  public:
   static ParamSchema schema() { return {}; }
@@ -217,6 +234,7 @@ class ClaimsSameJoint final : public Behavior {
 PAWPRINT_REGISTER_PLUGIN(pawprint::RobotBackend, pawprint::test::TestBackend, "test_backend");
 PAWPRINT_REGISTER_PLUGIN(pawprint::Detector, pawprint::test::TestRedDetector, "test_red");
 PAWPRINT_REGISTER_PLUGIN(pawprint::Detector, pawprint::test::ThrowsInDetect, "throws_in_detect");
+PAWPRINT_REGISTER_PLUGIN(pawprint::FloorMapper, pawprint::test::TestFlatMapper, "test_flat_mapper");
 PAWPRINT_REGISTER_PLUGIN(pawprint::Behavior, pawprint::test::ScriptedBehavior, "test_script");
 PAWPRINT_REGISTER_PLUGIN(pawprint::Behavior, pawprint::test::ThrowsInConfigure,
                          "throws_in_configure");

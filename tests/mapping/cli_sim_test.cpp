@@ -10,6 +10,7 @@
 #include "pawprint/kinematics/stance.hpp"
 #include "pawprint/lookup_table/table.hpp"
 #include "pawprint/sim/floor_survey.hpp"
+#include "pawprint/sim/simulator.hpp"
 #include "pawprint/vision/image_io.hpp"
 #include "tool_run.hpp"
 
@@ -46,6 +47,59 @@ TEST(MappingCli, LocateMapsTheRenderedMarkToWhereTheSupervisorPutIt) {
         << config << " " << p.transpose() << " vs " << truth.transpose();
   }
   fs::remove(png);
+}
+
+// A 40 mm mark and a 4 cm red ball in one rendered view: `locate --json` lists both with the floor
+// check's verdict (configs/map_calibration.yaml has a `mark:` model): the mark kept at its true
+// size, the ball rejected with the reason, and the exit status counts only the mark.
+TEST(MappingCli, LocateJsonGivesEachDetectionsFloorCheck) {
+  sim::World world = sim::default_world();
+  world.marks.clear();
+  world.distractors.clear();
+  sim::Mark mark;
+  mark.name = "mark";
+  mark.position_m = {0.27, 0.032};
+  mark.yaw_rad = 0.4;
+  world.marks.push_back(mark);
+  sim::Distractor ball;
+  ball.name = "ball";
+  ball.kind = sim::DistractorKind::ball;
+  ball.size_m = 0.04;
+  ball.colour = {0.85, 0.1, 0.1};
+  ball.position_m = {0.245, -0.03};
+  world.distractors.push_back(ball);
+  JointVector joints = test::robot()->default_posture();
+  set_head_angles(joints, HeadAngles{-1.0, 0.0, 0.0});
+  sim::SimOptions options;
+  options.camera_rate_hz = 0.0;
+  sim::Simulator simulator(test::robot(), world, options);
+  simulator.set_state(simulator.standing_pose(joints), joints);
+  const fs::path png =
+      fs::temp_directory_path() / ("pawprint_locate_ball_" + std::to_string(::getpid()) + ".png");
+  vision::write_image(png, simulator.render_head());
+  const ToolRun r = run_tool("locate --config " + kSource + "/configs/map_calibration.yaml " +
+                             png.string() + " --head=-1.0,0,0 --json");
+  fs::remove(png);
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto marks = nlohmann::json::parse(r.out)["marks"];
+  ASSERT_EQ(marks.size(), 2u) << r.out;
+  int kept = 0, rejected = 0;
+  for (const auto& m : marks) {
+    const auto& check = m["floor_check"];
+    const double y = m["point_m"][1].get<double>();
+    if (y > 0.0) {  // the mark, on the left
+      EXPECT_EQ(check["verdict"], "kept") << m;
+      EXPECT_NEAR(check["size_m"].get<double>(), 0.04, 0.002) << m;
+      ++kept;
+    } else {
+      EXPECT_EQ(check["verdict"], "rejected") << m;
+      EXPECT_FALSE(check["plausible"].get<bool>());
+      EXPECT_FALSE(check["why"].get<std::string>().empty());
+      ++rejected;
+    }
+  }
+  EXPECT_EQ(kept, 1);
+  EXPECT_EQ(rejected, 1);
 }
 
 TEST(MappingCli, BuildLutWritesATableOfThePose) {

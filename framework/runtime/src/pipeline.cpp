@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include "pawprint/core/errors.hpp"
@@ -15,8 +16,8 @@
 namespace pawprint {
 namespace {
 
-const std::vector<std::string> kTopLevelKeys{"schema_version", "plugins",  "robot",   "backend",
-                                             "scheduler",      "pipeline", "behavior"};
+const std::vector<std::string> kTopLevelKeys{"schema_version", "plugins",  "robot",    "backend",
+                                             "scheduler",      "pipeline", "behavior", "mark"};
 
 // One stage instance as written in the config, validated.
 struct Declaration {
@@ -34,6 +35,7 @@ struct Validated {
   SchedulerSettings scheduler;
   std::vector<Declaration> declarations;
   std::shared_ptr<const RobotModel> robot;
+  std::optional<MarkModel> mark;
 };
 
 bool snake_case(const std::string& s) {
@@ -81,6 +83,41 @@ void read_scheduler(const ConfigNode& node, SchedulerSettings& out) {
   out.realtime = p.get_bool("realtime");
   out.mark_lost_after_frames = static_cast<int>(p.get_int("mark_lost_after_frames"));
   out.max_ticks = static_cast<std::uint64_t>(p.get_int("max_ticks"));
+}
+
+// The `mark:` section (pawprint/core/mark_model.hpp).
+std::optional<MarkModel> read_mark(const ConfigNode& node) {
+  if (!node.present() || !node.expect_map()) return std::nullopt;
+  const auto open_unit = [](const char* what) {
+    return [what](const ConfigNode& n) {
+      if (auto x = n.as_number(); x && (*x <= 0.0 || *x >= 1.0)) {
+        n.error(fmt::format("{} must lie strictly between 0 and 1, got {}", what, *x));
+      }
+    };
+  };
+  ParamSchema schema;
+  schema.choice("shape", {"square", "disc", "any"}, "square",
+                "the mark's shape on the floor (any: judged by its area and elongation only)");
+  schema.number("size_m", 0.04, "a square's side or a disc's diameter").range(0.005, 1.0);
+  schema
+      .number("size_tolerance", 0.25,
+              "a detection seen whole is the mark if its size on the floor is within "
+              "size_m x (1 +- this); strictly between 0 and 1")
+      .range(0.0, 1.0)
+      .validate(open_unit("size_tolerance"));
+  schema
+      .number("max_elongation", 1.15,
+              "the most elongated floor outline that is the mark (1: a square or a disc), "
+              "times 1 + one pixel's floor length / size_m")
+      .range(1.0, 10.0);
+  const ParamSet p = validate_params(node, schema, "the mark model");
+  MarkModel m;
+  const std::string& shape = p.get_string("shape");
+  m.shape = shape == "disc" ? MarkShape::disc : shape == "any" ? MarkShape::any : MarkShape::square;
+  m.size_m = p.get_number("size_m");
+  m.size_tolerance = p.get_number("size_tolerance");
+  m.max_elongation = p.get_number("max_elongation");
+  return m;
 }
 
 void load_libraries(const ConfigNode& node) {
@@ -140,6 +177,7 @@ Validated validate(const ConfigNode& root) {
     }
   }
   read_scheduler(root["scheduler"], v.scheduler);
+  v.mark = read_mark(root["mark"]);
 
   if (const ConfigNode backend = root["backend"]; backend.present()) {
     if (auto d = read_instance(backend, RobotBackend::kStage)) v.declarations.push_back(*d);
@@ -228,6 +266,7 @@ std::unique_ptr<Pipeline> Pipeline::build(const ConfigNode& root, const Clock& c
   auto pipeline = std::unique_ptr<Pipeline>(new Pipeline(root.file()));
   pipeline->scheduler_ = v.scheduler;
   pipeline->robot_ = v.robot;
+  pipeline->mark_ = v.mark;
   const std::filesystem::path config_dir = root.file().empty()
                                                ? std::filesystem::path()
                                                : std::filesystem::path(root.file()).parent_path();
@@ -266,6 +305,11 @@ std::unique_ptr<Pipeline> Pipeline::build(const ConfigNode& root, const Clock& c
     pipeline->instances_.push_back({d.stage, d.instance, d.info->name, raw});
   }
   if (diagnostics.has_errors()) throw ConfigError(diagnostics);
+  if (pipeline->mark_ && pipeline->detector_ && !pipeline->detector_->reports_outline()) {
+    root["mark"].warning(
+        "the detection plugin reports no outline: the floor check judges its detections by "
+        "their size only, from their pixel counts (docs/detection.md, \"The floor check\")");
+  }
   for (const Diagnostic& item : diagnostics.items()) {
     if (item.severity != Diagnostic::Severity::warning) continue;
     spdlog::warn("{}", item.to_string());

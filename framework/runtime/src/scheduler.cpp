@@ -6,6 +6,7 @@
 
 #include "pawprint/core/errors.hpp"
 #include "pawprint/kinematics/camera_geometry.hpp"
+#include "pawprint/runtime/floor_check.hpp"
 #include "pawprint/runtime/self_occlusion.hpp"
 
 namespace pawprint {
@@ -98,11 +99,31 @@ BehaviorStatus Scheduler::tick() {
         } else {
           perception_.detections = detector->detect(*frame_, nullptr);
         }
-        events.marks_detected(perception_.detections, *frame_);
       } catch (const std::exception& e) {
         fault(instance_of(Detector::kStage), e.what());
         return status_;
       }
+      const FloorMapper* mapper = pipeline_.mapper();
+      std::optional<ViewGeometry> view;
+      try {
+        if (mapper != nullptr && view_geometry_ && !perception_.detections.empty()) {
+          view = view_geometry_(sensors, *frame_);
+        }
+        // With a mark model, every detection is held to it on the floor in one place
+        // (floor_check.hpp); the rejected ones are kept apart, with the reason.
+        if (const MarkModel* mark = pipeline_.mark_model(); mark != nullptr && view) {
+          std::vector<Detection> plausible;
+          for (Detection& d : perception_.detections) {
+            check_on_floor(d, *mapper, *view, *mark);
+            (d.floor.plausible ? plausible : perception_.rejected).push_back(std::move(d));
+          }
+          perception_.detections = std::move(plausible);
+        }
+      } catch (const std::exception& e) {
+        fault(instance_of(FloorMapper::kStage), e.what());
+        return status_;
+      }
+      events.marks_detected(perception_.detections, *frame_);
       if (!perception_.detections.empty()) {
         frames_without_mark_ = 0;
         if (!mark_visible_) {
@@ -114,14 +135,11 @@ BehaviorStatus Scheduler::tick() {
         mark_visible_ = false;
         events.mark_lost();
       }
-      const FloorMapper* mapper = pipeline_.mapper();
-      if (mapper != nullptr && view_geometry_ && !perception_.detections.empty()) {
+      if (view && !perception_.detections.empty()) {
         try {
-          if (auto view = view_geometry_(sensors, *frame_)) {
-            const Detection& best = perception_.detections.front();
-            perception_.target = mapper->to_floor(best.centre_px, *view);
-            if (perception_.target->ok()) events.target_mapped(*perception_.target, best);
-          }
+          const Detection& best = perception_.detections.front();
+          perception_.target = mapper->to_floor(best.centre_px, *view);
+          if (perception_.target->ok()) events.target_mapped(*perception_.target, best);
         } catch (const std::exception& e) {
           fault(instance_of(FloorMapper::kStage), e.what());
           return status_;

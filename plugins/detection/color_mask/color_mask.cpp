@@ -42,6 +42,7 @@ class ColorMaskDetector final : public Detector {
            "centroid of its region";
   }
 
+  bool reports_outline() const override { return true; }
   std::vector<Detection> detect(const CameraFrame& frame, Image* accepted_mask) override {
     if (!core_) throw PluginError("color_mask: detect() before configure()");
     try {

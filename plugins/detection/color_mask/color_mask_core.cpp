@@ -125,6 +125,8 @@ void ColorMaskCore::grow(const Window& window, Detection& out) {
     while (a > 0 && row[a - 1] == 1) --a;
     while (b < w - 1 && row[b + 1] == 1) ++b;
     for (int u = a; u <= b; ++u) row[u] = 2;
+    run_first_[seed.v] = std::min(run_first_[seed.v], a);
+    run_last_[seed.v] = std::max(run_last_[seed.v], b);
     const std::int64_t n = b - a + 1;
     sum_u += (static_cast<std::int64_t>(a) + b) * n / 2;
     sum_v += static_cast<std::int64_t>(seed.v) * n;
@@ -153,6 +155,16 @@ void ColorMaskCore::grow(const Window& window, Detection& out) {
   out.score = window.count;
   out.confidence = static_cast<double>(window.count) / (k * k);
   out.shape.clear();
+  // The outline: each row's first to last pixel of the region (a region with a gap in a row,
+  // a concave one, gets the gap's pixels inside its outline). Rows reset for the next region.
+  std::vector<int> first, last;
+  for (int v = box.v_min; v <= box.v_max; ++v) {
+    first.push_back(run_first_[v]);
+    last.push_back(run_last_[v]);
+    run_first_[v] = w;
+    run_last_[v] = -1;
+  }
+  out.outline_px = outline_of_row_runs(box.v_min, first, last);
 }
 
 std::vector<Detection> ColorMaskCore::detect(const Image& image, Image* accepted_mask) {
@@ -169,6 +181,8 @@ std::vector<Detection> ColorMaskCore::detect(const Image& image, Image* accepted
     height_ = image.height;
     mask_.assign(static_cast<std::size_t>(width_) * height_, 0);
     row_count_.assign(height_, 0);
+    run_first_.assign(height_, width_);
+    run_last_.assign(height_, -1);
     col_sum_.assign(width_, 0);
     prefix_.assign(width_ + 1, 0);
     win_.assign(width_, 0);

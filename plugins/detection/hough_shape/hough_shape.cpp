@@ -63,6 +63,7 @@ class HoughShapeDetector final : public Detector {
            "contours for squares (perspective trapezoids too), optional colour gate";
   }
 
+  bool reports_outline() const override { return true; }
   std::vector<Detection> detect(const CameraFrame& frame, Image* accepted_mask) override {
     if (!core_) throw PluginError("hough_shape: detect() before configure()");
     try {

@@ -327,11 +327,15 @@ bool HoughShapeCore::evaluate(const Image& image, const Candidate& c, Detection&
   // Pixel statistics of the visible shape, and its colour.
   std::int64_t n = 0, su = 0, sv = 0, coloured = 0;
   int u_min = w, v_min = h, u_max = -1, v_max = -1;
+  row_first_.assign(roi.height, roi.width);  // each row's first and last pixel, for the outline
+  row_last_.assign(roi.height, -1);
   for (int y = 0; y < roi.height; ++y) {
     const std::uint8_t* r = region_.ptr<std::uint8_t>(y);
     const std::uint8_t* col = color_mask_.ptr<std::uint8_t>(roi.y + y) + roi.x;
     for (int x = 0; x < roi.width; ++x) {
       if (!r[x]) continue;
+      row_first_[y] = std::min(row_first_[y], x);
+      row_last_[y] = x;
       ++n;
       su += x;
       sv += y;
@@ -383,7 +387,68 @@ bool HoughShapeCore::evaluate(const Image& image, const Candidate& c, Detection&
   out.confidence = std::clamp(quality * (settings_.color_gate ? color_fraction : 1.0), 0.0, 1.0);
   out.score = out.confidence * static_cast<double>(n);
   out.shape = c.shape;
+  out.outline_px = outline(roi, v_min, v_max);
   return true;
+}
+
+std::vector<Eigen::Vector2d> HoughShapeCore::outline(const cv::Rect& roi, int v_min, int v_max) {
+  const int w = color_mask_.cols;
+  const int h = color_mask_.rows;
+  // Rows of the image, first and last pixel: the shape's region (row_first_/row_last_ are its
+  // rows in roi) ...
+  std::vector<int> first(h, w), last(h, -1);
+  for (int y = v_min; y <= v_max; ++y) {
+    if (row_last_[y] < 0) continue;
+    first[roi.y + y] = roi.x + row_first_[y];
+    last[roi.y + y] = roi.x + row_last_[y];
+  }
+  int top = roi.y + v_min, bottom = roi.y + v_max;
+  if (settings_.color_gate) {
+    // ... and, with the colour gate, every mark-coloured pixel connected to its coloured pixels
+    // (8-connected, within the shape's box grown by its size): the floor check must see the
+    // whole red thing, e.g. a box's red sides below the square of its top face. Bounded, so a
+    // red carpet costs no more than a window.
+    const int gw = roi.width, gh = roi.height;
+    const cv::Rect window = cv::Rect(roi.x - gw, roi.y - gh, 3 * gw, 3 * gh) & cv::Rect(0, 0, w, h);
+    visited_.create(window.size(), CV_8UC1);
+    visited_.setTo(0);
+    flood_.clear();
+    for (int y = v_min; y <= v_max; ++y) {
+      const std::uint8_t* r = region_.ptr<std::uint8_t>(y);
+      for (int x = 0; x < roi.width; ++x) {
+        const int u = roi.x + x, v = roi.y + y;
+        if (r[x] && color_mask_.at<std::uint8_t>(v, u)) flood_.emplace_back(u, v);
+      }
+    }
+    for (const cv::Point& p : flood_) visited_.at<std::uint8_t>(p.y - window.y, p.x - window.x) = 1;
+    while (!flood_.empty()) {
+      const cv::Point p = flood_.back();
+      flood_.pop_back();
+      first[p.y] = std::min(first[p.y], p.x);
+      last[p.y] = std::max(last[p.y], p.x);
+      top = std::min(top, p.y);
+      bottom = std::max(bottom, p.y);
+      for (int dy = -1; dy <= 1; ++dy) {
+        for (int dx = -1; dx <= 1; ++dx) {
+          const cv::Point q(p.x + dx, p.y + dy);
+          if (!window.contains(q) || !color_mask_.at<std::uint8_t>(q.y, q.x)) continue;
+          std::uint8_t& seen = visited_.at<std::uint8_t>(q.y - window.y, q.x - window.x);
+          if (seen) continue;
+          seen = 1;
+          flood_.push_back(q);
+        }
+      }
+    }
+  }
+  // One run per row from its first to its last pixel; a row without any (not in a connected
+  // region) repeats the row above.
+  std::vector<int> f, l;
+  for (int v = top; v <= bottom; ++v) {
+    const bool empty = last[v] < 0;
+    f.push_back(empty ? f.back() : first[v]);
+    l.push_back(empty ? l.back() : last[v]);
+  }
+  return outline_of_row_runs(top, f, l);
 }
 
 std::uint8_t HoughShapeCore::pixel(const cv::Mat& in_roi, int x, int y) const {

@@ -4,9 +4,11 @@
 // (radians) and the robot standing in its default posture (--posture for another), or the reason
 // there is none.
 // `pawprint locate --config CONFIG IMAGE --head TILT,PAN,NOD [--json]`: the config's detection
-// stage on an image, then mapping of every detection's centre.
-// Exit 2 for bad input or config, 1 when there is no floor point (map) or no mark mapped
-// (locate), 0 otherwise.
+// stage on an image, as the scheduler runs it: the self-occlusion check, then, with a `mark:`
+// model, the floor check of every detection (its size and shape on the floor, and why it was
+// kept or rejected), then mapping of every detection's centre.
+// Exit 2 for bad input or config, 1 when there is no floor point (map) or no plausible mark
+// mapped (locate), 0 otherwise.
 #include <iostream>
 
 #include <fmt/format.h>
@@ -15,7 +17,9 @@
 #include "pawprint/core/clock.hpp"
 #include "pawprint/core/errors.hpp"
 #include "pawprint/kinematics/camera_geometry.hpp"
+#include "pawprint/runtime/floor_check.hpp"
 #include "pawprint/runtime/pipeline.hpp"
+#include "pawprint/runtime/self_occlusion.hpp"
 #include "pawprint/vision/image_io.hpp"
 
 namespace {
@@ -33,6 +37,8 @@ struct Options {
 
 struct Loaded {
   std::unique_ptr<Pipeline> pipeline;
+  std::shared_ptr<const RobotModel> robot;
+  JointVector joints{};
   ViewGeometry view;
 };
 
@@ -42,12 +48,16 @@ Loaded load(const Options& o, SimClock& clock) {
   if (l.pipeline->mapper() == nullptr) {
     throw cli::CommandExit{2, o.config + ": the config has no pipeline.mapping"};
   }
-  const auto robot = cli::robot_or_exit(*l.pipeline, o.config);
-  const JointVector joints = cli::posture_with_head(*robot, o.posture, o.head);
-  const HeadAngles head = head_angles(joints);
-  l.view = view_geometry(*robot, joints, head);
+  l.robot = cli::robot_or_exit(*l.pipeline, o.config);
+  l.joints = cli::posture_with_head(*l.robot, o.posture, o.head);
+  l.view = view_geometry(*l.robot, l.joints, head_angles(l.joints));
   l.pipeline->activate();
   return l;
+}
+
+// "kept" (the whole mark), "plausible" (may be the mark, not judged whole) or "rejected".
+std::string verdict(const FloorCheck& c) {
+  return c.whole ? "kept" : c.plausible ? "plausible" : "rejected";
 }
 
 nlohmann::json to_json(const FloorPoint& f) {
@@ -66,6 +76,28 @@ std::string to_text(const FloorPoint& f) {
                        f.point_m.z());
   }
   return fmt::format("no floor point: {} ({})", mapping_status_name(f.status), f.reason);
+}
+
+nlohmann::json to_json(const FloorCheck& c) {
+  nlohmann::json j = {{"verdict", verdict(c)}, {"plausible", c.plausible},
+                      {"whole", c.whole},      {"from_outline", c.from_outline},
+                      {"area_m2", c.area_m2},  {"size_m", c.size_m}};
+  if (c.from_outline) {
+    j["elongation"] = c.elongation;
+    j["corner_ratio"] = c.corner_ratio;
+    j["centre_m"] = {c.centre_m.x(), c.centre_m.y(), c.centre_m.z()};
+  }
+  if (!c.why.empty()) j["why"] = c.why;
+  return j;
+}
+
+std::string to_text(const FloorCheck& c) {
+  std::string out = fmt::format("floor check: {}, size {:.1f} mm", verdict(c), c.size_m * 1000.0);
+  if (c.from_outline) {
+    out += fmt::format(", elongation {:.2f}, corner ratio {:.3f}", c.elongation, c.corner_ratio);
+  }
+  if (!c.why.empty()) out += " (" + c.why + ")";
+  return out;
 }
 
 void map(const Options& o) {
@@ -97,21 +129,42 @@ void locate(const Options& o) {
     throw cli::CommandExit{1, e.what()};
   }
   frame.head = l.view.head;
-  const auto found = detector->detect(frame, nullptr);
+  Image accepted;
+  std::vector<Detection> found = detector->detect(frame, &accepted);
+  if (!found.empty()) {
+    if (accepted.empty() || accepted.format != PixelFormat::mono8) {
+      accepted = Image::make(frame.image.width, frame.image.height, PixelFormat::mono8);
+    }
+    mark_self_occlusion(found, accepted, *l.robot, l.joints, l.view.head);
+  }
+  const MarkModel* mark = l.pipeline->mark_model();
+  if (mark != nullptr) {
+    for (Detection& d : found) check_on_floor(d, *l.pipeline->mapper(), l.view, *mark);
+  }
   nlohmann::json list = nlohmann::json::array();
   bool any = false;
-  if (!o.json) std::cout << o.image << ": " << found.size() << " mark(s)\n";
+  if (!o.json) {
+    std::cout << o.image << ": " << found.size() << " detection(s)"
+              << (mark != nullptr ? "" : " (the config has no mark: model, so no floor check)")
+              << "\n";
+  }
   for (std::size_t i = 0; i < found.size(); ++i) {
-    const FloorPoint f = l.pipeline->mapper()->to_floor(found[i].centre_px, l.view);
-    any = any || f.ok();
+    const Detection& d = found[i];
+    const FloorPoint f = l.pipeline->mapper()->to_floor(d.centre_px, l.view);
+    any = any || (f.ok() && d.floor.plausible);
     if (o.json) {
       nlohmann::json j = to_json(f);
-      j["centre_px"] = {found[i].centre_px.x(), found[i].centre_px.y()};
-      j["confidence"] = found[i].confidence;
+      j["centre_px"] = {d.centre_px.x(), d.centre_px.y()};
+      j["confidence"] = d.confidence;
+      j["pixel_count"] = d.pixel_count;
+      j["partly_hidden"] = d.partly_hidden;
+      if (d.partly_hidden) j["hidden_by"] = d.hidden_by;
+      if (d.floor.checked) j["floor_check"] = to_json(d.floor);
       list.push_back(j);
     } else {
-      std::cout << fmt::format("  #{} centre ({:.2f}, {:.2f}) px: {}\n", i + 1,
-                               found[i].centre_px.x(), found[i].centre_px.y(), to_text(f));
+      std::cout << fmt::format("  #{} centre ({:.2f}, {:.2f}) px: {}\n", i + 1, d.centre_px.x(),
+                               d.centre_px.y(), to_text(f));
+      if (d.floor.checked) std::cout << "     " << to_text(d.floor) << "\n";
     }
   }
   if (o.json) cli::print_json({{"image", o.image}, {"marks", list}});

@@ -22,6 +22,7 @@
 
 #include "pawprint/core/floor_mapper.hpp"
 #include "pawprint/core/image.hpp"
+#include "pawprint/core/mark_model.hpp"
 #include "pawprint/core/types.hpp"
 #include "pawprint/kinematics/robot_model.hpp"
 #include "pawprint/sim/simulator.hpp"
@@ -44,12 +45,21 @@ struct AccuracyReport {
   int not_mapped_true = 0;      ///< true pixel, mapper status not ok
   int not_detected = 0;         ///< no detection in the rendered image
   int not_mapped_detected = 0;  ///< detected, mapper status not ok
+  /// With a mark model: the floor check (pawprint/runtime/floor_check.hpp) of the first detection
+  /// of each placed mark, after the self-occlusion check.
+  int floor_checked = 0;
+  int floor_whole = 0;      ///< judged the whole mark
+  int floor_plausible = 0;  ///< not rejected (whole, or partly hidden, or not judged)
+  std::vector<std::string> floor_rejections;  ///< why, for each rejected one
+  ErrorStats floor_elongation;  ///< of the marks judged from their outline (values, not metres)
+  ErrorStats floor_size_error;  ///< |size on the floor − the model's size|, metres
 };
 struct AccuracyOptions {
   int samples = 200;
   std::uint64_t seed = 1;
   double range_m = 0.40;  ///< marks within this floor distance of the nearer front shoulder
   double near_m = 0.25;   ///< the "near" statistics
+  const MarkModel* mark = nullptr;  ///< set: measure the floor check too
 };
 
 struct SurveySample {

@@ -55,6 +55,7 @@ void run(const Options& o) {
   opt.seed = o.seed;
   opt.range_m = o.range_m;
   opt.near_m = o.near_m;
+  opt.mark = pipeline->mark_model();
   const sim::AccuracyReport r = sim::measure_accuracy(survey, *mapper, pipeline->detector(), opt);
   pipeline->deactivate();
   if (o.json) {
@@ -65,7 +66,14 @@ void run(const Options& o) {
                      {"detected_near", to_json(r.detected_near)},
                      {"not_mapped_true", r.not_mapped_true},
                      {"not_detected", r.not_detected},
-                     {"not_mapped_detected", r.not_mapped_detected}});
+                     {"not_mapped_detected", r.not_mapped_detected},
+                     {"floor_check",
+                      {{"checked", r.floor_checked},
+                       {"whole", r.floor_whole},
+                       {"plausible", r.floor_plausible},
+                       {"elongation", to_json(r.floor_elongation)},
+                       {"size_error", to_json(r.floor_size_error)},
+                       {"rejections", r.floor_rejections}}}});
     return;
   }
   std::cout << fmt::format(
@@ -81,6 +89,16 @@ void run(const Options& o) {
   std::cout << fmt::format(
       "not mapped (true pixel): {}; not detected: {}; detected, not mapped: {}\n",
       r.not_mapped_true, r.not_detected, r.not_mapped_detected);
+  if (opt.mark != nullptr) {
+    std::cout << fmt::format(
+        "floor check (mark: model): {} checked, {} judged whole, {} plausible; elongation median "
+        "{:.3f}, p95 {:.3f}, max {:.3f}; size error of the whole ones median {:.1f} mm, p95 {:.1f} "
+        "mm\n",
+        r.floor_checked, r.floor_whole, r.floor_plausible, r.floor_elongation.median_m,
+        r.floor_elongation.p95_m, r.floor_elongation.max_m, 1e3 * r.floor_size_error.median_m,
+        1e3 * r.floor_size_error.p95_m);
+    for (const std::string& why : r.floor_rejections) std::cout << "  rejected: " << why << "\n";
+  }
 }
 
 void setup(CLI::App& app) {

@@ -12,6 +12,7 @@
 #include "pawprint/core/floor_mapper.hpp"
 #include "pawprint/core/joint_command.hpp"
 #include "pawprint/core/leg_solver.hpp"
+#include "pawprint/core/mark_model.hpp"
 #include "pawprint/core/plugin.hpp"
 #include "pawprint/core/robot_backend.hpp"
 
@@ -23,8 +24,11 @@ std::string_view behavior_status_name(BehaviorStatus status);
 /// This tick's perception results (computed by the scheduler before the behaviour is ticked).
 struct Perception {
   const CameraFrame* frame = nullptr;  ///< the frame captured this tick, or null
-  std::vector<Detection> detections;   ///< of that frame, best first
-  std::optional<FloorPoint> target;    ///< the best detection mapped to the floor
+  /// Of that frame, best first: the plausible ones (with a mark model, those the floor check
+  /// kept; without one, all).
+  std::vector<Detection> detections;
+  std::vector<Detection> rejected;   ///< those the floor check rejected (floor.why says why)
+  std::optional<FloorPoint> target;  ///< the best plausible detection's centre on the floor
 };
 
 /// Access to the configured stages, for behaviours that call them directly (e.g. a reach skill
@@ -37,6 +41,8 @@ class StageAccess {
   /// The reach instance named `instance` in the config (e.g. "left_front"), or null.
   virtual const LegSolver* leg_solver(const std::string& instance) const = 0;
   virtual std::vector<std::string> leg_solver_names() const = 0;
+  /// The config's mark model (its `mark:` section), or null if it has none.
+  virtual const MarkModel* mark_model() const { return nullptr; }
 };
 
 class Blackboard;  // pawprint/core/blackboard.hpp

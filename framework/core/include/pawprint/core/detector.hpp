@@ -20,6 +20,26 @@ struct PixelBox {
   int v_max = -1;
 };
 
+/// What the floor check (pawprint/runtime/floor_check.hpp) made of a detection: its outline mapped
+/// to the floor and held to the config's mark model (pawprint/core/mark_model.hpp). Filled by the
+/// scheduler, for every detector, when the config has a `mark:` section.
+struct FloorCheck {
+  bool checked = false;       ///< false: no check ran (no mark model, mapper or view)
+  bool plausible = true;      ///< may be the mark: not rejected by its size or shape on the floor
+  bool whole = false;         ///< the whole mark: size and shape judged and within the model
+  bool from_outline = false;  ///< judged from the detector's outline (else from its pixel count)
+  /// Centroid of the outline's floor polygon (body frame); valid when the outline was mapped.
+  Eigen::Vector3d centre_m = Eigen::Vector3d::Zero();
+  double area_m2 = 0.0;  ///< area on the floor
+  double size_m =
+      0.0;  ///< the model shape's size of that area (a square's side, a disc's diameter)
+  double elongation = 0.0;  ///< sqrt of the floor polygon's principal second moments' ratio (≥ 1)
+  /// Farthest outline point from the centroid over sqrt(area): 0.707 for a square, 0.564 for a
+  /// disc.
+  double corner_ratio = 0.0;
+  std::string why;  ///< why not plausible, or why not judged whole; empty for a whole mark
+};
+
 struct Detection {
   Eigen::Vector2d centre_px{0.0, 0.0};  ///< sub-pixel centre of the mark (u right, v down)
   PixelBox box;                         ///< bounding box of the mark's accepted pixels
@@ -33,7 +53,19 @@ struct Detection {
   bool partly_hidden = false;
   /// What hides it: "robot: <shape name>" (e.g. "robot: lf_paw") or "image edge"; empty if none.
   std::string hidden_by;
+  /// The accepted region's outline: a closed polygon (either orientation, last vertex joined to
+  /// the first) on pixel edges, e.g. (u - 0.5, v - 0.5) for the top-left corner of pixel (u, v);
+  /// empty if the detector does not report one (Detector::reports_outline()).
+  std::vector<Eigen::Vector2d> outline_px;
+  FloorCheck floor;  ///< filled by the scheduler (see FloorCheck)
 };
+
+/// The outline of a region that is one run of pixels per row: rows v_first, v_first + 1, ...
+/// spanning u = first[i] .. last[i] (inclusive). The polygon follows the runs' left ends down and
+/// their right ends up, with a vertex only where a run's end moves. For detectors filling
+/// Detection::outline_px.
+std::vector<Eigen::Vector2d> outline_of_row_runs(int v_first, const std::vector<int>& first,
+                                                 const std::vector<int>& last);
 
 class Detector : public Plugin {
  public:
@@ -45,6 +77,9 @@ class Detector : public Plugin {
   /// If `accepted_mask` is not null it is filled with a mono8 image of the frame's size: 255 where
   /// a pixel passed the detector's colour/edge test, 0 elsewhere (for tuning by eye).
   virtual std::vector<Detection> detect(const CameraFrame& frame, Image* accepted_mask) = 0;
+  /// True if detect() fills every Detection's outline_px. Without an outline the floor check
+  /// judges a detection only by its size, from its pixel count (a warning at load says so).
+  virtual bool reports_outline() const { return false; }
 };
 
 }  // namespace pawprint

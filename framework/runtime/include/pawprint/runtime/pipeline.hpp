@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -54,6 +55,7 @@ class Pipeline final : public StageAccess {
   /// Every instance in activation order (backend, detection, mapping, reach..., behaviour).
   std::vector<StageInstance> instances() const;
   std::shared_ptr<const RobotModel> robot() const { return robot_; }
+  const MarkModel* mark_model() const override { return mark_ ? &*mark_ : nullptr; }
   /// The warnings of the load (e.g. an unreachable state in a behaviour definition); they are
   /// also logged when the pipeline is built.
   const std::vector<Diagnostic>& warnings() const { return warnings_; }
@@ -75,6 +77,7 @@ class Pipeline final : public StageAccess {
   std::filesystem::path config_file_;
   SchedulerSettings scheduler_;
   std::shared_ptr<const RobotModel> robot_;
+  std::optional<MarkModel> mark_;
   std::unique_ptr<RobotBackend> backend_;
   std::unique_ptr<Detector> detector_;
   std::unique_ptr<FloorMapper> mapper_;

@@ -71,6 +71,7 @@ class ColorMaskCore {
   // Scratch, reused from frame to frame.
   std::vector<std::uint8_t> mask_;  // 0 rejected, 1 accepted, 2 accepted and already in a mark
   std::vector<int> row_count_;      // pixels with mask value 1 per row
+  std::vector<int> run_first_, run_last_;  // grow(): the region's first and last pixel per row
   std::vector<std::uint16_t> col_sum_;
   std::vector<std::uint32_t> prefix_;
   std::vector<std::uint32_t> win_;

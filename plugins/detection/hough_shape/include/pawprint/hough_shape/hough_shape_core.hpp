@@ -95,6 +95,9 @@ class HoughShapeCore {
   void blur(const cv::Mat& in, cv::Mat& out);
   /// A pixel of an image covering roi_ (0 outside it), by frame coordinates.
   std::uint8_t pixel(const cv::Mat& in_roi, int x, int y) const;
+  // The outline of the shape evaluate() accepted (its rows v_min..v_max in roi), with the colour
+  // gate grown by the mark-coloured pixels connected to it (Detection::outline_px).
+  std::vector<Eigen::Vector2d> outline(const cv::Rect& roi, int v_min, int v_max);
 
   HoughShapeSettings settings_;
   vision::CompiledMarkColor color_;
@@ -112,6 +115,9 @@ class HoughShapeCore {
   std::vector<int> row_hits_;
   std::vector<std::uint16_t> col_hits_;
   std::vector<std::vector<cv::Point>> contours_;
+  std::vector<int> row_first_, row_last_;  // evaluate(): the region's first and last pixel per row
+  cv::Mat visited_;                        // outline(): pixels the colour flood has reached
+  std::vector<cv::Point> flood_;           // outline(): the flood's stack
   std::vector<cv::Vec4i> hierarchy_;
 };
 

@@ -1,0 +1,40 @@
+// SPDX-License-Identifier: Apache-2.0
+// The physical mark a behaviour looks for, from the config's `mark:` section: its shape and its
+// size on the floor, with tolerances. One home for what "the mark" is: the floor check
+// (pawprint/runtime/floor_check.hpp) holds every detection to it, skills read it through
+// StageAccess::mark_model(). SI units (metres).
+#pragma once
+
+#include <string_view>
+
+namespace pawprint {
+
+enum class MarkShape {
+  square,  ///< a square of side size_m, at any yaw
+  disc,    ///< a disc of diameter size_m
+  any,     ///< any compact flat shape with the area of a size_m square
+};
+std::string_view mark_shape_name(MarkShape shape);
+
+struct MarkModel {
+  MarkShape shape = MarkShape::square;
+  double size_m = 0.04;
+  /// A detection seen whole is the mark if its size on the floor is within size_m × (1 ± this).
+  double size_tolerance = 0.25;
+  /// ... and if its floor outline is no more elongated than this (sqrt of the ratio of its
+  /// principal second moments; 1 for a square or a disc) times 1 + one pixel's floor length over
+  /// size_m. A 3-D object's outline mapped to the floor is stretched away from the camera.
+  double max_elongation = 1.15;
+  /// The corner ratio (farthest outline point from the centroid over sqrt(area)) that divides a
+  /// square (0.707) from a disc (0.564), for shape square and disc.
+  double square_disc_corner_ratio = 0.635;
+
+  /// The floor area of the mark.
+  double area_m2() const;
+  /// The model shape's size of a floor area: a square's side, a disc's diameter.
+  double size_of_area(double area_m2) const;
+  /// The radius of the smallest disc holding the mark at any yaw (a square's half diagonal).
+  double circumradius_m() const;
+};
+
+}  // namespace pawprint

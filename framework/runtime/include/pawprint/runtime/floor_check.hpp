@@ -1,0 +1,48 @@
+// SPDX-License-Identifier: Apache-2.0
+// The floor check: the one place that decides whether a detection can be the mark, for every
+// detector and every mapper. The detection's outline is mapped to the floor through the
+// configured mapper and measured there (area, elongation, corners), then held to the config's
+// mark model (pawprint/core/mark_model.hpp). A flat mark maps to its true shape; a 3-D object
+// (a ball, a box, a cup) maps to a shape stretched away from the camera, and a red region of the
+// wrong size to the wrong area. The scheduler calls it after Detector::detect and the
+// self-occlusion check; `pawprint locate` prints its verdicts.
+//
+// The rule, in order (FloorCheck::why says which part decided):
+// * outline not all mapped (e.g. a table-based mapper away from its poses): plausible, not whole;
+// * partly hidden (Detection::partly_hidden): plausible unless larger than the mark; not whole;
+// * size outside size_m × (1 ± size_tolerance): not plausible;
+// * elongation above max_elongation × (1 + one pixel's floor length / size_m): not plausible
+//   (the limit grows where one pixel covers much of the mark);
+// * shape square (disc) with a corner ratio below (above) square_disc_corner_ratio: not
+//   plausible;
+// * otherwise the whole mark.
+// A detector without an outline (Detector::reports_outline() false) is judged by the fallback
+// rule: its area is its pixel count times the floor area of one pixel at its centre, and only
+// the size is judged.
+#pragma once
+
+#include <vector>
+
+#include "pawprint/core/detector.hpp"
+#include "pawprint/core/floor_mapper.hpp"
+#include "pawprint/core/geometry.hpp"
+#include "pawprint/core/mark_model.hpp"
+
+namespace pawprint {
+
+/// Fills `detection.floor`.
+void check_on_floor(Detection& detection, const FloorMapper& mapper, const ViewGeometry& view,
+                    const MarkModel& model);
+
+/// Area, centroid, elongation and corner ratio of a floor polygon: the measurements the check
+/// judges, for points on one plane with normal `normal` (body frame).
+struct FloorShapeMeasure {
+  double area_m2 = 0.0;
+  Eigen::Vector3d centre_m = Eigen::Vector3d::Zero();
+  double elongation = 0.0;
+  double corner_ratio = 0.0;
+};
+FloorShapeMeasure measure_floor_polygon(const std::vector<Eigen::Vector3d>& points_m,
+                                        const Eigen::Vector3d& normal);
+
+}  // namespace pawprint

@@ -33,11 +33,8 @@ states:
       # no locate_poses_rad: with lookup tables, their poses (the mapper's fixed_head_poses)
       lift_m: 0.03                  # the reach path it checks; reach_paw executes it (blackboard reach.path)
       press_m: 0.002
-      # only detections the size of the whole 40 mm mark are averaged: a part's centre is not the
-      # mark's (eval: clean marks 0.86-1.30 of its floor area; a colour mask's parts 0.11, 0.38)
-      mark_size_m: 0.04
-      min_area_ratio: 0.6
-      max_area_ratio: 1.6
+      # only detections the floor check judged the whole mark are averaged (the configs' mark:
+      # model): a part's centre is not the mark's
     timeout_s: 15
     max_visits: 3                   # a mark the sweep sees but locate keeps losing would loop search <-> locate
     after_max_visits: { finish: lost }   # to the episode's time limit; give up: seen, but could not be located
@@ -62,9 +59,6 @@ states:
       margin_m: 0.015
       lift_m: 0.03
       press_m: 0.002
-      mark_size_m: 0.04
-      min_area_ratio: 0.6
-      max_area_ratio: 1.6
       keep_paw: true
     timeout_s: 8                    # max_unsteady_s (5 s) and the frames
     transitions:

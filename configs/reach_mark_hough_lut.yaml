@@ -19,6 +19,7 @@ backend:
   params:
     world: worlds/reach_mark.yaml
     third_person_px: [320, 240]   # the contact sheet's third-person view
+mark: { shape: square, size_m: 0.04 }   # the mark the behaviour looks for (docs/detection.md, "The floor check")
 pipeline:
   detection: { plugin: hough_shape }
   mapping:

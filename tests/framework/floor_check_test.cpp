@@ -74,8 +74,8 @@ TEST(FloorPolygon, ARectangleOnATiltedFloorHasItsSidesRatio) {
   const Eigen::Vector3d e1 = Eigen::Vector3d::UnitX();
   const Eigen::Vector3d e2 = n.cross(e1);
   std::vector<Eigen::Vector3d> pts;
-  for (const auto& c : {Eigen::Vector2d(0, 0), Eigen::Vector2d(0.06, 0), Eigen::Vector2d(0.06, 0.02),
-                        Eigen::Vector2d(0, 0.02)}) {
+  for (const auto& c : {Eigen::Vector2d(0, 0), Eigen::Vector2d(0.06, 0),
+                        Eigen::Vector2d(0.06, 0.02), Eigen::Vector2d(0, 0.02)}) {
     pts.push_back(Eigen::Vector3d(0.1, 0.0, -0.1) + c.x() * e1 + c.y() * e2);
   }
   const FloorShapeMeasure m = measure_floor_polygon(pts, n);
@@ -86,7 +86,8 @@ TEST(FloorPolygon, ARectangleOnATiltedFloorHasItsSidesRatio) {
 
 TEST(FloorPolygon, ADiscsCornerRatioIsOneOverRootPi) {
   std::vector<Eigen::Vector2d> disc;
-  for (int i = 0; i < 720; ++i) disc.emplace_back(0.02 * std::cos(i * kPi / 360), 0.02 * std::sin(i * kPi / 360));
+  for (int i = 0; i < 720; ++i)
+    disc.emplace_back(0.02 * std::cos(i * kPi / 360), 0.02 * std::sin(i * kPi / 360));
   const FloorShapeMeasure m = measure_floor_polygon(on_floor(disc), Eigen::Vector3d::UnitZ());
   // A regular 720-gon of circumradius r: area 360 r² sin(2π/720), corner ratio r / sqrt(area),
   // within 2e-5 of a disc's 1/sqrt(π).
@@ -217,7 +218,9 @@ TEST(FloorCheck, TheSchedulerKeepsRejectedDetectionsApart) {
   for (const double size_m : {0.012, 0.04}) {
     const std::string config =
         "backend: { plugin: test_backend }\n"
-        "mark: { size_m: " + std::to_string(size_m) + " }\n"
+        "mark: { size_m: " +
+        std::to_string(size_m) +
+        " }\n"
         "pipeline:\n"
         "  detection: { plugin: test_red }\n"
         "  mapping: { plugin: test_flat_mapper }\n"

@@ -108,9 +108,12 @@ struct Thing {
 TEST(FloorCheck, RenderedBallsAndBoxesAreRejected) {
   const MarkModel mark;
   const std::vector<Thing> things{
-      {DistractorKind::ball, 0.03, {0.85, 0.1, 0.1}},  {DistractorKind::ball, 0.04, {0.85, 0.1, 0.1}},
-      {DistractorKind::ball, 0.05, {1.0, 0.3, 0.05}},  {DistractorKind::box, 0.03, {0.85, 0.1, 0.1}},
-      {DistractorKind::box, 0.04, {0.85, 0.1, 0.1}},   {DistractorKind::box, 0.045, {1.0, 0.3, 0.05}},
+      {DistractorKind::ball, 0.03, {0.85, 0.1, 0.1}},
+      {DistractorKind::ball, 0.04, {0.85, 0.1, 0.1}},
+      {DistractorKind::ball, 0.05, {1.0, 0.3, 0.05}},
+      {DistractorKind::box, 0.03, {0.85, 0.1, 0.1}},
+      {DistractorKind::box, 0.04, {0.85, 0.1, 0.1}},
+      {DistractorKind::box, 0.045, {1.0, 0.3, 0.05}},
   };
   const auto robot = test::ers7();
   const PinholeIntrinsics& k = robot->camera().intrinsics();
@@ -126,7 +129,8 @@ TEST(FloorCheck, RenderedBallsAndBoxesAreRejected) {
     const ViewGeometry view = view_geometry(*robot, q, head);
     for (double v : {0.3, 0.6, 0.85}) {
       for (double u : {0.25, 0.5, 0.75}) {
-        const Eigen::Vector3d ray = view.camera.axes * pixel_ray(k, {u * k.width_px, v * k.height_px});
+        const Eigen::Vector3d ray =
+            view.camera.axes * pixel_ray(k, {u * k.width_px, v * k.height_px});
         const double down = -view.floor.normal.dot(ray);
         if (down <= 1e-3) continue;
         const double t =
@@ -166,9 +170,9 @@ TEST(FloorCheck, RenderedBallsAndBoxesAreRejected) {
               if (det.floor.plausible) {
                 ADD_FAILURE() << (i == 0 ? "color_mask" : "hough_shape") << " kept a "
                               << (thing.kind == DistractorKind::ball ? "ball" : "box") << " of "
-                              << thing.size_m << " m at (" << p.x() << ", " << p.y()
-                              << "): size " << det.floor.size_m << " m, elongation "
-                              << det.floor.elongation << ", corner ratio " << det.floor.corner_ratio;
+                              << thing.size_m << " m at (" << p.x() << ", " << p.y() << "): size "
+                              << det.floor.size_m << " m, elongation " << det.floor.elongation
+                              << ", corner ratio " << det.floor.corner_ratio;
               }
               closest = std::min(closest, det.floor.elongation);
             }
@@ -177,8 +181,9 @@ TEST(FloorCheck, RenderedBallsAndBoxesAreRejected) {
       }
     }
   }
-  std::printf("judged %d (color_mask), %d (hough_shape); rejected %d, %d; the least elongated %.3f\n",
-              judged[0], judged[1], rejected[0], rejected[1], closest);
+  std::printf(
+      "judged %d (color_mask), %d (hough_shape); rejected %d, %d; the least elongated %.3f\n",
+      judged[0], judged[1], rejected[0], rejected[1], closest);
   for (int i = 0; i < 2; ++i) {
     EXPECT_GE(judged[i], 40) << i;
     EXPECT_EQ(rejected[i], judged[i]) << "detector " << i;

@@ -441,72 +441,55 @@ TEST(LocateMark, AveragesTheMappedFramesAndWritesTheBlackboard) {
   EXPECT_EQ(h.blackboard.get(skills::key::kSolver), "right_front");
 }
 
-// Only detections the size of the whole mark are averaged (min_area_ratio, max_area_ratio): the
-// centre of a part of the mark (a colour mask that accepted only some of it, as on a dim wood
-// floor in the eval: located 24 mm off, and the paw sent there claimed success) is not its centre.
-// The whole mark's pixel area here is independent of locate_mark's estimate: the 40 mm square's
-// corners projected through the camera, and the polygon's area.
-TEST(LocateMark, AveragesOnlyDetectionsTheSizeOfTheWholeMark) {
+// Only detections the floor check judged the whole mark are averaged (the config's mark: model;
+// the scheduler sets the verdict, runtime/floor_check.hpp): the centre of a part of the mark (a
+// colour mask that accepted only some of it, as on a dim wood floor in the eval: located 24 mm
+// off, and the paw sent there claimed success) is not its centre. A region the check could not
+// judge (its outline not all on the mapped floor) is looked at from another pose; without a
+// check (no mark: section) every plausible detection is averaged.
+TEST(LocateMark, AveragesOnlyDetectionsTheFloorCheckJudgedWhole) {
   JointVector q = reach_stance();
   const Eigen::Vector3d centre = near_paw(Leg::RF, 0.01, -0.005);
   set_head_angles(q, locate_mark::look_at(*model(), centre, head_angles(q), -0.2));  // aimed at it
-  const ViewGeometry view = view_geometry(*model(), q, head_angles(q));
-  std::vector<Eigen::Vector2d> corners;
-  for (const auto& [dx, dy] :
-       {std::pair{0.02, 0.02}, {-0.02, 0.02}, {-0.02, -0.02}, {0.02, -0.02}}) {
-    const Eigen::Vector3d p_cam = view.camera.axes.transpose() *
-                                  (centre + Eigen::Vector3d(dx, dy, 0.0) - view.camera.position_m);
-    const auto px = project(model()->camera().intrinsics(), p_cam);
-    ASSERT_TRUE(px);
-    corners.push_back(*px);
-  }
-  double area_px = 0.0;  // shoelace
-  for (std::size_t i = 0; i < 4; ++i) {
-    const Eigen::Vector2d& a = corners[i];
-    const Eigen::Vector2d& b = corners[(i + 1) % 4];
-    area_px += 0.5 * (a.x() * b.y() - b.x() * a.y());
-  }
-  area_px = std::fabs(area_px);
-  ASSERT_GT(area_px, 50.0);
-  const std::map<std::string, ParamValue> checked = {{"frames", std::int64_t{3}},
-                                                     {"centre_tolerance_px", 0.0},
-                                                     {"max_view_changes", std::int64_t{0}},
-                                                     {"min_area_ratio", 0.6},
-                                                     {"max_area_ratio", 1.6}};
-  // Locates a mark detected with `share` of the whole mark's pixels.
-  const auto locate = [&](double share, const std::map<std::string, ParamValue>& params) {
+  const std::map<std::string, ParamValue> params = {{"frames", std::int64_t{3}},
+                                                    {"centre_tolerance_px", 0.0},
+                                                    {"max_view_changes", std::int64_t{0}}};
+  // Locates a mark whose detection carries `floor` (sizes 39.0, 40.5, 41.0 mm in turn).
+  const auto locate = [&](FloorCheck floor) {
     Harness h(q);
     auto skill = make_skill("locate_mark", params);
     CameraFrame frame;
-    return h.run(*skill, 20, [&](int) {
+    return h.run(*skill, 20, [&](int i) {
       h.perception = Perception{};
       h.perception.frame = &frame;
       Detection d;
-      d.pixel_count = static_cast<int>(std::lround(share * area_px));
+      d.pixel_count = 400;
+      d.floor = floor;
+      d.floor.size_m = 0.039 + 0.001 * (i % 3 == 0 ? 0.0 : i % 3 == 1 ? 1.5 : 2.0);
       h.perception.detections = {d};
       FloorPoint p;
       p.point_m = centre;
       h.perception.target = p;
     });
   };
-  const SkillResult whole = locate(1.0, checked);
-  EXPECT_EQ(whole.status, BehaviorStatus::succeeded) << whole.reason;
-  // locate_mark's estimate of the area agrees with the projection within 10 %.
-  double lo = 0.0, hi = 0.0;
-  ASSERT_EQ(std::sscanf(whole.reason.c_str() + whole.reason.find("floor area "),
-                        "floor area %lf..%lf", &lo, &hi),
-            2)
-      << whole.reason;
-  EXPECT_NEAR(lo, 1.0, 0.1) << whole.reason;
-  EXPECT_NEAR(hi, 1.0, 0.1) << whole.reason;
-  for (const double share : {0.3, 2.5}) {
-    const SkillResult r = locate(share, checked);
-    EXPECT_EQ(r.outcome, "unreachable") << share << ": " << r.reason;
-    EXPECT_NE(r.reason.find("not the size of a whole mark"), std::string::npos) << r.reason;
-  }
-  // Without the check (the defaults), a part is averaged.
-  const SkillResult part = locate(0.3, {{"frames", std::int64_t{3}}, {"centre_tolerance_px", 0.0}});
-  EXPECT_EQ(part.status, BehaviorStatus::succeeded) << part.reason;
+  FloorCheck whole;
+  whole.checked = whole.whole = whole.from_outline = true;
+  const SkillResult r = locate(whole);
+  EXPECT_EQ(r.status, BehaviorStatus::succeeded) << r.reason;
+  EXPECT_NE(r.reason.find("(39.0..41.0 mm on the floor)"), std::string::npos) << r.reason;
+
+  FloorCheck not_judged;
+  not_judged.checked = true;
+  not_judged.why = "its outline is not all mapped to the floor (out_of_range)";
+  const SkillResult part = locate(not_judged);
+  EXPECT_EQ(part.outcome, "unreachable") << part.reason;
+  EXPECT_NE(part.reason.find("not judged the whole mark (its outline is not all mapped"),
+            std::string::npos)
+      << part.reason;
+
+  const SkillResult unchecked = locate(FloorCheck{});
+  EXPECT_EQ(unchecked.status, BehaviorStatus::succeeded) << unchecked.reason;
+  EXPECT_EQ(unchecked.reason.find("on the floor"), std::string::npos) << unchecked.reason;
 }
 
 // Only frames whose detection holds still are averaged (steady_count_ratio, steady_centre_px): in

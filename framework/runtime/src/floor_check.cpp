@@ -6,8 +6,8 @@
 #include <optional>
 #include <string>
 
-#include <Eigen/Eigenvalues>
 #include <fmt/format.h>
+#include <Eigen/Eigenvalues>
 
 namespace pawprint {
 
@@ -51,9 +51,9 @@ FloorShapeMeasure measure_floor_polygon(const std::vector<Eigen::Vector3d>& poin
   const double ixy = sxy / 24.0 - area * cx * cy;
   Eigen::Matrix2d inertia;
   inertia << ixx, ixy, ixy, iyy;
-  const Eigen::Vector2d lambda = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(
-                                     inertia / area, Eigen::EigenvaluesOnly)
-                                     .eigenvalues();  // ascending
+  const Eigen::Vector2d lambda =
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(inertia / area, Eigen::EigenvaluesOnly)
+          .eigenvalues();  // ascending
   m.area_m2 = std::fabs(area);
   m.centre_m = origin + cx * e1 + cy * e2;
   m.elongation = lambda(0) > 0.0 ? std::sqrt(lambda(1) / lambda(0)) : 1e9;
@@ -121,9 +121,9 @@ void check_on_floor(Detection& detection, const FloorMapper& mapper, const ViewG
     f.area_m2 = pixel->area_m2 * detection.pixel_count;
   }
   f.size_m = model.size_of_area(f.area_m2);
-  const std::string size_text = fmt::format("its size on the floor {} (the mark {} ± {:.0f} %)",
-                                            mm(f.size_m), mm(model.size_m),
-                                            model.size_tolerance * 100.0);
+  const std::string size_text =
+      fmt::format("its size on the floor {} (the mark {} ± {:.0f} %)", mm(f.size_m),
+                  mm(model.size_m), model.size_tolerance * 100.0);
   if (detection.partly_hidden) {
     if (f.size_m > hi) {
       f.plausible = false;
@@ -144,7 +144,8 @@ void check_on_floor(Detection& detection, const FloorMapper& mapper, const ViewG
   }
   // An outline on the pixel grid is up to a pixel longer or shorter than the mark: far away, where
   // one pixel covers much of the mark, that alone elongates it. The limit grows by that share.
-  const double elongation_limit = model.max_elongation * (1.0 + pixel->longer_side_m / model.size_m);
+  const double elongation_limit =
+      model.max_elongation * (1.0 + pixel->longer_side_m / model.size_m);
   if (f.elongation > elongation_limit) {
     f.plausible = false;
     f.why = fmt::format(

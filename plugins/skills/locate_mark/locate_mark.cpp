@@ -54,9 +54,6 @@ struct LocateMarkSettings {
   double lift_m = 0.03;
   double press_m = 0.002;
   int max_view_changes = 4;
-  double mark_size_m = 0.04;
-  double min_area_ratio = 0.0;  ///< 0: off
-  double max_area_ratio = 0.0;  ///< 0: off
   double steady_count_ratio = 0.02;
   double steady_centre_px = 0.3;
   double max_unsteady_s = 5.0;
@@ -102,21 +99,6 @@ class LocateMark final : public Skill {
               "head poses tried after the mark was seen partly hidden, before outcome "
               "unreachable (bounds the time locate takes: each costs a head move and frames)")
         .range(0, 50);
-    s.number("mark_size_m", &S::mark_size_m,
-             "side of the square mark (a disc's diameter): its floor area, the side squared, is "
-             "what max_area_ratio compares a detection with")
-        .range(0.005, 0.5);
-    s.number("min_area_ratio", &S::min_area_ratio,
-             "a frame whose detection covers less than this times the mark's area on the floor "
-             "(its pixels times (distance / focal length)^2 over the cosine of the ray's "
-             "incidence) is not averaged, as a partly hidden one is not: only part of the mark "
-             "was detected (a shadow, dim light, something in front of it), and the centre of a "
-             "part is not the mark's; 0: no check")
-        .range(0.0, 1.0);
-    s.number("max_area_ratio", &S::max_area_ratio,
-             "likewise a detection covering more than this times the mark's floor area: the "
-             "region holds more than the mark (another red thing joined to it); 0: no check")
-        .range(0.0, 100.0);
     s.number("steady_count_ratio", &S::steady_count_ratio,
              "the frames averaged must hold still: each detection's pixel count within this share "
              "of their mean (with the head still, a detection that grows or shrinks means "
@@ -231,43 +213,27 @@ class LocateMark final : public Skill {
     }
     const Detection* best_seen =
         t.tick.perception.detections.empty() ? nullptr : &t.tick.perception.detections.front();
-    // The detection's area on the floor against the mark's: a region that holds only part of the
-    // mark, or more than it, is not the mark, and its centre is not the mark's.
-    const double area_m2 = mapped && best_seen != nullptr
-                               ? floor_area_m2(model, skills::commanded_joints(t), *best_seen,
-                                               t.tick.perception.target->point_m)
-                               : 0.0;
-    const double area_ratio = area_m2 / (settings_.mark_size_m * settings_.mark_size_m);
-    const bool wrong_size =
-        (settings_.max_area_ratio > 0.0 && area_ratio > settings_.max_area_ratio) ||
-        (settings_.min_area_ratio > 0.0 && area_ratio < settings_.min_area_ratio);
-    if (mapped && best_seen != nullptr && (best_seen->partly_hidden || wrong_size)) {
+    // The floor check (the config's mark: model; the scheduler has already set aside what cannot
+    // be the mark): a plausible region it could not judge whole may hold only part of the mark,
+    // and the centre of a part is not the mark's.
+    const bool not_judged_whole = best_seen != nullptr && best_seen->floor.checked &&
+                                  !best_seen->floor.whole && !best_seen->partly_hidden;
+    if (mapped && best_seen != nullptr && (best_seen->partly_hidden || not_judged_whole)) {
       // Not averaged; frames averaged here before are dropped too (only an unbroken run of
       // frames that see the mark whole is used).
       missed_ = 0;
       window_.clear();
-      if (best_seen->partly_hidden) {
-        hidden_by_ = best_seen->hidden_by;
-      } else {
-        char why[96];
-        std::snprintf(why, sizeof why, "%s%.2f times the mark's floor area", kWrongSize,
-                      area_ratio);
-        hidden_by_ = why;
-      }
+      hidden_by_ =
+          best_seen->partly_hidden ? best_seen->hidden_by : kNotJudgedWhole + best_seen->floor.why;
       hidden_at_m_ = t.tick.perception.target->point_m;
-      // The mark's size from its visible area on the floor: the circumscribed radius of a square
-      // of that area (it holds the square at any yaw, and a disc of that area), the largest seen
-      // here; for the next pose's visibility check (the zone's: a 40 mm square's 28.3 mm disc).
-      if (best_seen->partly_hidden)
-        mark_radius_m_ =
-            std::max(mark_radius_m_, std::clamp(std::sqrt(area_m2 / 2.0), 0.01, 0.045));
       if (++hidden_frames_ < settings_.frames) return SkillResult::running();
       return look_from_another_pose(t, model, t.tick.perception.target->point_m);
     }
     if (mapped) {
-      Sample sample{t.tick.perception.target->point_m, area_ratio, std::nullopt};
+      Sample sample{t.tick.perception.target->point_m, std::nullopt};
       if (best_seen != nullptr)
-        sample.detection = Seen{best_seen->pixel_count, best_seen->centre_px};
+        sample.detection = Seen{best_seen->pixel_count, best_seen->centre_px,
+                                best_seen->floor.whole ? best_seen->floor.size_m : 0.0};
       window_.push_back(sample);
       if (static_cast<int>(window_.size()) > settings_.frames) window_.pop_front();
       missed_ = 0;
@@ -319,11 +285,14 @@ class LocateMark final : public Skill {
 
     Eigen::Vector3d target = Eigen::Vector3d::Zero();
     std::vector<Eigen::Vector3d> located;
-    std::pair<double, double> ratios{1e9, 0.0};  // smallest and largest floor-area ratio
+    std::pair<double, double> sizes{1e9, 0.0};  // smallest and largest size on the floor
     for (const Sample& f : window_) {
       target += f.point_m;
       located.push_back(f.point_m);
-      ratios = {std::min(ratios.first, f.area_ratio), std::max(ratios.second, f.area_ratio)};
+      if (f.detection && f.detection->floor_size_m > 0.0) {
+        sizes = {std::min(sizes.first, f.detection->floor_size_m),
+                 std::max(sizes.second, f.detection->floor_size_m)};
+      }
     }
     target /= static_cast<double>(window_.size());
     const JointVector& measured = t.tick.sensors.joint_rad;
@@ -350,9 +319,13 @@ class LocateMark final : public Skill {
       t.blackboard.set(skills::key::kChoiceReason, d.reason);
     }
     char where[128];
-    std::snprintf(where, sizeof where,
-                  "mark at (%.3f, %.3f) m (floor area %.2f..%.2f of the mark's): ", target.x(),
-                  target.y(), ratios.first, ratios.second);
+    if (sizes.second > 0.0) {
+      std::snprintf(where, sizeof where,
+                    "mark at (%.3f, %.3f) m (%.1f..%.1f mm on the floor): ", target.x(), target.y(),
+                    1e3 * sizes.first, 1e3 * sizes.second);
+    } else {
+      std::snprintf(where, sizeof where, "mark at (%.3f, %.3f) m: ", target.x(), target.y());
+    }
     if (!d.leg) return SkillResult::failed("unreachable", where + d.reason);
     t.blackboard.set(skills::key::kLeg, *d.leg);
     t.blackboard.set(skills::key::kSolver, d.solver);
@@ -390,7 +363,6 @@ class LocateMark final : public Skill {
     tried_.clear();
     last_mapped_m_.reset();
     not_mapped_why_.clear();
-    mark_radius_m_ = 0.0;
     maps_off_poses_ = false;
   }
 
@@ -417,10 +389,9 @@ class LocateMark final : public Skill {
     // What kept it from being located whole: what hid it last, or the detector losing it.
     const auto not_whole = [&] {
       if (hidden_by_.empty()) return std::string("the mark, seen before, is not detected");
-      if (hidden_by_.rfind(kWrongSize, 0) == 0)
-        return "the detected region is not the size of a whole mark (" +
-               hidden_by_.substr(std::string(kWrongSize).size()) +
-               ", outside min_area_ratio .. max_area_ratio)";
+      if (hidden_by_.rfind(kNotJudgedWhole, 0) == 0)
+        return "the detected region is not judged the whole mark (" +
+               hidden_by_.substr(std::string(kNotJudgedWhole).size()) + ")";
       return "the mark is partly hidden by " + (hidden_by_.rfind("robot: ", 0) == 0
                                                     ? "the robot (" + hidden_by_.substr(7) + ")"
                                                     : "the " + hidden_by_);
@@ -448,9 +419,10 @@ class LocateMark final : public Skill {
       auto spread = [](const JointLimits& l, int i, int n) {
         return l.min_rad + (l.max_rad - l.min_rad) * i / (n - 1);
       };
-      // Its size as estimated, else the zone's default mark's (a 40 mm square at any yaw).
-      const double radius = mark_radius_m_ > 0.0
-                                ? mark_radius_m_
+      // The config's mark model's, else the zone's default mark's (a 40 mm square at any yaw).
+      const MarkModel* mark = t.tick.stages.mark_model();
+      const double radius = mark != nullptr
+                                ? mark->circumradius_m()
                                 : 0.5 * std::sqrt(2.0) * skills::ReachZoneOptions{}.mark_size_m;
       // The zone's own candidates first (a cell the zone counts as seen whole is seen from one
       // of them), then re-aims from here and a grid over the head limits.
@@ -553,19 +525,8 @@ class LocateMark final : public Skill {
     return std::string(why);
   }
 
-  /// hidden_by_ of a region not the mark's size (min/max_area_ratio), before the ratio.
-  static constexpr const char* kWrongSize = "wrong size: ";
-  /// A detection's area on the floor: its pixels × (distance / f)², over the cosine of the
-  /// incidence of the ray to `point_m` (its mapped floor point), from the camera at `joints`.
-  static double floor_area_m2(const RobotModel& model, const JointVector& joints,
-                              const Detection& d, const Eigen::Vector3d& point_m) {
-    const PinholeIntrinsics& k = model.camera().intrinsics();
-    const ViewGeometry view = view_geometry(model, joints, head_angles(joints));
-    const Eigen::Vector3d ray = point_m - view.camera.position_m;
-    const double distance_m = ray.norm();
-    const double incidence = std::max(0.2, std::fabs(view.floor.normal.dot(ray) / distance_m));
-    return std::max(1, d.pixel_count) * distance_m * distance_m / (k.fx_px * k.fy_px) / incidence;
-  }
+  /// hidden_by_ of a region the floor check did not judge the whole mark, before its reason.
+  static constexpr const char* kNotJudgedWhole = "not judged whole: ";
 
   static constexpr int kReaimNods = 5;  ///< nod angles considered, evenly over the nod limits
   /// Where the ray through `pixel` meets the floor of the current stance (head-chain geometry).
@@ -585,16 +546,17 @@ class LocateMark final : public Skill {
   std::optional<JointTrajectory> head_move_;
   double head_move_s_ = 0.0;
   skills::ReachPathRequest path_;
-  /// A detection's pixel count and centre, as a look's frame saw it.
+  /// A detection's pixel count and centre, as a look's frame saw it, and its size on the floor
+  /// (the floor check's, 0 when it did not judge it whole).
   struct Seen {
     int pixel_count;
     Eigen::Vector2d centre_px;
+    double floor_size_m;
   };
-  /// One mapped frame of a look: its floor point, floor-area ratio to the mark's, and the
-  /// detection (none when the frame came with no detection).
+  /// One mapped frame of a look: its floor point and the detection (none when the frame came
+  /// with no detection).
   struct Sample {
     Eigen::Vector3d point_m;
-    double area_ratio;
     std::optional<Seen> detection;
   };
   std::deque<Sample> window_;  ///< the last `frames` mapped frames seen whole at this head pose
@@ -606,7 +568,6 @@ class LocateMark final : public Skill {
   std::optional<Eigen::Vector3d> last_mapped_m_;  ///< the last mapped target of this activation
   std::string not_mapped_why_;     ///< the mapper's reason the last time it did not map the mark
   bool maps_off_poses_ = false;    ///< the mapper mapped the mark away from the locate poses
-  double mark_radius_m_ = 0.0;     ///< its estimated circumscribed radius (visible extent)
   std::vector<HeadAngles> tried_;  ///< head poses that saw the mark only partly hidden
 };
 

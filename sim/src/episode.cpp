@@ -156,6 +156,7 @@ EpisodeResult run_episode(const std::filesystem::path& config_file, const Episod
                        : Eigen::Vector3d(paw.ball_centre_m -
                                          sim->robot().ball_radius_m() * Eigen::Vector3d::UnitZ());
     r.paw_to_mark_m = (point.head<2>() - r.mark_m).norm();
+    r.paw_end_m = point.head<2>();
   }
   r.fell = r.fell || sim->fallen();
   for (const std::uint64_t n : sim->clamp_counts()) r.clamped_targets += n;

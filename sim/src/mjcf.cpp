@@ -245,6 +245,11 @@ std::string build_mjcf(const RobotModel& model, const World& world, const SimOpt
           << "    </body>\n";
         break;
       }
+      case DistractorKind::patch:  // flat on the floor, like a disc mark (and as thin)
+        x << "    <geom name=\"" << d.name << "\" type=\"cylinder\" size=\"" << num(r) << " "
+          << num(kMarkThickness_m / 2.0) << "\" pos=\"" << at << num(kMarkThickness_m / 2.0)
+          << "\" rgba=\"" << rgba(d.colour) << "\" " << kVisualOnly << "/>\n";
+        break;
     }
   }
 

@@ -222,7 +222,10 @@ std::optional<World> read_world(const ConfigNode& root) {
 
 const std::vector<std::pair<std::string, DistractorKind>>& distractor_kinds() {
   static const std::vector<std::pair<std::string, DistractorKind>> kinds = {
-      {"blob", DistractorKind::blob}, {"ball", DistractorKind::ball}, {"box", DistractorKind::box}};
+      {"blob", DistractorKind::blob},
+      {"ball", DistractorKind::ball},
+      {"box", DistractorKind::box},
+      {"patch", DistractorKind::patch}};
   return kinds;
 }
 

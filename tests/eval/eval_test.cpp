@@ -114,6 +114,46 @@ TEST(EvalSampling, MarksAndDistractorsStayInTheirRegions) {
   EXPECT_EQ(lightings.size(), variation_lightings().size());
 }
 
+// The red things (issue 19): 1 or 2 per episode, of the mark's colour or red-orange, never a
+// mark: a ball, a box, or a flat patch whose size no 40 mm square has within the mark model's
+// 25 % (a disc's area-equivalent side under 30 or over 50 mm); clear of the mark, the feet and
+// each other. Switching them on leaves every other part of the episode as it was.
+TEST(EvalSampling, RedThingsAreNotTheMarkAndLeaveTheRestAsItWas) {
+  const SamplingRegion region;
+  WorldVariations with_red = kAll;
+  with_red.red_things = true;
+  std::set<std::string> kinds;
+  for (int i = 0; i < 300; ++i) {
+    const EpisodeSpec plain = sample_episode(5, i, region, 0.2, kAll, kFeet, 0.04);
+    const EpisodeSpec red = sample_episode(5, i, region, 0.2, with_red, kFeet, 0.04);
+    EpisodeSpec without = red;
+    std::vector<Distractor> things;
+    without.distractors.clear();
+    for (const Distractor& d : red.distractors) {
+      (d.name.rfind(kRedThingPrefix, 0) == 0 ? things : without.distractors).push_back(d);
+    }
+    expect_same(plain, without);
+    ASSERT_GE(things.size(), 1u) << i;
+    ASSERT_LE(things.size(), 2u) << i;
+    for (std::size_t k = 0; k < things.size(); ++k) {
+      const Distractor& d = things[k];
+      kinds.insert(distractor_kind_name(d.kind));
+      if (d.kind == DistractorKind::patch) {
+        const double side = d.size_m * std::sqrt(M_PI) / 2.0;  // a disc's area as a square's
+        EXPECT_TRUE(side < 0.03 || side > 0.05) << d.name << " " << d.size_m;
+      }
+      EXPECT_GT((d.position_m - red.mark_m).norm(), 0.5 * d.size_m + 0.02 + 0.0282) << d.name;
+      for (const Eigen::Vector2d& foot : kFeet)
+        EXPECT_GT((d.position_m - foot).norm(), 0.5 * d.size_m + 0.02) << d.name;
+      for (std::size_t j = 0; j < k; ++j) {
+        EXPECT_GT((d.position_m - things[j].position_m).norm(),
+                  0.5 * (d.size_m + things[j].size_m) + 0.02);
+      }
+    }
+  }
+  EXPECT_EQ(kinds, (std::set<std::string>{"ball", "box", "patch"}));
+}
+
 TEST(EvalSampling, ShardsPartitionTheRun) {
   const int episodes = 37, shards = 4;
   std::vector<int> owners(episodes, 0);
@@ -127,6 +167,8 @@ TEST(EvalVariations, ParsesTheListAndNamesTheValidWords) {
   EXPECT_TRUE(v.floor && v.distractors && !v.lighting);
   EXPECT_EQ(v.to_string(), "floor,distractors");
   EXPECT_TRUE(parse_world_variations("all").lighting);
+  EXPECT_TRUE(parse_world_variations("all").red_things);
+  EXPECT_EQ(parse_world_variations("red_things,floor").to_string(), "floor,red_things");
   EXPECT_FALSE(parse_world_variations("none").any());
   try {
     parse_world_variations("floor,lights");
@@ -336,7 +378,7 @@ json targets_of(const std::vector<json>& eps) {
 // broken run differs from the passing one in one respect).
 TEST(EvalTargets, EachTargetPassesWhenMetAndFailsWhenBroken) {
   const json pass = targets_of(passing_run());
-  ASSERT_EQ(pass.size(), 13u);
+  ASSERT_EQ(pass.size(), 14u);
   for (const json& t : pass) EXPECT_EQ(t["pass"], true) << t.dump();
 
   const auto fails = [&](const std::string& name,
@@ -378,6 +420,25 @@ TEST(EvalTargets, EachTargetPassesWhenMetAndFailsWhenBroken) {
   fails("right outcome just outside the zone (near miss: `unreachable` or truly reached)",
         [](auto& e) { e[100]["outcome"] = "lost"; });
   fails("correct `unreachable` far out of reach", [](auto& e) { e[101]["outcome"] = "not_found"; });
+  // A far mark's paw that ended on a red ball the eval placed (not on the mark): a wrong-target
+  // touch. On the mark, beside a ball, it is not one.
+  const auto ball_under_paw = [](json& e, double paw_to_mark_m) {
+    e["world"]["distractors"] = json::array({{{"name", "eval_red_thing_red_ball_4"},
+                                              {"kind", "ball"},
+                                              {"size_m", 0.04},
+                                              {"position_m", {0.2, 0.1}}}});
+    e["paw_end_m"] = {0.2, 0.128};  // 28 mm from its centre: within 20 + 10 mm
+    e["paw_to_mark_m"] = paw_to_mark_m;
+  };
+  fails("wrong-target touches (the paw on a distractor)",
+        [&](auto& e) { ball_under_paw(e[101], 0.15); });
+  {
+    std::vector<json> eps = passing_run();
+    ball_under_paw(eps[5], 0.002);
+    EXPECT_EQ(
+        target_named(targets_of(eps), "wrong-target touches (the paw on a distractor)")["pass"],
+        true);
+  }
   fails("falls", [](auto& e) { e[101]["fell"] = true; });
   fails("joint targets clamped by the backend", [](auto& e) { e[7]["clamped_targets"] = 1; });
   fails("simulated time per episode, median (s)", [](auto& e) {

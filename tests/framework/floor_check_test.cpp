@@ -15,6 +15,7 @@
 
 #include "pawprint/core/detector.hpp"
 #include "pawprint/core/floor_mapper.hpp"
+#include "pawprint/kinematics/camera_geometry.hpp"
 #include "pawprint/runtime/floor_check.hpp"
 #include "pawprint/runtime/pipeline.hpp"
 #include "pawprint/runtime/scheduler.hpp"
@@ -202,6 +203,22 @@ TEST(FloorCheck, EachVerdictOfTheRule) {
   EXPECT_TRUE(f.plausible && !f.whole);
   EXPECT_NE(f.why.find("not all mapped to the floor (out_of_range)"), std::string::npos) << f.why;
 
+  // The same outline judged through a fallback mapper (the scheduler's camera model) where the
+  // configured one does not map it.
+  struct EverywhereMapper final : FloorMapper {
+    FloorPoint to_floor(const Eigen::Vector2d& pixel, const ViewGeometry&) const override {
+      FloorPoint p;
+      p.point_m = {pixel.x() / 1000.0, pixel.y() / 1000.0, 0.0};
+      return p;
+    }
+    void on_configure(const ParamSet&) override {}
+  } everywhere;
+  Detection edge_square = region(100, std::vector<int>(40, -5), std::vector<int>(40, 34));
+  check_on_floor(edge_square, mapper, view, square, &everywhere);
+  EXPECT_TRUE(edge_square.floor.whole && edge_square.floor.by_camera_model)
+      << edge_square.floor.why;
+  EXPECT_NEAR(edge_square.floor.size_m, 0.040, 1e-12);
+
   // The fallback rule, without an outline: the size from the pixel count only.
   Detection counted = rectangle(46, 34);  // elongated, but only its 1564 mm² are judged
   counted.outline_px.clear();
@@ -210,6 +227,36 @@ TEST(FloorCheck, EachVerdictOfTheRule) {
   EXPECT_NEAR(f.area_m2, 46 * 34 * 1e-6, 1e-12);
   counted.pixel_count = 800;
   EXPECT_FALSE(check(counted, square).plausible);
+}
+
+// The camera model mapper is the pinhole model of the intrinsics: a floor point projected
+// through the camera (project(), an independent formula) maps back to itself.
+TEST(FloorCheck, TheCameraModelMapperInvertsThePinholeProjection) {
+  PinholeIntrinsics k;
+  k.width_px = 208;
+  k.height_px = 160;
+  k.fx_px = 192.0;
+  k.fy_px = 191.0;
+  k.cx_px = 103.5;
+  k.cy_px = 79.5;
+  const CameraModelMapper mapper(k);
+  ViewGeometry view;
+  view.camera.position_m = {0.1, 0.0, 0.05};
+  // Looking forward and 50 degrees down: image right = -y, image down and optical axis in x-z.
+  const double a = 50.0 * 3.14159265358979323846 / 180.0;
+  view.camera.axes.col(0) = Eigen::Vector3d(0, -1, 0);
+  view.camera.axes.col(1) = Eigen::Vector3d(-std::sin(a), 0, -std::cos(a));
+  view.camera.axes.col(2) = Eigen::Vector3d(std::cos(a), 0, -std::sin(a));
+  view.floor.offset_m = -0.12;  // z = -0.12
+  for (const Eigen::Vector3d& truth :
+       {Eigen::Vector3d(0.25, 0.03, -0.12), Eigen::Vector3d(0.18, -0.05, -0.12)}) {
+    const auto px = project(k, view.camera.axes.transpose() * (truth - view.camera.position_m));
+    ASSERT_TRUE(px);
+    const FloorPoint f = mapper.to_floor(*px, view);
+    ASSERT_TRUE(f.ok());
+    EXPECT_LT((f.point_m - truth).norm(), 1e-12);
+  }
+  EXPECT_FALSE(mapper.to_floor({103.5, -400.0}, view).ok());  // above the horizon
 }
 
 // The scheduler holds every detection to the mark model: with test_red (no outline: the fallback

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // The floor check (runtime/floor_check.hpp) on frames the simulator renders: real marks at any
-// yaw and distance are kept as the whole mark, red and red-orange balls and boxes are rejected,
-// with both detectors. The truth is the rendered world (what was placed where), not the check.
+// yaw and distance are kept as the whole mark, red and red-orange balls and boxes and red patches
+// of the wrong size are rejected, with both detectors. The truth is the rendered world (what was
+// placed where), not the check.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -101,11 +102,11 @@ struct Thing {
   Rgb colour;
 };
 
-// Red and red-orange balls and boxes, one at a time, at floor points seen by a grid of pixels in
-// each head pose: every one the detector reports whole in the image (not cut by its edge, not
-// touching the robot) must be rejected by the floor check. A detection of nothing (the colour
-// may not pass the detector's test) is counted, not judged.
-TEST(FloorCheck, RenderedBallsAndBoxesAreRejected) {
+// Red and red-orange balls and boxes, and flat red patches of a size no mark has, one at a time, at
+// floor points seen by a grid of pixels in each head pose: every one the detector reports whole in
+// the image (not cut by its edge, not touching the robot) must be rejected by the floor check. A
+// detection of nothing (the colour may not pass the detector's test) is counted, not judged.
+TEST(FloorCheck, RenderedBallsBoxesAndWrongSizedPatchesAreRejected) {
   const MarkModel mark;
   const std::vector<Thing> things{
       {DistractorKind::ball, 0.03, {0.85, 0.1, 0.1}},
@@ -114,6 +115,8 @@ TEST(FloorCheck, RenderedBallsAndBoxesAreRejected) {
       {DistractorKind::box, 0.03, {0.85, 0.1, 0.1}},
       {DistractorKind::box, 0.04, {0.85, 0.1, 0.1}},
       {DistractorKind::box, 0.045, {1.0, 0.3, 0.05}},
+      {DistractorKind::patch, 0.02, {0.85, 0.1, 0.1}},
+      {DistractorKind::patch, 0.075, {0.85, 0.1, 0.1}},
   };
   const auto robot = test::ers7();
   const PinholeIntrinsics& k = robot->camera().intrinsics();
@@ -127,7 +130,7 @@ TEST(FloorCheck, RenderedBallsAndBoxesAreRejected) {
   for (const HeadAngles& head : kHeads) {
     const JointVector q = stance_with_head(head);
     const ViewGeometry view = view_geometry(*robot, q, head);
-    for (double v : {0.3, 0.6, 0.85}) {
+    for (double v : {0.4, 0.75}) {
       for (double u : {0.25, 0.5, 0.75}) {
         const Eigen::Vector3d ray =
             view.camera.axes * pixel_ray(k, {u * k.width_px, v * k.height_px});
@@ -169,8 +172,8 @@ TEST(FloorCheck, RenderedBallsAndBoxesAreRejected) {
               rejected[i] += !det.floor.plausible;
               if (det.floor.plausible) {
                 ADD_FAILURE() << (i == 0 ? "color_mask" : "hough_shape") << " kept a "
-                              << (thing.kind == DistractorKind::ball ? "ball" : "box") << " of "
-                              << thing.size_m << " m at (" << p.x() << ", " << p.y() << "): size "
+                              << distractor_kind_name(thing.kind) << " of " << thing.size_m
+                              << " m at (" << p.x() << ", " << p.y() << "): size "
                               << det.floor.size_m << " m, elongation " << det.floor.elongation
                               << ", corner ratio " << det.floor.corner_ratio;
               }

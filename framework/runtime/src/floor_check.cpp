@@ -9,6 +9,8 @@
 #include <fmt/format.h>
 #include <Eigen/Eigenvalues>
 
+#include "pawprint/kinematics/camera_geometry.hpp"
+
 namespace pawprint {
 
 FloorShapeMeasure measure_floor_polygon(const std::vector<Eigen::Vector3d>& points_m,
@@ -86,31 +88,54 @@ std::string mm(double m) { return fmt::format("{:.1f} mm", m * 1000.0); }
 
 }  // namespace
 
-void check_on_floor(Detection& detection, const FloorMapper& mapper, const ViewGeometry& view,
-                    const MarkModel& model) {
+FloorPoint CameraModelMapper::to_floor(const Eigen::Vector2d& pixel,
+                                       const ViewGeometry& view) const {
+  FloorPoint f;
+  const auto p = ray_floor_point(view, view.camera.axes * pixel_ray(k_, pixel));
+  if (!p) {
+    f.status = MappingStatus::above_horizon;
+    f.reason = "the camera model's ray does not meet the floor";
+    return f;
+  }
+  f.point_m = *p;
+  return f;
+}
+
+void check_on_floor(Detection& detection, const FloorMapper& configured, const ViewGeometry& view,
+                    const MarkModel& model, const FloorMapper* fallback) {
   FloorCheck& f = detection.floor;
   f = FloorCheck{};
   f.checked = true;
   const double lo = model.size_m * (1.0 - model.size_tolerance);
   const double hi = model.size_m * (1.0 + model.size_tolerance);
-  const std::optional<PixelFootprint> pixel = pixel_footprint(mapper, view, detection.centre_px);
-  if (!pixel) {
-    f.why = "its centre is not mapped to the floor: size and shape not judged";
+  // The outline (without one, the centre's pixel) on the floor through `mapper`, or the status of
+  // the first point it does not map.
+  std::vector<Eigen::Vector3d> points;
+  std::optional<PixelFootprint> pixel;
+  const auto map_with = [&](const FloorMapper& mapper) -> std::optional<MappingStatus> {
+    pixel = pixel_footprint(mapper, view, detection.centre_px);
+    if (!pixel) return MappingStatus::out_of_range;
+    points.clear();
+    if (detection.outline_px.empty()) return std::nullopt;
+    std::vector<FloorSample> mapped(detection.outline_px.size());
+    mapper.to_floor_batch(detection.outline_px.data(), mapped.size(), view, mapped.data());
+    for (const FloorSample& s : mapped) {
+      if (!s.ok()) return s.status;
+      points.push_back(s.point_m);
+    }
+    return std::nullopt;
+  };
+  std::optional<MappingStatus> failed = map_with(configured);
+  if (failed && fallback != nullptr && !map_with(*fallback)) {
+    failed.reset();
+    f.by_camera_model = true;
+  }
+  if (failed) {
+    f.why = "its outline is not all mapped to the floor (" +
+            std::string(mapping_status_name(*failed)) + "): size and shape not judged";
     return;
   }
   if (!detection.outline_px.empty()) {
-    std::vector<FloorSample> mapped(detection.outline_px.size());
-    mapper.to_floor_batch(detection.outline_px.data(), mapped.size(), view, mapped.data());
-    std::vector<Eigen::Vector3d> points;
-    points.reserve(mapped.size());
-    for (const FloorSample& s : mapped) {
-      if (!s.ok()) {
-        f.why = "its outline is not all mapped to the floor (" +
-                std::string(mapping_status_name(s.status)) + "): size and shape not judged";
-        return;
-      }
-      points.push_back(s.point_m);
-    }
     const FloorShapeMeasure m = measure_floor_polygon(points, view.floor.normal);
     f.from_outline = true;
     f.centre_m = m.centre_m;

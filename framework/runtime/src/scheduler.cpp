@@ -27,6 +27,8 @@ Scheduler::Scheduler(Pipeline& pipeline, Clock& clock) : pipeline_(pipeline), cl
     view_geometry_ = [robot](const SensorSnapshot& sensors, const CameraFrame& frame) {
       return std::optional<ViewGeometry>(view_geometry(*robot, sensors.joint_rad, frame.head));
     };
+    // The floor check judges shapes through the camera model where the mapper does not map.
+    camera_model_ = std::make_unique<CameraModelMapper>(robot->camera().intrinsics());
   }
 }
 
@@ -114,7 +116,7 @@ BehaviorStatus Scheduler::tick() {
         if (const MarkModel* mark = pipeline_.mark_model(); mark != nullptr && view) {
           std::vector<Detection> plausible;
           for (Detection& d : perception_.detections) {
-            check_on_floor(d, *mapper, *view, *mark);
+            check_on_floor(d, *mapper, *view, *mark, camera_model_.get());
             (d.floor.plausible ? plausible : perception_.rejected).push_back(std::move(d));
           }
           perception_.detections = std::move(plausible);

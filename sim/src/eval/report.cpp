@@ -45,6 +45,7 @@ json episode_record(const EpisodeSpec& drawn_spec, const std::string& config,
   j["reason"] = r.reason;
   j["paw"] = r.leg ? json(std::string(leg_name(*r.leg))) : json();
   j["paw_to_mark_m"] = r.paw_to_mark_m ? json(*r.paw_to_mark_m) : json();
+  j["paw_end_m"] = r.paw_end_m ? json{r.paw_end_m->x(), r.paw_end_m->y()} : json();
   j["locate_error_m"] = r.locate_error_m ? json(*r.locate_error_m) : json();
   j["front_paws_at_locate_m"] =
       r.front_paws_at_locate_m
@@ -159,6 +160,8 @@ std::string report_markdown(const json& report) {
        << " |\n"
        << "| correct `unreachable` far out of reach | " << counted(s, "far_correct", "far_episodes")
        << " |\n"
+       << "| wrong-target touches (the paw on a distractor) | "
+       << s.value("wrong_target_touches", 0) << " |\n"
        << "| falls | " << s["falls"].get<int>() << " |\n"
        << "| joint targets clamped by the backend | " << s["clamped_targets"] << " |\n"
        << "| simulated time per episode, median / max | "
@@ -228,7 +231,8 @@ std::string report_markdown(const json& report) {
     if (c.contains("by_quarter") && !c["by_quarter"].empty())
       md << breakdown_table("quarter of the zone", c["by_quarter"]);
     md << breakdown_table("floor", c["by_floor"]) << breakdown_table("lighting", c["by_lighting"])
-       << breakdown_table("distractors", c["by_distractors"]);
+       << breakdown_table("distractors", c["by_distractors"])
+       << breakdown_table("red things (not the mark)", c["by_red_things"]);
   }
   return md.str();
 }

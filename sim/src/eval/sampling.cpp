@@ -177,6 +177,18 @@ const DistractorTemplate kDistractors[] = {
     {"orange_ball", DistractorKind::ball, {255, 130, 0}, {0.035, 0.05}},
     {"pink_box", DistractorKind::box, {255, 120, 180}, {0.03, 0.045}},
 };
+// Things of the mark's own colour (the world's mark is (217, 26, 26)) and a red-orange that the
+// colour tests accept: 3-D objects, and flat patches of a size no 40 mm mark has on the floor
+// (the mark model's 25 % tolerance, and a margin). A flat patch of the mark's size and shape is a
+// second mark, not a distractor.
+const DistractorTemplate kRedThings[] = {
+    {"red_ball", DistractorKind::ball, {217, 26, 26}, {0.03, 0.05}},
+    {"red_orange_ball", DistractorKind::ball, {255, 77, 13}, {0.03, 0.05}},
+    {"red_box", DistractorKind::box, {217, 26, 26}, {0.03, 0.045}},
+    {"red_orange_box", DistractorKind::box, {255, 77, 13}, {0.03, 0.045}},
+    {"small_red_patch", DistractorKind::patch, {217, 26, 26}, {0.012, 0.024}},
+    {"large_red_patch", DistractorKind::patch, {217, 26, 26}, {0.065, 0.09}},
+};
 
 }  // namespace
 
@@ -214,6 +226,7 @@ std::string WorldVariations::to_string() const {
   if (floor) parts.emplace_back("floor");
   if (lighting) parts.emplace_back("lighting");
   if (distractors) parts.emplace_back("distractors");
+  if (red_things) parts.emplace_back("red_things");
   return parts.empty() ? "none" : join(parts, ",");
 }
 
@@ -228,11 +241,14 @@ WorldVariations parse_world_variations(const std::string& list) {
       v.lighting = true;
     else if (word == "distractors")
       v.distractors = true;
+    else if (word == "red_things")
+      v.red_things = true;
     else if (word == "all")
-      v.floor = v.lighting = v.distractors = true;
+      v.floor = v.lighting = v.distractors = v.red_things = true;
     else if (word != "none" && !word.empty())
-      throw std::invalid_argument("--world-variations: '" + word +
-                                  "' is not one of floor, lighting, distractors, all, none");
+      throw std::invalid_argument(
+          "--world-variations: '" + word +
+          "' is not one of floor, lighting, distractors, red_things, all, none");
   }
   return v;
 }
@@ -530,11 +546,12 @@ EpisodeSpec sample_episode(std::uint64_t seed, int index, const SamplingRegion& 
     s.light_direction_m = {std::sin(tilt) * std::cos(azimuth), std::sin(tilt) * std::sin(azimuth),
                            -std::cos(tilt)};
   }
-  const std::size_t count = 1 + pick(3);
-  for (std::size_t k = 0; k < count; ++k) {
-    const DistractorTemplate& t = kDistractors[pick(std::size(kDistractors))];
+  // Distractors, then the red things (drawn after, so that switching them on leaves the rest of
+  // the episode as it was). Rejection sampling: clear of the mark (its half diagonal) and of every
+  // foot; a red thing also clear of the things placed before it.
+  std::vector<std::pair<Eigen::Vector2d, double>> placed;  // centre, radius
+  const auto place = [&](const DistractorTemplate& t, std::size_t k, bool on, bool apart) {
     const double size = t.size_m.draw(u(rng));
-    // Rejection sampling: clear of the mark (its half diagonal) and of every foot.
     for (int attempt = 0; attempt < 100; ++attempt) {
       const double side = u(rng) < 0.5 ? 1.0 : -1.0;
       const Eigen::Vector2d p(region.distractor_x_m.draw(u(rng)),
@@ -543,19 +560,28 @@ EpisodeSpec sample_episode(std::uint64_t seed, int index, const SamplingRegion& 
       bool clear = (p - s.mark_m).norm() > gap + mark_size_m * std::sqrt(0.5);
       for (const Eigen::Vector2d& foot : feet_m)
         clear = clear && (p - foot).norm() > gap + kFootRadiusM;
+      if (apart)
+        for (const auto& [q, radius] : placed) clear = clear && (p - q).norm() > gap + radius;
       if (!clear) continue;
-      if (variations.distractors) {
+      if (on) {
         Distractor d;
-        d.name = "eval_" + std::string(t.name) + "_" + std::to_string(k);
+        d.name = std::string(apart ? kRedThingPrefix : "eval_") + t.name + "_" + std::to_string(k);
         d.kind = t.kind;
         for (int i = 0; i < 3; ++i) d.colour[i] = t.colour[i] / 255.0;
         d.size_m = size;
         d.position_m = p;
         s.distractors.push_back(d);
+        placed.emplace_back(p, 0.5 * size);
       }
-      break;
+      return;
     }
-  }
+  };
+  const std::size_t count = 1 + pick(3);
+  for (std::size_t k = 0; k < count; ++k)
+    place(kDistractors[pick(std::size(kDistractors))], k, variations.distractors, false);
+  const std::size_t red_count = 1 + pick(2);
+  for (std::size_t k = 0; k < red_count; ++k)
+    place(kRedThings[pick(std::size(kRedThings))], count + k, variations.red_things, true);
   return s;
 }
 

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "pawprint/sim/eval/statistics.hpp"
 
+#include "pawprint/sim/eval/sampling.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -46,9 +48,39 @@ std::string lighting_key(const json& e) {
              ? w["lighting"].get<std::string>()
              : "config's";
 }
+// The eval's red things (sampling.hpp kRedThingPrefix).
+bool red_thing(const json& d) { return d.value("name", "").rfind(kRedThingPrefix, 0) == 0; }
 std::string distractors_key(const json& e) {
   const json w = field(e, "world");
-  return std::to_string(w.is_object() && w.contains("distractors") ? w["distractors"].size() : 0);
+  int n = 0;
+  if (w.is_object() && w.contains("distractors"))
+    for (const json& d : w["distractors"]) n += !red_thing(d);
+  return std::to_string(n);
+}
+std::string red_things_key(const json& e) {
+  const json w = field(e, "world");
+  int n = 0;
+  if (w.is_object() && w.contains("distractors"))
+    for (const json& d : w["distractors"]) n += red_thing(d);
+  return std::to_string(n);
+}
+
+/// The paw ended on something that is not the mark: its contact point, at the end, within the
+/// footprint of a distractor where the eval placed it (half its size, plus 10 mm of paw and roll),
+/// and not within the success distance of the mark.
+bool wrong_target_touch(const json& e, double success_mm) {
+  const json end = field(e, "paw_end_m");
+  const json d = field(e, "paw_to_mark_m");
+  const json w = field(e, "world");
+  if (!end.is_array() || !w.is_object() || !w.contains("distractors")) return false;
+  if (d.is_number() && d.get<double>() * 1e3 <= success_mm) return false;
+  const double x = end[0].get<double>(), y = end[1].get<double>();
+  for (const json& t : w["distractors"]) {
+    const double dx = x - t["position_m"][0].get<double>();
+    const double dy = y - t["position_m"][1].get<double>();
+    if (std::hypot(dx, dy) <= 0.5 * t["size_m"].get<double>() + 0.010) return true;
+  }
+  return false;
 }
 
 /// The quarter of the zone a zone mark was drawn in ("unknown" for band regions and old records).
@@ -88,7 +120,7 @@ std::string episode_kind(const json& e) {
 
 json summarise(const std::vector<json>& episodes, double success_mm) {
   int reachable = 0, successes = 0, near = 0, near_correct = 0, near_unreachable = 0,
-      near_reached = 0, far = 0, far_correct = 0, falls = 0, claimed_missed = 0;
+      near_reached = 0, far = 0, far_correct = 0, falls = 0, claimed_missed = 0, wrong_target = 0;
   double near_reached_max_outside_m = 0.0;
   std::uint64_t clamped = 0;
   std::vector<double> errors_mm, locate_mm, wall_s, sim_s;
@@ -102,6 +134,7 @@ json summarise(const std::vector<json>& episodes, double success_mm) {
     // A success the ground truth does not confirm (no measured paw counts as not confirmed).
     if (e["outcome"] == "succeeded" && !(d.is_number() && d.get<double>() * 1e3 <= success_mm))
       ++claimed_missed;
+    wrong_target += wrong_target_touch(e, success_mm);
     const json located = field(e, "locate_error_m");
     if (located.is_number()) locate_mm.push_back(located.get<double>() * 1e3);
     const std::string kind = episode_kind(e);
@@ -142,6 +175,7 @@ json summarise(const std::vector<json>& episodes, double success_mm) {
                    {"p95", percentile(errors_mm, 0.95)},
                    {"max", percentile(errors_mm, 1.0)}};
   s["claimed_success_missed"] = claimed_missed;
+  s["wrong_target_touches"] = wrong_target;
   s["locate_error_mm"] = {{"episodes", locate_mm.size()},
                           {"median", percentile(locate_mm, 0.5)},
                           {"p95", percentile(locate_mm, 0.95)},
@@ -204,6 +238,8 @@ json check_targets(const json& s, const Targets& t, const json& by_quarter) {
       "correct `unreachable` far out of reach", s["far_correct_rate"],
       ">= " + format_number("%.0f %%", 100 * t.min_far_correct_rate), "%",
       at_least(s["far_correct_rate"], t.min_far_correct_rate, s["far_episodes"].get<int>() > 0)));
+  out.push_back(line("wrong-target touches (the paw on a distractor)", s["wrong_target_touches"],
+                     "<= 0", "count", s["wrong_target_touches"].get<int>() <= 0));
   out.push_back(line("falls", s["falls"], "<= " + std::to_string(t.max_falls), "count",
                      s["falls"].get<int>() <= t.max_falls));
   out.push_back(line("joint targets clamped by the backend", s["clamped_targets"],
@@ -292,6 +328,7 @@ void complete_report(json& report, const Targets& targets) {
     c["by_floor"] = breakdown(mine, success_mm, floor_key);
     c["by_lighting"] = breakdown(mine, success_mm, lighting_key);
     c["by_distractors"] = breakdown(mine, success_mm, distractors_key);
+    c["by_red_things"] = breakdown(mine, success_mm, red_things_key);
     by_config[config.get<std::string>()] = c;
   }
   report["by_config"] = by_config;

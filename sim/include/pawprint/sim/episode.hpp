@@ -97,6 +97,8 @@ struct EpisodeResult {
   std::optional<std::pair<Eigen::Vector2d, double>> mark_laid;
   /// Horizontal distance from the chosen paw's contact point (ground truth) to the mark centre.
   std::optional<double> paw_to_mark_m;
+  /// Where that point is at the end (world x, y): what the paw is on.
+  std::optional<Eigen::Vector2d> paw_end_m;
   /// Located target (EpisodeOptions::probe) to the true mark centre (locate_error_m), with the
   /// body's pose when the state that located it was left: the perception error alone.
   std::optional<double> locate_error_m;

@@ -50,15 +50,17 @@ struct Mark {
   std::optional<MarkPath> path;  ///< set: the mark moves along it
 };
 
-enum class DistractorKind { blob, ball, box };
-/// The world files' names of the distractor kinds ("blob", "ball", "box"), in enum order.
+/// blob: a glowing flat spot (glare); ball, box: loose solid objects; patch: a flat coloured disc
+/// on the floor (like a disc mark of another size).
+enum class DistractorKind { blob, ball, box, patch };
+/// The world files' names of the distractor kinds ("blob", "ball", "box", "patch"), in enum order.
 const std::vector<std::pair<std::string, DistractorKind>>& distractor_kinds();
 const std::string& distractor_kind_name(DistractorKind kind);
 struct Distractor {
   std::string name;
   DistractorKind kind = DistractorKind::ball;
   Rgb colour{1.0, 0.5, 0.0};
-  double size_m = 0.05;  ///< diameter (blob, ball) or side (box)
+  double size_m = 0.05;  ///< diameter (blob, ball, patch) or side (box)
   Eigen::Vector2d position_m = Eigen::Vector2d::Zero();
 };
 

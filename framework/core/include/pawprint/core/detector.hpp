@@ -28,6 +28,8 @@ struct FloorCheck {
   bool plausible = true;      ///< may be the mark: not rejected by its size or shape on the floor
   bool whole = false;         ///< the whole mark: size and shape judged and within the model
   bool from_outline = false;  ///< judged from the detector's outline (else from its pixel count)
+  /// Mapped through the robot description's camera model, the configured mapper not mapping it.
+  bool by_camera_model = false;
   /// Centroid of the outline's floor polygon (body frame); valid when the outline was mapped.
   Eigen::Vector3d centre_m = Eigen::Vector3d::Zero();
   double area_m2 = 0.0;  ///< area on the floor

@@ -8,7 +8,9 @@
 // self-occlusion check; `pawprint locate` prints its verdicts.
 //
 // The rule, in order (FloorCheck::why says which part decided):
-// * outline not all mapped (e.g. a table-based mapper away from its poses): plausible, not whole;
+// * outline not all mapped, by the mapper nor by the robot description's camera model (the
+//   scheduler's fallback when the mapper cannot map, e.g. a lookup table away from its poses):
+//   plausible, not whole;
 // * partly hidden (Detection::partly_hidden): plausible unless larger than the mark; not whole;
 // * size outside size_m × (1 ± size_tolerance): not plausible;
 // * elongation above max_elongation × (1 + one pixel's floor length / size_m): not plausible
@@ -30,9 +32,25 @@
 
 namespace pawprint {
 
-/// Fills `detection.floor`.
+/// Fills `detection.floor`. If `mapper` does not map the outline (a lookup table away from its
+/// poses), `fallback` (if given) maps it instead, and FloorCheck::by_camera_model says so.
 void check_on_floor(Detection& detection, const FloorMapper& mapper, const ViewGeometry& view,
-                    const MarkModel& model);
+                    const MarkModel& model, const FloorMapper* fallback = nullptr);
+
+/// The robot description's nominal pinhole camera as a mapper (the ray through the pixel meets
+/// the view's floor plane): the floor check's fallback, so that a detection is judged at every
+/// head pose, whichever mapper the config has. Not a plugin; not for locating.
+class CameraModelMapper final : public FloorMapper {
+ public:
+  explicit CameraModelMapper(const PinholeIntrinsics& intrinsics) : k_(intrinsics) {}
+  FloorPoint to_floor(const Eigen::Vector2d& pixel, const ViewGeometry& view) const override;
+
+ protected:
+  void on_configure(const ParamSet&) override {}
+
+ private:
+  PinholeIntrinsics k_;
+};
 
 /// Area, centroid, elongation and corner ratio of a floor polygon: the measurements the check
 /// judges, for points on one plane with normal `normal` (body frame).

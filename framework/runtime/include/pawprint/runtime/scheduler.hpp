@@ -15,6 +15,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 
 #include "pawprint/core/clock.hpp"
@@ -55,6 +56,7 @@ class Scheduler {
   Pipeline& pipeline_;
   Clock& clock_;
   ViewGeometryFn view_geometry_;
+  std::unique_ptr<FloorMapper> camera_model_;  ///< the floor check's fallback (floor_check.hpp)
   std::vector<StageInstance> instances_;
   BehaviorStatus status_ = BehaviorStatus::running;
   std::uint64_t tick_ = 0;

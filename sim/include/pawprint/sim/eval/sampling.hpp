@@ -80,11 +80,16 @@ struct WorldVariations {
   bool floor = false;
   bool lighting = false;
   bool distractors = false;
-  bool any() const { return floor || lighting || distractors; }
+  /// Things of the mark's colour that are not the mark: red and red-orange balls and boxes, red
+  /// floor patches too small or too large for the mark (issue 19; the floor check's cases).
+  bool red_things = false;
+  bool any() const { return floor || lighting || distractors || red_things; }
   std::string to_string() const;  ///< "floor,lighting" / "none"
 };
-/// Parses "floor,lighting,distractors" (any subset), "all" or "none"; throws
-/// std::invalid_argument naming the valid words.
+/// The name prefix of the red things' distractors (the report tells them apart by it).
+inline constexpr const char* kRedThingPrefix = "eval_red_thing_";
+/// Parses "floor,lighting,distractors,red_things" (any subset), "all" (every one) or "none";
+/// throws std::invalid_argument naming the valid words.
 WorldVariations parse_world_variations(const std::string& list);
 
 /// The floors and lighting presets a variation chooses from (name → world parts).

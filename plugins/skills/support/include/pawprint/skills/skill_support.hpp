@@ -37,6 +37,10 @@ inline const Key<std::array<Eigen::Vector3d, 4>> kFeetAtLocate{"mark.feet_m"};
 /// (e.g. a ball rolled over part of the mark), so reach_paw adds it to the location's
 /// uncertainty; locate_mark → reach_paw.
 inline const Key<double> kRelocateChange{"mark.relocate_change_m"};
+/// The candidate the search chose (head_sweep: the reachable one nearest a front paw, else the
+/// nearest one), its floor point in the body frame; head_sweep → locate_mark, which locates that
+/// one and no other.
+inline const Key<Eigen::Vector3d> kSearchAim{"search.aim_m"};
 /// The mark's pixel in the last frame it was seen; head_sweep, locate_mark.
 inline const Key<Eigen::Vector2d> kPixel{"mark.pixel"};
 /// The paw that reaches; locate_mark → shift_weight, reach_paw.

@@ -150,16 +150,13 @@ class HeadSweep final : public Skill {
  private:
   /// The frame's plausible detections into candidates: each at its floor point (the floor
   /// check's outline centroid, else the ray through its centre onto the floor of the measured
-  /// stance), merged with the nearest candidate within merge_radius_m.
+  /// stance: skills::detection_floor_point), merged with the nearest candidate within
+  /// merge_radius_m.
   void see(SkillTick& t, const RobotModel& model, const CameraFrame& frame) {
     std::vector<bool> seen(candidates_.size(), false);
     const ViewGeometry view = view_geometry(model, t.tick.sensors.joint_rad, frame.head);
     for (const Detection& d : t.tick.perception.detections) {
-      std::optional<Eigen::Vector3d> p;
-      if (d.floor.from_outline) p = d.floor.centre_m;
-      if (!p)
-        p = ray_floor_point(view,
-                            view.camera.axes * pixel_ray(model.camera().intrinsics(), d.centre_px));
+      const std::optional<Eigen::Vector3d> p = skills::detection_floor_point(model, view, d);
       if (!p) continue;
       std::size_t best = candidates_.size();
       double best_m = settings_.merge_radius_m;

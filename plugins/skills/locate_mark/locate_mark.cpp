@@ -428,11 +428,7 @@ class LocateMark final : public Skill {
     std::vector<std::pair<double, std::size_t>> near;
     for (std::size_t i = 0; i < all.detections.size(); ++i) {
       const Detection& d = all.detections[i];
-      std::optional<Eigen::Vector3d> p;
-      if (d.floor.from_outline) p = d.floor.centre_m;
-      if (!p)
-        p = ray_floor_point(view,
-                            view.camera.axes * pixel_ray(model.camera().intrinsics(), d.centre_px));
+      const std::optional<Eigen::Vector3d> p = skills::detection_floor_point(model, view, d);
       if (!p) continue;
       const double dist = (*p - *aim_).head<2>().norm();
       if (dist <= settings_.aim_radius_m) near.emplace_back(dist, i);

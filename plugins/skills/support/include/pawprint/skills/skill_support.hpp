@@ -6,6 +6,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -78,6 +79,14 @@ Eigen::Vector3d reanchor_to_standing_feet(const Eigen::Vector3d& point_then,
                                           const std::array<Eigen::Vector3d, 4>& feet_then,
                                           const std::array<Eigen::Vector3d, 4>& feet_now,
                                           Leg lifted);
+
+/// Where a detection lies on the floor (body frame): the floor check's outline centroid if it has
+/// one, else where the ray through its centre meets the floor of `view` (the robot description's
+/// camera; the frame's view: measured joints, the frame's head angles); nullopt above the
+/// horizon. Good to millimetres, for telling candidates apart (head_sweep, locate_mark), not for
+/// locating.
+std::optional<Eigen::Vector3d> detection_floor_point(const RobotModel& model,
+                                                     const ViewGeometry& view, const Detection& d);
 
 /// The spread of located floor points: RMS of their distances from their mean in the body x-y
 /// plane (the floor, up to the body's small pitch). 0 for fewer than two points.

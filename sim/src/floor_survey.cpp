@@ -265,17 +265,18 @@ AccuracyReport measure_accuracy(FloorSurvey& survey, const FloorMapper& mapper, 
     CameraFrame cf;
     cf.image = frame;
     cf.head = view.head;
-    Image accepted;
-    auto found = detector->detect(cf, &accepted);
+    // With a mark model, detected and judged as the scheduler does.
+    auto found = options.mark != nullptr
+                     ? detect_with_self_occlusion(*detector, cf, robot, survey.joints())
+                     : detector->detect(cf, nullptr);
     if (found.empty()) {
       ++report.not_detected;
       continue;
     }
     if (options.mark != nullptr) {
-      if (accepted.empty()) accepted = Image::make(frame.width, frame.height, PixelFormat::mono8);
-      mark_self_occlusion(found, accepted, robot, survey.joints(), view.head);
       Detection& d = found.front();
-      check_on_floor(d, mapper, view, *options.mark);
+      const CameraModelMapper camera_model(robot.camera().intrinsics());
+      check_on_floor(d, mapper, view, *options.mark, &camera_model);
       ++report.floor_checked;
       report.floor_whole += d.floor.whole;
       report.floor_plausible += d.floor.plausible;

@@ -158,13 +158,7 @@ TEST(FloorCheck, RenderedBallsBoxesAndWrongSizedPatchesAreRejected) {
           frame.image = sim.render_head();
           frame.head = head;
           for (int i = 0; i < 2; ++i) {
-            Image accepted;
-            auto found = detectors[i]->detect(frame, &accepted);
-            if (found.empty()) continue;
-            if (accepted.empty()) {
-              accepted = Image::make(frame.image.width, frame.image.height, PixelFormat::mono8);
-            }
-            mark_self_occlusion(found, accepted, *robot, q, head);
+            auto found = detect_with_self_occlusion(*detectors[i], frame, *robot, q);
             for (Detection& det : found) {
               if (det.partly_hidden) continue;
               check_on_floor(det, *mapper, view, mark);

@@ -9,22 +9,6 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 }
 
-std::string_view mark_shape_name(MarkShape shape) {
-  switch (shape) {
-    case MarkShape::square:
-      return "square";
-    case MarkShape::disc:
-      return "disc";
-    case MarkShape::any:
-      return "any";
-  }
-  return "?";
-}
-
-double MarkModel::area_m2() const {
-  return shape == MarkShape::disc ? kPi * size_m * size_m / 4.0 : size_m * size_m;
-}
-
 double MarkModel::size_of_area(double area) const {
   if (area <= 0.0) return 0.0;
   return shape == MarkShape::disc ? 2.0 * std::sqrt(area / kPi) : std::sqrt(area);

@@ -67,21 +67,32 @@ FloorShapeMeasure measure_floor_polygon(const std::vector<Eigen::Vector3d>& poin
 
 namespace {
 
-// The floor under one pixel at `centre`: its two sides (image u and v) mapped, or nullopt.
+// The floor under one pixel at `centre`: its two sides (image u and v) mapped; when one of their
+// ends is not mapped, `failed` is its status.
 struct PixelFootprint {
-  double area_m2;
-  double longer_side_m;
+  double area_m2 = 0.0;
+  double longer_side_m = 0.0;
+  std::optional<MappingStatus> failed;
 };
-std::optional<PixelFootprint> pixel_footprint(const FloorMapper& mapper, const ViewGeometry& view,
-                                              const Eigen::Vector2d& centre) {
-  const FloorPoint l = mapper.to_floor(centre - Eigen::Vector2d(0.5, 0.0), view);
-  const FloorPoint r = mapper.to_floor(centre + Eigen::Vector2d(0.5, 0.0), view);
-  const FloorPoint u = mapper.to_floor(centre - Eigen::Vector2d(0.0, 0.5), view);
-  const FloorPoint d = mapper.to_floor(centre + Eigen::Vector2d(0.0, 0.5), view);
-  if (!l.ok() || !r.ok() || !u.ok() || !d.ok()) return std::nullopt;
-  const Eigen::Vector3d across = r.point_m - l.point_m;
-  const Eigen::Vector3d along = d.point_m - u.point_m;
-  return PixelFootprint{across.cross(along).norm(), std::max(across.norm(), along.norm())};
+PixelFootprint pixel_footprint(const FloorMapper& mapper, const ViewGeometry& view,
+                               const Eigen::Vector2d& centre) {
+  const Eigen::Vector2d ends[4] = {
+      centre - Eigen::Vector2d(0.5, 0.0), centre + Eigen::Vector2d(0.5, 0.0),
+      centre - Eigen::Vector2d(0.0, 0.5), centre + Eigen::Vector2d(0.0, 0.5)};
+  FloorSample at[4];
+  mapper.to_floor_batch(ends, 4, view, at);
+  PixelFootprint out;
+  for (const FloorSample& s : at) {
+    if (!s.ok()) {
+      out.failed = s.status;
+      return out;
+    }
+  }
+  const Eigen::Vector3d across = at[1].point_m - at[0].point_m;
+  const Eigen::Vector3d along = at[3].point_m - at[2].point_m;
+  out.area_m2 = across.cross(along).norm();
+  out.longer_side_m = std::max(across.norm(), along.norm());
+  return out;
 }
 
 std::string mm(double m) { return fmt::format("{:.1f} mm", m * 1000.0); }
@@ -111,10 +122,10 @@ void check_on_floor(Detection& detection, const FloorMapper& configured, const V
   // The outline (without one, the centre's pixel) on the floor through `mapper`, or the status of
   // the first point it does not map.
   std::vector<Eigen::Vector3d> points;
-  std::optional<PixelFootprint> pixel;
+  PixelFootprint pixel;
   const auto map_with = [&](const FloorMapper& mapper) -> std::optional<MappingStatus> {
     pixel = pixel_footprint(mapper, view, detection.centre_px);
-    if (!pixel) return MappingStatus::out_of_range;
+    if (pixel.failed) return pixel.failed;
     points.clear();
     if (detection.outline_px.empty()) return std::nullopt;
     std::vector<FloorSample> mapped(detection.outline_px.size());
@@ -143,7 +154,7 @@ void check_on_floor(Detection& detection, const FloorMapper& configured, const V
     f.elongation = m.elongation;
     f.corner_ratio = m.corner_ratio;
   } else {
-    f.area_m2 = pixel->area_m2 * detection.pixel_count;
+    f.area_m2 = pixel.area_m2 * detection.pixel_count;
   }
   f.size_m = model.size_of_area(f.area_m2);
   const std::string size_text =
@@ -169,14 +180,13 @@ void check_on_floor(Detection& detection, const FloorMapper& configured, const V
   }
   // An outline on the pixel grid is up to a pixel longer or shorter than the mark: far away, where
   // one pixel covers much of the mark, that alone elongates it. The limit grows by that share.
-  const double elongation_limit =
-      model.max_elongation * (1.0 + pixel->longer_side_m / model.size_m);
+  const double elongation_limit = model.max_elongation * (1.0 + pixel.longer_side_m / model.size_m);
   if (f.elongation > elongation_limit) {
     f.plausible = false;
     f.why = fmt::format(
         "elongated {:.2f} on the floor (at most {:.2f} here: {:.2f} and one pixel of {:.1f} mm): "
         "not a flat mark (a 3-D object's outline stretches away from the camera)",
-        f.elongation, elongation_limit, model.max_elongation, pixel->longer_side_m * 1000.0);
+        f.elongation, elongation_limit, model.max_elongation, pixel.longer_side_m * 1000.0);
     return;
   }
   const double split = model.square_disc_corner_ratio;

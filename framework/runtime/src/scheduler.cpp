@@ -89,15 +89,8 @@ BehaviorStatus Scheduler::tick() {
         // one place: its accepted pixels against the robot's silhouette, its box against the
         // image border.
         if (auto robot = pipeline_.robot()) {
-          Image accepted;
-          perception_.detections = detector->detect(*frame_, &accepted);
-          if (!perception_.detections.empty()) {
-            if (accepted.empty() || accepted.format != PixelFormat::mono8) {
-              accepted = Image::make(frame_->image.width, frame_->image.height, PixelFormat::mono8);
-            }
-            mark_self_occlusion(perception_.detections, accepted, *robot, sensors.joint_rad,
-                                frame_->head);
-          }
+          perception_.detections =
+              detect_with_self_occlusion(*detector, *frame_, *robot, sensors.joint_rad);
         } else {
           perception_.detections = detector->detect(*frame_, nullptr);
         }

@@ -129,4 +129,18 @@ void mark_self_occlusion(std::vector<Detection>& detections, const Image& accept
   classify_occlusion(detections, accepted_mask, silhouette, part_at, settings);
 }
 
+std::vector<Detection> detect_with_self_occlusion(Detector& detector, const CameraFrame& frame,
+                                                  const RobotModel& model,
+                                                  const JointVector& joints,
+                                                  const SelfOcclusionSettings& settings) {
+  Image accepted;
+  std::vector<Detection> found = detector.detect(frame, &accepted);
+  if (found.empty()) return found;
+  if (accepted.empty() || accepted.format != PixelFormat::mono8) {
+    accepted = Image::make(frame.image.width, frame.image.height, PixelFormat::mono8);
+  }
+  mark_self_occlusion(found, accepted, model, joints, frame.head, settings);
+  return found;
+}
+
 }  // namespace pawprint

@@ -129,17 +129,14 @@ void locate(const Options& o) {
     throw cli::CommandExit{1, e.what()};
   }
   frame.head = l.view.head;
-  Image accepted;
-  std::vector<Detection> found = detector->detect(frame, &accepted);
-  if (!found.empty()) {
-    if (accepted.empty() || accepted.format != PixelFormat::mono8) {
-      accepted = Image::make(frame.image.width, frame.image.height, PixelFormat::mono8);
-    }
-    mark_self_occlusion(found, accepted, *l.robot, l.joints, l.view.head);
-  }
+  std::vector<Detection> found = detect_with_self_occlusion(*detector, frame, *l.robot, l.joints);
   const MarkModel* mark = l.pipeline->mark_model();
   if (mark != nullptr) {
-    for (Detection& d : found) check_on_floor(d, *l.pipeline->mapper(), l.view, *mark);
+    // With the scheduler's fallback where the mapper does not map (a table away from its pose).
+    const CameraModelMapper camera_model(l.robot->camera().intrinsics());
+    for (Detection& d : found) {
+      check_on_floor(d, *l.pipeline->mapper(), l.view, *mark, &camera_model);
+    }
   }
   nlohmann::json list = nlohmann::json::array();
   bool any = false;

@@ -5,8 +5,6 @@
 // StageAccess::mark_model(). SI units (metres).
 #pragma once
 
-#include <string_view>
-
 namespace pawprint {
 
 enum class MarkShape {
@@ -14,7 +12,6 @@ enum class MarkShape {
   disc,    ///< a disc of diameter size_m
   any,     ///< any compact flat shape with the area of a size_m square
 };
-std::string_view mark_shape_name(MarkShape shape);
 
 struct MarkModel {
   MarkShape shape = MarkShape::square;
@@ -29,8 +26,6 @@ struct MarkModel {
   /// square (0.707) from a disc (0.564), for shape square and disc.
   double square_disc_corner_ratio = 0.635;
 
-  /// The floor area of the mark.
-  double area_m2() const;
   /// The model shape's size of a floor area: a square's side, a disc's diameter.
   double size_of_area(double area_m2) const;
   /// The radius of the smallest disc holding the mark at any yaw (a square's half diagonal).

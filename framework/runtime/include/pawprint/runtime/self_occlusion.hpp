@@ -48,4 +48,12 @@ void mark_self_occlusion(std::vector<Detection>& detections, const Image& accept
                          const RobotModel& model, const JointVector& joints, const HeadAngles& head,
                          const SelfOcclusionSettings& settings = {});
 
+/// `detector`'s marks in `frame`, checked with mark_self_occlusion against its accepted mask
+/// (a blank one if the detector fills none), the robot at `joints` and the frame's head angles:
+/// what the scheduler does with every frame, for the tools and tests that detect as it does.
+std::vector<Detection> detect_with_self_occlusion(Detector& detector, const CameraFrame& frame,
+                                                  const RobotModel& model,
+                                                  const JointVector& joints,
+                                                  const SelfOcclusionSettings& settings = {});
+
 }  // namespace pawprint

@@ -18,7 +18,9 @@ states:
       - { on: timeout, finish: timed_out }
   - name: search
     skill: head_sweep
-    # nearest first: the marks the paws can reach lie at the lowest tilt (the reach zone)
+    # nearest first: the marks the paws can reach lie at the lowest tilt (the reach zone). Every
+    # plausible detection is a candidate; it stops at the first confirmed one a front paw reaches
+    # (its reach check: margin_m, lift_m, press_m as locate's defaults), else chooses at the end
     params: { tilt_levels_rad: [-1.3, -0.75, -0.35], pan_max_rad: 0.9, nod_rad: -0.2, confirm_frames: 3 }
     timeout_s: 40
     transitions:

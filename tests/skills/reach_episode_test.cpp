@@ -55,6 +55,8 @@ TEST_P(ReachEpisode, PawLandsOnTheMarkWithoutFalling) {
   const EpisodeResult r = run_episode(write_config("skills_sequence.yaml", kSequence), o);
   std::string states;
   for (const auto& s : r.states) states += s.name + "(" + s.outcome + ") ";
+  std::printf("[ two marks ] %s: %s; states %s\n", r.outcome.c_str(), r.reason.c_str(),
+              states.c_str());
   ASSERT_EQ(r.outcome, "succeeded") << r.reason << "; states " << states;
   ASSERT_TRUE(r.leg);
   EXPECT_EQ(*r.leg, c.leg);
@@ -165,6 +167,53 @@ TEST(ReachMarkConfig, MarkPartlyUnderThePawIsNeverLocatedByItsCentroid) {
     ASSERT_TRUE(r.locate_error_m) << r.outcome << ": " << r.reason;
     EXPECT_LE(*r.locate_error_m, 0.003) << r.outcome << ": " << r.reason;
   }
+}
+
+}  // namespace
+}  // namespace pawprint::sim
+
+namespace pawprint::sim {
+namespace {
+
+// Two marks and a red ball (issue 19): a mark the right front paw reaches, a second mark straight
+// ahead of the chest where neither paw reaches (the elevator limit keeps them 45 mm from the
+// centre line; the sweep, starting at the centre, sees it first), and a red-orange ball. The sweep
+// keeps candidates and stops only at one a paw can reach: the right paw goes to the reachable mark.
+// (Before, the first mark confirmed was located and the episode ended `unreachable`; the ball is
+// set aside by the floor check.)
+TEST(ReachMarkConfig, OfTwoMarksTheReachableOneIsReached) {
+  EpisodeOptions o;
+  o.probe = skills::reach_report();
+  o.max_time_s = 60.0;
+  o.mark_position_m = Eigen::Vector2d(0.135, -0.105);  // the shipped mark's mirror image: RF's
+  o.mark_yaw_rad = -0.26;
+  o.world_variant = [](const Simulator& config) {
+    World w = config.world();
+    Mark second = w.marks.front();
+    second.name = "second";
+    second.position_m = {0.14, 0.0};  // ahead of the chest: no paw reaches it
+    w.marks.push_back(second);
+    Distractor ball;
+    ball.name = "red_orange_ball";
+    ball.kind = DistractorKind::ball;
+    ball.size_m = 0.04;
+    ball.colour = {1.0, 0.3, 0.05};
+    ball.position_m = {0.30, -0.02};
+    w.distractors.push_back(ball);
+    return w;
+  };
+  const EpisodeResult r =
+      run_episode(std::filesystem::path(PAWPRINT_SOURCE_DIR) / "configs/reach_mark.yaml", o);
+  std::string states;
+  for (const auto& st : r.states) states += st.name + "(" + st.outcome + ") ";
+  std::printf("[ two marks ] %s: %s; states %s\n", r.outcome.c_str(), r.reason.c_str(),
+              states.c_str());
+  ASSERT_EQ(r.outcome, "succeeded") << r.reason << "; states " << states;
+  ASSERT_TRUE(r.leg);
+  EXPECT_EQ(*r.leg, Leg::RF);
+  ASSERT_TRUE(r.paw_to_mark_m);
+  EXPECT_LE(*r.paw_to_mark_m, 0.010);
+  EXPECT_FALSE(r.fell);
 }
 
 }  // namespace

@@ -298,7 +298,7 @@ TEST(ReachZone, DecidePawUsesCheckPawReach) {
   const skills::PawZone& lf = zone.paws[0];
   const Eigen::Vector3d target =
       skills::floor_point(zone.floor, lf.contact_m + Eigen::Vector2d(0.01, 0.0));
-  const auto d = locate_mark::decide_paw(*model(), stages(), crouch(), target, 0.015);
+  const auto d = skills::decide_paw(*model(), stages(), crouch(), target, 0.015);
   const skills::PawReach r =
       skills::check_paw_reach(*model(), *skills::solvers_of(stages())(Leg::LF), crouch(), Leg::LF,
                               target, 0.015, {}, false, "left_front");

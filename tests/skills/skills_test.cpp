@@ -345,12 +345,24 @@ TEST(HeadSweep, NotFoundAfterAFullSweepWithinThePanRange) {
   EXPECT_LE(h.worst_speed_ratio(model()->default_posture(), 0.8), 1.0 + 1e-9);
 }
 
-TEST(HeadSweep, SucceedsOnTheNthConsecutiveFrameWithAMark) {
-  Harness h(model()->default_posture());
+Eigen::Vector3d near_paw(Leg leg, double dx, double dy);
+
+// A detection the floor check put at `floor_m` (its outline's floor centroid, body frame).
+Detection seen_at(const Eigen::Vector3d& floor_m, const Eigen::Vector2d& pixel = {50, 60}) {
+  Detection d;
+  d.centre_px = pixel;
+  d.floor.checked = d.floor.whole = d.floor.from_outline = true;
+  d.floor.centre_m = floor_m;
+  return d;
+}
+
+// A candidate a front paw reaches ends the sweep on the frame that confirms it.
+TEST(HeadSweep, SucceedsOnTheNthConsecutiveFrameWithAReachableMark) {
+  Harness h(reach_stance());
   auto skill = make_skill("head_sweep", {{"confirm_frames", std::int64_t{3}}});
   CameraFrame frame;
-  Detection d;
-  d.centre_px = {50, 60};
+  const Eigen::Vector3d mark = near_paw(Leg::RF, 0.01, -0.005);
+  const Detection d = seen_at(mark);
   // Frames on every other tick; marks in frames 2, 4, 5, 6 → done on frame 6 (tick 11).
   int frames = 0, done_tick = -1;
   for (int i = 0; i < 40 && done_tick < 0; ++i) {
@@ -364,6 +376,67 @@ TEST(HeadSweep, SucceedsOnTheNthConsecutiveFrameWithAMark) {
   }
   EXPECT_EQ(done_tick, 11);
   EXPECT_EQ(h.blackboard.get(skills::key::kPixel), Eigen::Vector2d(50, 60));
+  EXPECT_LT((h.blackboard.get(skills::key::kSearchAim) - mark).norm(), 1e-12);
+}
+
+// Candidates, not the first hit (issue 19): an unreachable mark confirmed first does not end the
+// sweep; at its end the reachable candidate is chosen. Without one, the nearest confirmed one is
+// (locate_mark then says why it is out of reach); a thing seen in one frame only is not confirmed.
+TEST(HeadSweep, KeepsCandidatesAndChoosesTheReachableOne) {
+  const Eigen::Vector3d reachable = near_paw(Leg::RF, 0.01, -0.005);
+  const Eigen::Vector3d far = near_paw(Leg::LF, 0.25, 0.05);
+  const Eigen::Vector3d farther = near_paw(Leg::LF, 0.35, 0.05);
+  const auto sweep = [&](const std::function<std::vector<Detection>(int frame)>& seen) {
+    Harness h(reach_stance());
+    auto skill = make_skill("head_sweep", {{"confirm_frames", std::int64_t{3}},
+                                           {"tilt_levels_rad", std::vector<double>{-0.8}},
+                                           {"max_speed_rad_s", 5.0}});
+    CameraFrame frame;
+    int frames = 0;
+    const SkillResult r = h.run(*skill, 2000, [&](int) {
+      h.perception = Perception{};
+      h.perception.frame = &frame;
+      h.perception.detections = seen(frames++);
+    });
+    return std::pair(r, h.blackboard.find(skills::key::kSearchAim)
+                            ? std::optional(h.blackboard.get(skills::key::kSearchAim))
+                            : std::nullopt);
+  };
+  // The far mark in frames 0-9, the reachable one in frames 20-22 (the sweep goes on after the
+  // far one is confirmed, and stops when the reachable one is).
+  auto [r, aim] = sweep([&](int f) {
+    std::vector<Detection> d;
+    if (f < 10) d.push_back(seen_at(far));
+    if (f >= 20 && f < 23) d.push_back(seen_at(reachable));
+    return d;
+  });
+  ASSERT_EQ(r.status, BehaviorStatus::succeeded) << r.reason;
+  ASSERT_TRUE(aim);
+  EXPECT_LT((*aim - reachable).norm(), 1e-12);
+  EXPECT_NE(r.reason.find("reachable by RF (2 candidate(s), 2 confirmed)"), std::string::npos)
+      << r.reason;
+  // Two far marks and a reachable one seen in two frames only: the nearer far one, at the end.
+  std::tie(r, aim) = sweep([&](int f) {
+    std::vector<Detection> d;
+    if (f < 5) d.push_back(seen_at(farther));
+    if (f >= 10 && f < 15) d.push_back(seen_at(far));
+    if (f == 20 || f == 22) d.push_back(seen_at(reachable));
+    return d;
+  });
+  ASSERT_EQ(r.status, BehaviorStatus::succeeded) << r.reason;
+  ASSERT_TRUE(aim);
+  EXPECT_LT((*aim - far).norm(), 1e-12);
+  EXPECT_NE(r.reason.find("the nearest confirmed at the end of the sweep, none reachable ("),
+            std::string::npos)
+      << r.reason;
+  // Nothing confirmed: not_found, with the count.
+  std::tie(r, aim) = sweep([&](int f) {
+    return f == 3 ? std::vector<Detection>{seen_at(far)} : std::vector<Detection>{};
+  });
+  EXPECT_EQ(r.outcome, "not_found");
+  EXPECT_NE(r.reason.find("1 candidate(s) seen, none in 3 consecutive frames"), std::string::npos)
+      << r.reason;
+  EXPECT_FALSE(aim);
 }
 
 // A floor point `dx` ahead of and `dy` beside a front paw's contact point in the reach stance.
@@ -377,13 +450,11 @@ Eigen::Vector3d near_paw(Leg leg, double dx, double dy) {
 TEST(LocateMark, ChoosesTheNearerPawWithTheRealIk) {
   Stages stages({{"left_front", "LF"}, {"right_front", "RF"}});
   const JointVector q = reach_stance();
-  const auto left =
-      locate_mark::decide_paw(*model(), stages, q, near_paw(Leg::LF, 0.01, 0.0), 0.015);
+  const auto left = skills::decide_paw(*model(), stages, q, near_paw(Leg::LF, 0.01, 0.0), 0.015);
   ASSERT_TRUE(left.leg) << left.reason;
   EXPECT_EQ(*left.leg, Leg::LF);
   EXPECT_EQ(left.solver, "left_front");
-  const auto right =
-      locate_mark::decide_paw(*model(), stages, q, near_paw(Leg::RF, 0.01, 0.0), 0.015);
+  const auto right = skills::decide_paw(*model(), stages, q, near_paw(Leg::RF, 0.01, 0.0), 0.015);
   ASSERT_TRUE(right.leg) << right.reason;
   EXPECT_EQ(*right.leg, Leg::RF);
   EXPECT_EQ(right.solver, "right_front");
@@ -392,13 +463,12 @@ TEST(LocateMark, ChoosesTheNearerPawWithTheRealIk) {
 TEST(LocateMark, UnreachableForAFarMarkAndWithoutAReachInstance) {
   Stages stages({{"left_front", "LF"}, {"right_front", "RF"}});
   const JointVector q = reach_stance();
-  const auto far =
-      locate_mark::decide_paw(*model(), stages, q, near_paw(Leg::LF, 0.30, 0.0), 0.015);
+  const auto far = skills::decide_paw(*model(), stages, q, near_paw(Leg::LF, 0.30, 0.0), 0.015);
   EXPECT_FALSE(far.leg);
   EXPECT_NE(far.reason.find("cannot reach"), std::string::npos) << far.reason;
   Stages only_right(std::vector<std::pair<std::string, std::string>>{{"right_front", "RF"}});
   const auto no_lf =
-      locate_mark::decide_paw(*model(), only_right, q, near_paw(Leg::LF, 0.01, 0.0), 0.015);
+      skills::decide_paw(*model(), only_right, q, near_paw(Leg::LF, 0.01, 0.0), 0.015);
   EXPECT_FALSE(no_lf.leg);
   EXPECT_NE(no_lf.reason.find("no reach instance for LF"), std::string::npos) << no_lf.reason;
 }
@@ -964,6 +1034,7 @@ TEST(LocateMark, ARelocationWritesHowFarItMovedTheMark) {
   const SkillResult r = h.run(*skill, 10, [&](int) {
     h.perception = Perception{};
     h.perception.frame = &frame;
+    h.perception.detections = {seen_at(seen)};  // within aim_radius_m of the previous location
     FloorPoint p;
     p.point_m = seen;
     h.perception.target = p;
@@ -1024,7 +1095,7 @@ TEST(LocateMark, RejectsAPawWhoseHoverPathLeavesTheLimits) {
     }
     EXPECT_TRUE(blocked) << "hover at " << h << " m is solvable";
   }
-  const auto d = locate_mark::decide_paw(*model(), stages, q, target, 0.015);
+  const auto d = skills::decide_paw(*model(), stages, q, target, 0.015);
   EXPECT_FALSE(d.leg) << d.reason;
   EXPECT_NE(d.reason.find("LF: reach instance 'left_front': the hover segment"), std::string::npos)
       << d.reason;
@@ -1033,14 +1104,12 @@ TEST(LocateMark, RejectsAPawWhoseHoverPathLeavesTheLimits) {
 TEST(LocateMark, AcceptsTheBandAndRejectsJustBeyondIt) {
   Stages stages({{"left_front", "LF"}, {"right_front", "RF"}});
   const JointVector q = reach_stance();
-  const auto inside =
-      locate_mark::decide_paw(*model(), stages, q, near_paw(Leg::RF, 0.015, 0.0), 0.015);
+  const auto inside = skills::decide_paw(*model(), stages, q, near_paw(Leg::RF, 0.015, 0.0), 0.015);
   ASSERT_TRUE(inside.leg) << inside.reason;
   EXPECT_EQ(*inside.leg, Leg::RF);
   EXPECT_NE(inside.reason.find("whole path checked"), std::string::npos) << inside.reason;
   // 35 mm ahead of the paw: beyond the leg's reach after the shift (end point already fails).
-  const auto beyond =
-      locate_mark::decide_paw(*model(), stages, q, near_paw(Leg::RF, 0.035, 0.0), 0.015);
+  const auto beyond = skills::decide_paw(*model(), stages, q, near_paw(Leg::RF, 0.035, 0.0), 0.015);
   EXPECT_FALSE(beyond.leg) << beyond.reason;
   EXPECT_NE(beyond.reason.find("neither front paw"), std::string::npos) << beyond.reason;
 }
@@ -1140,11 +1209,10 @@ TEST(SkillPorts, EverySkillWritesExactlyTheKeysItDeclares) {
     expect_writes_match_ports("go_to_posture", {}, h.blackboard);
   }
   {
-    Harness h(model()->default_posture());
+    Harness h(reach_stance());
     auto skill = make_skill("head_sweep", {{"confirm_frames", std::int64_t{2}}});
     CameraFrame frame;
-    Detection d;
-    d.centre_px = {50, 60};
+    const Detection d = seen_at(near_paw(Leg::RF, 0.01, -0.005));
     const SkillResult r = h.run(*skill, 10, [&](int) {
       h.perception = Perception{};
       h.perception.frame = &frame;

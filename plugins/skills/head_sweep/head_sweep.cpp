@@ -1,13 +1,28 @@
 // SPDX-License-Identifier: Apache-2.0
 // head_sweep: the search. The head pans to one side and the other at the first tilt, then lowers
 // to the next tilt and pans back, and so on (a boustrophedon over pan × tilt), on smooth
-// speed-limited trajectories. Succeeds as soon as the detector has reported a mark in
-// `confirm_frames` consecutive camera frames (the head then stops where it is, so the mark stays
-// in view); outcome `not_found` after the whole sweep without that.
+// speed-limited trajectories. Every plausible detection (the scheduler's floor check has set
+// aside what cannot be the mark) is a candidate at its floor point; detections of one thing in
+// several frames are merged into one candidate. A candidate seen in `confirm_frames` consecutive
+// frames is confirmed. The sweep stops as soon as a confirmed candidate is reachable by a front
+// paw (skills::decide_paw, the paw decision locate_mark makes; the head then stops where it is, so
+// the mark stays in view); otherwise it sweeps to the end and chooses the reachable candidate
+// nearest a front paw, else the nearest confirmed one (locate_mark then says why it is out of
+// reach). The choice goes on the blackboard (search.aim_m); outcome `not_found` if nothing was
+// confirmed.
+#include <algorithm>
+#include <array>
+#include <limits>
+#include <optional>
+#include <string>
 #include <vector>
 
+#include <fmt/format.h>
+
 #include "pawprint/core/settings_schema.hpp"
+#include "pawprint/kinematics/camera_geometry.hpp"
 #include "pawprint/runtime/registry.hpp"
+#include "pawprint/skills/reach_zone.hpp"
 #include "pawprint/skills/skill_support.hpp"
 
 namespace pawprint::head_sweep {
@@ -19,6 +34,19 @@ struct HeadSweepSettings {
   double nod_rad = -0.2;
   double max_speed_rad_s = 0.8;
   int confirm_frames = 3;
+  double merge_radius_m = 0.03;
+  double margin_m = 0.015;
+  double lift_m = 0.03;
+  double press_m = 0.002;
+};
+
+/// One thing seen on the floor during the sweep.
+struct Candidate {
+  Eigen::Vector3d point_m;  ///< body frame: the mean of its frames' floor points
+  int frames = 0;           ///< frames it was seen in
+  int streak = 0;           ///< consecutive frames up to the last one
+  bool confirmed = false;   ///< seen in confirm_frames consecutive frames
+  std::optional<skills::PawDecision> decision;  ///< once confirmed: can a front paw reach it
 };
 
 class HeadSweep final : public Skill {
@@ -34,18 +62,32 @@ class HeadSweep final : public Skill {
     s.number("max_speed_rad_s", &S::max_speed_rad_s, "fastest head joint speed while sweeping")
         .range(0.01, 10.0);
     s.integer("confirm_frames", &S::confirm_frames,
-              "consecutive frames with a mark that end the search")
+              "consecutive frames a candidate must be seen in to be confirmed")
         .range(1, 100);
+    s.number("merge_radius_m", &S::merge_radius_m,
+             "detections whose floor points lie within this of a candidate's are that candidate")
+        .range(0.001, 0.5);
+    s.number("margin_m", &S::margin_m,
+             "the reach check that ends the sweep early (locate_mark's paw decision): the "
+             "centre-of-mass margin of the balance shift")
+        .range(0.0, 0.1);
+    s.number("lift_m", &S::lift_m, "the reach check's hover height (as locate_mark's)")
+        .range(0.005, 0.1);
+    s.number("press_m", &S::press_m, "the reach check's press depth (as locate_mark's)")
+        .range(0.0, 0.02);
     return s;
   }
   static ParamSchema schema() { return settings_schema().schema(); }
   static const char* description() {
-    return "search: sweep the head left/right at decreasing tilts until the mark is detected in "
-           "N consecutive frames; outcomes: succeeded, not_found";
+    return "search: sweep the head left/right at decreasing tilts; every plausible detection is a "
+           "candidate; stop at the first confirmed one a front paw can reach, else choose at the "
+           "end of the sweep (the reachable one nearest a paw, else the nearest); outcomes: "
+           "succeeded, not_found";
   }
   static SkillPorts ports() {
     return SkillPorts()
         .writes(skills::key::kPixel, "the mark's pixel in the last frame with a detection")
+        .writes(skills::key::kSearchAim, "the chosen candidate's floor point (body frame)")
         .may_read(skills::key::kCommanded,
                   "starts from the joints last commanded (the measured ones if none was)")
         .writes(skills::key::kCommanded, "the joints it commands, every tick");
@@ -53,29 +95,24 @@ class HeadSweep final : public Skill {
 
   SkillResult tick(SkillTick& t) override {
     const RobotModel& model = skills::robot_of(*this);
-    if (const CameraFrame* frame = t.tick.perception.frame) {
-      (void)frame;
-      if (t.tick.perception.detections.empty()) {
-        consecutive_ = 0;
-      } else {
-        ++consecutive_;
-        t.blackboard.set(skills::key::kPixel, t.tick.perception.detections.front().centre_px);
-      }
-    }
+    if (const CameraFrame* frame = t.tick.perception.frame) see(t, model, *frame);
     const JointVector now = skills::commanded_joints(t);
-    if (consecutive_ >= settings_.confirm_frames) {
-      skills::send_joints(t, model, now, head_joints(), settings_.max_speed_rad_s,
-                          context().instance);
-      return SkillResult::succeeded("mark seen in " + std::to_string(consecutive_) +
-                                    " consecutive frames");
+    for (Candidate& c : candidates_) {
+      if (!c.confirmed && c.streak >= settings_.confirm_frames) {
+        c.confirmed = true;
+        c.decision = skills::decide_paw(model, t.tick.stages, t.tick.sensors.joint_rad, c.point_m,
+                                        settings_.margin_m, path_);
+      }
+      if (c.confirmed && c.decision->leg && c.streak > 0) {
+        skills::send_joints(t, model, now, head_joints(), settings_.max_speed_rad_s,
+                            context().instance);
+        return choose(t, c,
+                      fmt::format("seen in {} consecutive frames and reachable by {}", c.streak,
+                                  leg_name(*c.decision->leg)));
+      }
     }
     if (!segment_ || segment_->done(t.time_in_state_s - segment_start_s_)) {
-      if (next_ >= waypoints_.size()) {
-        return SkillResult::failed(
-            "not_found", "no mark in a full head sweep (" +
-                             std::to_string(settings_.tilt_levels_rad.size()) + " tilts, ±" +
-                             std::to_string(settings_.pan_max_rad) + " rad pan)");
-      }
+      if (next_ >= waypoints_.size()) return end_of_sweep(t, model);
       JointVector goal = now;
       set_head_angles(goal, waypoints_[next_++]);
       segment_ = JointTrajectory(model, now, goal, head_joints(), settings_.max_speed_rad_s);
@@ -101,20 +138,102 @@ class HeadSweep final : public Skill {
       waypoints_.push_back({tilt, -side * pan_max, nod});
       side = -side;
     }
+    path_.lift_m = settings_.lift_m;
+    path_.press_m = settings_.press_m;
   }
   void on_activate() override {
-    consecutive_ = 0;
+    candidates_.clear();
     next_ = 0;
     segment_.reset();
   }
 
  private:
+  /// The frame's plausible detections into candidates: each at its floor point (the floor
+  /// check's outline centroid, else the ray through its centre onto the floor of the measured
+  /// stance: skills::detection_floor_point), merged with the nearest candidate within
+  /// merge_radius_m.
+  void see(SkillTick& t, const RobotModel& model, const CameraFrame& frame) {
+    std::vector<bool> seen(candidates_.size(), false);
+    const ViewGeometry view = view_geometry(model, t.tick.sensors.joint_rad, frame.head);
+    for (const Detection& d : t.tick.perception.detections) {
+      const std::optional<Eigen::Vector3d> p = skills::detection_floor_point(model, view, d);
+      if (!p) continue;
+      std::size_t best = candidates_.size();
+      double best_m = settings_.merge_radius_m;
+      for (std::size_t i = 0; i < candidates_.size(); ++i) {
+        const double dist = (candidates_[i].point_m - *p).head<2>().norm();
+        if (dist <= best_m) {
+          best = i;
+          best_m = dist;
+        }
+      }
+      if (best == candidates_.size()) {
+        candidates_.push_back({*p, 0, 0, false, std::nullopt});
+        seen.push_back(false);
+      }
+      Candidate& c = candidates_[best];
+      if (seen[best]) continue;  // one frame counts once
+      seen[best] = true;
+      c.point_m = (c.point_m * c.frames + *p) / (c.frames + 1);
+      ++c.frames;
+      ++c.streak;
+    }
+    for (std::size_t i = 0; i < candidates_.size(); ++i)
+      if (!seen[i]) candidates_[i].streak = 0;
+    if (!t.tick.perception.detections.empty())
+      t.blackboard.set(skills::key::kPixel, t.tick.perception.detections.front().centre_px);
+  }
+
+  SkillResult choose(SkillTick& t, const Candidate& c, const std::string& why) {
+    t.blackboard.set(skills::key::kSearchAim, c.point_m);
+    int confirmed = 0;
+    for (const Candidate& k : candidates_) confirmed += k.confirmed;
+    return SkillResult::succeeded(
+        fmt::format("candidate at ({:.3f}, {:.3f}) m {} ({} candidate(s), {} confirmed)",
+                    c.point_m.x(), c.point_m.y(), why, candidates_.size(), confirmed));
+  }
+
+  /// The sweep is over: the confirmed candidate a front paw reaches nearest to it, else the
+  /// confirmed one nearest a front paw.
+  SkillResult end_of_sweep(SkillTick& t, const RobotModel& model) {
+    const std::array<Eigen::Vector3d, 4> paws =
+        skills::paw_contacts(model, t.tick.sensors.joint_rad);
+    const auto to_paw = [&](const Candidate& c) {
+      return std::min((c.point_m - paws[static_cast<std::size_t>(Leg::LF)]).head<2>().norm(),
+                      (c.point_m - paws[static_cast<std::size_t>(Leg::RF)]).head<2>().norm());
+    };
+    const Candidate* reachable = nullptr;
+    const Candidate* nearest = nullptr;
+    for (const Candidate& c : candidates_) {
+      if (!c.confirmed) continue;
+      if (nearest == nullptr || to_paw(c) < to_paw(*nearest)) nearest = &c;
+      if (c.decision->leg && (reachable == nullptr || to_paw(c) < to_paw(*reachable)))
+        reachable = &c;
+    }
+    if (reachable != nullptr) {
+      return choose(t, *reachable,
+                    "reachable by " + std::string(leg_name(*reachable->decision->leg)) +
+                        ", the nearest such at the end of the sweep");
+    }
+    if (nearest != nullptr) {
+      return choose(t, *nearest,
+                    "the nearest confirmed at the end of the sweep, none reachable (" +
+                        nearest->decision->reason + ")");
+    }
+    return SkillResult::failed(
+        "not_found", fmt::format("no mark in a full head sweep ({} tilts, ±{:.2f} rad pan; {} "
+                                 "candidate(s) seen, none in {} consecutive frames)",
+                                 settings_.tilt_levels_rad.size(), settings_.pan_max_rad,
+                                 candidates_.size(), settings_.confirm_frames));
+  }
+
   HeadSweepSettings settings_;
+  skills::ReachPathRequest path_;
   std::vector<HeadAngles> waypoints_;
   std::size_t next_ = 0;
   std::optional<JointTrajectory> segment_;
   double segment_start_s_ = 0.0;
-  int consecutive_ = 0;
+  std::vector<Candidate> candidates_;
 };
 
 }  // namespace

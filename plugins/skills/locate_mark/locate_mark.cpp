@@ -57,6 +57,7 @@ struct LocateMarkSettings {
   double steady_count_ratio = 0.02;
   double steady_centre_px = 0.3;
   double max_unsteady_s = 5.0;
+  double aim_radius_m = 0.06;
 };
 
 class LocateMark final : public Skill {
@@ -110,6 +111,11 @@ class LocateMark final : public Skill {
     s.number("max_unsteady_s", &S::max_unsteady_s,
              "how long to wait for `frames` frames that hold still before outcome unsteady")
         .range(0.0, 60.0);
+    s.number("aim_radius_m", &S::aim_radius_m,
+             "with a candidate chosen by the search (blackboard search.aim_m; with keep_paw the "
+             "located mark), only detections whose floor point lies within this of it are "
+             "located: another mark or red thing in view is not this one")
+        .range(0.005, 1.0);
     return s;
   }
   static ParamSchema schema() { return settings_schema().schema(); }
@@ -121,6 +127,9 @@ class LocateMark final : public Skill {
   static SkillPorts ports() {
     return SkillPorts()
         .may_read(skills::key::kLeg, "with keep_paw: the paw already chosen (none: choose again)")
+        .may_read(skills::key::kSearchAim,
+                  "the candidate the search chose: locate it and no other (none: the best "
+                  "detection)")
         .writes(skills::key::kTarget, "the averaged floor target (body frame)")
         .writes(skills::key::kTargetSpread,
                 "the spread of the averaged frames (RMS distance from their mean along the floor)")
@@ -146,16 +155,49 @@ class LocateMark final : public Skill {
       if (settings_.locate_poses_rad.empty()) poses_ = skills::mapper_head_poses(t.tick.stages);
       poses_resolved_ = true;
     }
+    if (!aim_read_) {
+      // The one to locate: with keep_paw the mark located before, else the search's choice.
+      const Eigen::Vector3d* located = t.blackboard.find(skills::key::kTarget);
+      const Eigen::Vector3d* chosen = t.blackboard.find(skills::key::kSearchAim);
+      if (settings_.keep_paw && located != nullptr)
+        aim_ = *located;
+      else if (chosen != nullptr)
+        aim_ = *chosen;
+      aim_read_ = true;
+    }
     const double head_age = t.time_in_state_s - head_move_s_;
     const JointVector q = head_move_ ? head_move_->at(head_age) : skills::commanded_joints(t);
     skills::send_joints(t, model, q, head_joints(), 0.0, context().instance);
     if (t.tick.perception.frame == nullptr) return SkillResult::running();
     const bool settled = !head_move_ || head_age >= head_move_->duration_s() + settings_.settle_s;
     if (!settled) return SkillResult::running();
-    const bool mapped = t.tick.perception.target && t.tick.perception.target->ok();
-    if (mapped) last_mapped_m_ = t.tick.perception.target->point_m;
-    if (!mapped && t.tick.perception.target) not_mapped_why_ = t.tick.perception.target->reason;
-    if (!poses_.empty() && !head_move_ && !t.tick.perception.detections.empty()) {
+    const Perception& seen = aim_ ? around_aim(t, model) : t.tick.perception;
+    if (aim_ && !aimed_) {
+      // The search may have ended looking elsewhere: turn to the chosen candidate first (to the
+      // locate pose nearest it where the mapper maps only from fixed poses).
+      aimed_ = true;
+      if (seen.detections.empty()) {
+        const JointVector now = skills::commanded_joints(t);
+        JointVector goal = now;
+        if (!poses_.empty()) {
+          const HeadAngles chosen = skills::locate_head_pose(model, *aim_, poses_, head_angles(now),
+                                                             head_angles(now).nod_rad);
+          for (const HeadAngles& h : poses_)
+            if (same_pose(h, chosen, 1e-9)) at_fixed_pose_ = &h;
+          set_head_angles(goal, chosen);
+          centring_ = false;
+        } else {
+          set_head_angles(goal, look_at(model, *aim_, head_angles(now), head_angles(now).nod_rad));
+        }
+        head_move_ = JointTrajectory(model, now, goal, head_joints(), 1.0);
+        head_move_s_ = t.time_in_state_s;
+        return SkillResult::running();
+      }
+    }
+    const bool mapped = seen.target && seen.target->ok();
+    if (mapped) last_mapped_m_ = seen.target->point_m;
+    if (!mapped && seen.target) not_mapped_why_ = seen.target->reason;
+    if (!poses_.empty() && !head_move_ && !seen.detections.empty()) {
       // At one of the fixed poses: locate from here, no centring (the mapper may work only
       // there). Seen but not mapped elsewhere: go to the fixed pose nearest the mark (its floor
       // point from the head-chain geometry, then the head angles aiming at it).
@@ -174,15 +216,13 @@ class LocateMark final : public Skill {
     // lookup-table config was taken for one that maps anywhere, and its next views were re-aims
     // between the tables, which map only where a table's head tolerance happens to reach).
     if (mapped && at_fixed_pose_ == nullptr) maps_off_poses_ = true;
-    if (!poses_.empty() && !head_move_ && centring_ && !mapped &&
-        !t.tick.perception.detections.empty()) {
+    if (!poses_.empty() && !head_move_ && centring_ && !mapped && !seen.detections.empty()) {
       const JointVector now = skills::commanded_joints(t);
-      const auto seen =
-          kinematic_floor_point(model, now, t.tick.perception.detections.front().centre_px);
-      if (!seen) return SkillResult::running();
+      const auto at = kinematic_floor_point(model, now, seen.detections.front().centre_px);
+      if (!at) return SkillResult::running();
       // The same choice as the reach zone's (reach_zone.hpp: locate_head_pose).
-      const HeadAngles chosen = skills::locate_head_pose(model, *seen, poses_, head_angles(now),
-                                                         head_angles(now).nod_rad);
+      const HeadAngles chosen =
+          skills::locate_head_pose(model, *at, poses_, head_angles(now), head_angles(now).nod_rad);
       const HeadAngles* best = &poses_.front();
       for (const HeadAngles& h : poses_)
         if (same_pose(h, chosen, 1e-9)) best = &h;
@@ -194,15 +234,15 @@ class LocateMark final : public Skill {
       at_fixed_pose_ = best;
       return SkillResult::running();
     }
-    if (centring_ && mapped && !t.tick.perception.detections.empty()) {
-      const Eigen::Vector2d px = t.tick.perception.detections.front().centre_px;
+    if (centring_ && mapped && !seen.detections.empty()) {
+      const Eigen::Vector2d px = seen.detections.front().centre_px;
       const PinholeIntrinsics& k = model.camera().intrinsics();
       const double off = (px - Eigen::Vector2d(k.cx_px, k.cy_px)).norm();
       if (off > settings_.centre_tolerance_px && moves_ < settings_.max_centring_moves) {
         const JointVector now = skills::commanded_joints(t);
         JointVector goal = now;
-        set_head_angles(goal, look_at(model, t.tick.perception.target->point_m, head_angles(now),
-                                      head_angles(now).nod_rad));
+        set_head_angles(
+            goal, look_at(model, seen.target->point_m, head_angles(now), head_angles(now).nod_rad));
         head_move_ = JointTrajectory(model, now, goal, head_joints(), 1.0);
         head_move_s_ = t.time_in_state_s;
         ++moves_;
@@ -211,8 +251,7 @@ class LocateMark final : public Skill {
       centring_ = false;  // centred (or as centred as the head allows): average from here
       return SkillResult::running();
     }
-    const Detection* best_seen =
-        t.tick.perception.detections.empty() ? nullptr : &t.tick.perception.detections.front();
+    const Detection* best_seen = seen.detections.empty() ? nullptr : &seen.detections.front();
     // The floor check (the config's mark: model; the scheduler has already set aside what cannot
     // be the mark): a plausible region it could not judge whole may hold only part of the mark,
     // and the centre of a part is not the mark's.
@@ -225,20 +264,20 @@ class LocateMark final : public Skill {
       window_.clear();
       hidden_by_ =
           best_seen->partly_hidden ? best_seen->hidden_by : kNotJudgedWhole + best_seen->floor.why;
-      hidden_at_m_ = t.tick.perception.target->point_m;
+      hidden_at_m_ = seen.target->point_m;
       if (++hidden_frames_ < settings_.frames) return SkillResult::running();
-      return look_from_another_pose(t, model, t.tick.perception.target->point_m);
+      return look_from_another_pose(t, model, seen.target->point_m);
     }
     if (mapped) {
-      Sample sample{t.tick.perception.target->point_m, std::nullopt};
+      Sample sample{seen.target->point_m, std::nullopt};
       if (best_seen != nullptr)
         sample.detection = Seen{best_seen->pixel_count, best_seen->centre_px,
                                 best_seen->floor.whole ? best_seen->floor.size_m : 0.0};
       window_.push_back(sample);
       if (static_cast<int>(window_.size()) > settings_.frames) window_.pop_front();
       missed_ = 0;
-      if (!t.tick.perception.detections.empty())
-        t.blackboard.set(skills::key::kPixel, t.tick.perception.detections.front().centre_px);
+      if (!seen.detections.empty())
+        t.blackboard.set(skills::key::kPixel, seen.detections.front().centre_px);
     } else if (++missed_ >= settings_.max_missed_frames) {
       // Moved away from a pose that saw the mark partly hidden, and not mapped here: this pose
       // does not help either.
@@ -296,9 +335,9 @@ class LocateMark final : public Skill {
     }
     target /= static_cast<double>(window_.size());
     const JointVector& measured = t.tick.sensors.joint_rad;
-    const PawDecision d =
-        decide_paw(model, t.tick.stages, measured, target, settings_.margin_m, path_,
-                   settings_.keep_paw ? t.blackboard.find(skills::key::kLeg) : nullptr);
+    const skills::PawDecision d =
+        skills::decide_paw(model, t.tick.stages, measured, target, settings_.margin_m, path_,
+                           settings_.keep_paw ? t.blackboard.find(skills::key::kLeg) : nullptr);
     // Re-locating (keep_paw), a failed decision leaves the first location on the blackboard, so
     // the behaviour may still reach with it.
     if (!settings_.keep_paw || d.leg) {
@@ -349,6 +388,9 @@ class LocateMark final : public Skill {
     path_.press_m = settings_.press_m;
   }
   void on_activate() override {
+    aim_.reset();
+    aim_read_ = false;
+    aimed_ = false;
     window_.clear();
     unsteady_since_s_.reset();
     missed_ = 0;
@@ -371,6 +413,35 @@ class LocateMark final : public Skill {
     return std::fabs(a.tilt_rad - b.tilt_rad) < tolerance_rad &&
            std::fabs(a.pan_rad - b.pan_rad) < tolerance_rad &&
            std::fabs(a.nod_rad - b.nod_rad) < tolerance_rad;
+  }
+
+  /// This frame's perception narrowed to the chosen candidate: the plausible detections whose
+  /// floor point (the floor check's outline centroid, else the ray through the centre onto the
+  /// measured stance's floor) lies within aim_radius_m of aim_, nearest first, and the target the
+  /// nearest one maps to (the scheduler's when it is its best detection).
+  const Perception& around_aim(const SkillTick& t, const RobotModel& model) {
+    const Perception& all = t.tick.perception;
+    narrowed_ = Perception{};
+    narrowed_.frame = all.frame;
+    if (all.frame == nullptr) return narrowed_;
+    const ViewGeometry view = view_geometry(model, t.tick.sensors.joint_rad, all.frame->head);
+    std::vector<std::pair<double, std::size_t>> near;
+    for (std::size_t i = 0; i < all.detections.size(); ++i) {
+      const Detection& d = all.detections[i];
+      const std::optional<Eigen::Vector3d> p = skills::detection_floor_point(model, view, d);
+      if (!p) continue;
+      const double dist = (*p - *aim_).head<2>().norm();
+      if (dist <= settings_.aim_radius_m) near.emplace_back(dist, i);
+    }
+    std::sort(near.begin(), near.end());
+    for (const auto& [dist, i] : near) narrowed_.detections.push_back(all.detections[i]);
+    if (near.empty()) return narrowed_;
+    if (near.front().second == 0) {
+      narrowed_.target = all.target;
+    } else if (const FloorMapper* mapper = t.tick.stages.mapper()) {
+      narrowed_.target = mapper->to_floor(narrowed_.detections.front().centre_px, view);
+    }
+    return narrowed_;
   }
 
   /// The mark is partly hidden from the current head pose: move the head to a pose not tried yet
@@ -569,6 +640,10 @@ class LocateMark final : public Skill {
   std::string not_mapped_why_;     ///< the mapper's reason the last time it did not map the mark
   bool maps_off_poses_ = false;    ///< the mapper mapped the mark away from the locate poses
   std::vector<HeadAngles> tried_;  ///< head poses that saw the mark only partly hidden
+  std::optional<Eigen::Vector3d> aim_;  ///< the one to locate (search.aim_m, or the located mark)
+  bool aim_read_ = false;               ///< aim_ is set for this activation
+  bool aimed_ = false;                  ///< the head was turned to aim_ if it was not in view
+  Perception narrowed_;                 ///< around_aim's result for this tick
 };
 
 }  // namespace

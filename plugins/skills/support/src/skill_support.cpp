@@ -4,8 +4,16 @@
 #include <cmath>
 
 #include "pawprint/core/errors.hpp"
+#include "pawprint/kinematics/camera_geometry.hpp"
 
 namespace pawprint::skills {
+
+std::optional<Eigen::Vector3d> detection_floor_point(const RobotModel& model,
+                                                     const ViewGeometry& view, const Detection& d) {
+  if (d.floor.from_outline) return d.floor.centre_m;
+  return ray_floor_point(view,
+                         view.camera.axes * pixel_ray(model.camera().intrinsics(), d.centre_px));
+}
 
 JointVector commanded_joints(const SkillTick& t) {
   if (const auto* q = t.blackboard.find<JointVector>(key::kCommanded)) return *q;

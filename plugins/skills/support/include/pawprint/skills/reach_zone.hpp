@@ -53,6 +53,26 @@ PawReach check_paw_reach(const RobotModel& model, const LegSolver& solver,
                          double margin_m, const ReachPathRequest& path, bool already_shifted,
                          const std::string& solver_name = {});
 
+/// The paw decision: which front paw reaches `target_m` (body frame, `joints` now).
+struct PawDecision {
+  std::optional<Leg> leg;  ///< null: unreachable
+  std::string solver;      ///< the reach instance of that leg (config name)
+  std::string reason;
+};
+
+/// The nearest front paw for which check_paw_reach holds: it can be lifted with a balance
+/// shift of `margin_m`, and its whole reach path after that shift (plan_reach_path, the one
+/// reach_paw executes: `path` gives its lift and press; start, normal and target are filled in
+/// here) is solvable by the configured reach instance; otherwise the other paw; otherwise none,
+/// with the reason (naming the failing path segment). `stages` supplies the reach instances
+/// (e.g. left_front, right_front); a leg without one cannot be chosen. `shifted_for`: the weight is
+/// already shifted for lifting this paw (re-locating after shift_weight): only it is considered,
+/// with no further shift, its path checked from `joints`. locate_mark decides with it, and
+/// head_sweep asks it whether a candidate is reachable.
+PawDecision decide_paw(const RobotModel& model, const StageAccess& stages,
+                       const JointVector& joints, const Eigen::Vector3d& target_m, double margin_m,
+                       const ReachPathRequest& path = {}, const Leg* shifted_for = nullptr);
+
 /// How far inside the image a mark seen whole must lie (x in [m, width − 1 − m]): a detection
 /// touching the outermost pixel counts as cut by the image edge, and a rendered blob spreads by
 /// about a pixel.

@@ -15,6 +15,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
@@ -35,6 +36,7 @@ struct HeadSweepSettings {
   double max_speed_rad_s = 0.8;
   int confirm_frames = 3;
   double merge_radius_m = 0.03;
+  double ruled_out_radius_m = 0.06;
   double margin_m = 0.015;
   double lift_m = 0.03;
   double press_m = 0.002;
@@ -42,10 +44,16 @@ struct HeadSweepSettings {
 
 /// One thing seen on the floor during the sweep.
 struct Candidate {
-  Eigen::Vector3d point_m;  ///< body frame: the mean of its frames' floor points
+  Eigen::Vector3d point_m;  ///< body frame: the mean floor point of its whole (else all) frames
   int frames = 0;           ///< frames it was seen in
   int streak = 0;           ///< consecutive frames up to the last one
+  int whole_frames = 0;     ///< frames in which the floor check judged it the whole mark
   bool confirmed = false;   ///< seen in confirm_frames consecutive frames
+  bool ruled_out = false;   ///< near a candidate locate_mark lost before (search.ruled_out_m)
+  /// Head angles of the frame it was last seen whole in (else last seen in): where the head
+  /// returns when the sweep chooses it at its end, so locate_mark starts from a view of it.
+  HeadAngles view;
+  bool view_whole = false;
   std::optional<skills::PawDecision> decision;  ///< once confirmed: can a front paw reach it
 };
 
@@ -66,6 +74,10 @@ class HeadSweep final : public Skill {
         .range(1, 100);
     s.number("merge_radius_m", &S::merge_radius_m,
              "detections whose floor points lie within this of a candidate's are that candidate")
+        .range(0.001, 0.5);
+    s.number("ruled_out_radius_m", &S::ruled_out_radius_m,
+             "a candidate within this of one locate_mark lost before (search.ruled_out_m) is "
+             "passed over (locate_mark's aim_radius_m)")
         .range(0.001, 0.5);
     s.number("margin_m", &S::margin_m,
              "the reach check that ends the sweep early (locate_mark's paw decision): the "
@@ -88,6 +100,7 @@ class HeadSweep final : public Skill {
     return SkillPorts()
         .writes(skills::key::kPixel, "the mark's pixel in the last frame with a detection")
         .writes(skills::key::kSearchAim, "the chosen candidate's floor point (body frame)")
+        .may_read(skills::key::kRuledOut, "candidates locate_mark lost before: passed over")
         .may_read(skills::key::kCommanded,
                   "starts from the joints last commanded (the measured ones if none was)")
         .writes(skills::key::kCommanded, "the joints it commands, every tick");
@@ -97,7 +110,16 @@ class HeadSweep final : public Skill {
     const RobotModel& model = skills::robot_of(*this);
     if (const CameraFrame* frame = t.tick.perception.frame) see(t, model, *frame);
     const JointVector now = skills::commanded_joints(t);
+    if (returning_) {
+      // Chosen at the end of the sweep: back to the view of it first.
+      if (segment_->done(t.time_in_state_s - segment_start_s_))
+        return choose(t, candidates_[returning_->first], returning_->second);
+      skills::send_joints(t, model, segment_->at(t.time_in_state_s - segment_start_s_),
+                          head_joints(), settings_.max_speed_rad_s, context().instance);
+      return SkillResult::running();
+    }
     for (Candidate& c : candidates_) {
+      if (c.ruled_out) continue;
       if (!c.confirmed && c.streak >= settings_.confirm_frames) {
         c.confirmed = true;
         c.decision = skills::decide_paw(model, t.tick.stages, t.tick.sensors.joint_rad, c.point_m,
@@ -112,7 +134,7 @@ class HeadSweep final : public Skill {
       }
     }
     if (!segment_ || segment_->done(t.time_in_state_s - segment_start_s_)) {
-      if (next_ >= waypoints_.size()) return end_of_sweep(t, model);
+      if (next_ >= waypoints_.size()) return end_of_sweep(t, model, now);
       JointVector goal = now;
       set_head_angles(goal, waypoints_[next_++]);
       segment_ = JointTrajectory(model, now, goal, head_joints(), settings_.max_speed_rad_s);
@@ -143,6 +165,7 @@ class HeadSweep final : public Skill {
   }
   void on_activate() override {
     candidates_.clear();
+    returning_.reset();
     next_ = 0;
     segment_.reset();
   }
@@ -168,15 +191,35 @@ class HeadSweep final : public Skill {
         }
       }
       if (best == candidates_.size()) {
-        candidates_.push_back({*p, 0, 0, false, std::nullopt});
+        Candidate fresh;
+        fresh.point_m = *p;
+        fresh.view = frame.head;
+        candidates_.push_back(fresh);
         seen.push_back(false);
       }
       Candidate& c = candidates_[best];
       if (seen[best]) continue;  // one frame counts once
       seen[best] = true;
-      c.point_m = (c.point_m * c.frames + *p) / (c.frames + 1);
+      // Without a floor check (no mark model) a detection not partly hidden counts as whole.
+      const bool whole = d.floor.checked ? d.floor.whole : !d.partly_hidden;
+      // Its point: the mean of the frames that saw it whole once there is one (a partial view's
+      // centroid lies off the mark's centre), else of every frame.
+      if (whole && c.whole_frames == 0) {
+        c.point_m = *p;
+      } else if (whole || c.whole_frames == 0) {
+        const int n = whole ? c.whole_frames : c.frames;
+        c.point_m = (c.point_m * n + *p) / (n + 1);
+      }
       ++c.frames;
       ++c.streak;
+      if (whole) ++c.whole_frames;
+      if (whole || !c.view_whole) c.view = frame.head;
+      c.view_whole = c.view_whole || whole;
+    }
+    if (const auto* lost = t.blackboard.find(skills::key::kRuledOut)) {
+      for (Candidate& c : candidates_)
+        for (const Eigen::Vector3d& q : *lost)
+          if ((c.point_m - q).head<2>().norm() <= settings_.ruled_out_radius_m) c.ruled_out = true;
     }
     for (std::size_t i = 0; i < candidates_.size(); ++i)
       if (!seen[i]) candidates_[i].streak = 0;
@@ -186,45 +229,73 @@ class HeadSweep final : public Skill {
 
   SkillResult choose(SkillTick& t, const Candidate& c, const std::string& why) {
     t.blackboard.set(skills::key::kSearchAim, c.point_m);
+    return SkillResult::succeeded(fmt::format("candidate at ({:.3f}, {:.3f}) m {} ({})",
+                                              c.point_m.x(), c.point_m.y(), why, tally()));
+  }
+
+  /// "3 candidate(s), 2 confirmed, 1 passed over".
+  std::string tally() const {
     int confirmed = 0;
-    for (const Candidate& k : candidates_) confirmed += k.confirmed;
-    return SkillResult::succeeded(
-        fmt::format("candidate at ({:.3f}, {:.3f}) m {} ({} candidate(s), {} confirmed)",
-                    c.point_m.x(), c.point_m.y(), why, candidates_.size(), confirmed));
+    int ruled_out = 0;
+    for (const Candidate& k : candidates_) {
+      confirmed += k.confirmed && !k.ruled_out;
+      ruled_out += k.ruled_out;
+    }
+    return fmt::format(
+        "{} candidate(s), {} confirmed{}", candidates_.size(), confirmed,
+        ruled_out > 0 ? fmt::format(", {} passed over (lost before)", ruled_out) : std::string());
   }
 
   /// The sweep is over: the confirmed candidate a front paw reaches nearest to it, else the
-  /// confirmed one nearest a front paw.
-  SkillResult end_of_sweep(SkillTick& t, const RobotModel& model) {
+  /// confirmed one nearest a front paw (not one judged whole in some frame before one seen only in
+  /// part: a mark by the paw is often seen only partly hidden by it). One that is not the mark
+  /// (a larger red patch glimpsed in part) is lost by locate_mark and passed over next time.
+  SkillResult end_of_sweep(SkillTick& t, const RobotModel& model, const JointVector& now) {
     const std::array<Eigen::Vector3d, 4> paws =
         skills::paw_contacts(model, t.tick.sensors.joint_rad);
     const auto to_paw = [&](const Candidate& c) {
       return std::min((c.point_m - paws[static_cast<std::size_t>(Leg::LF)]).head<2>().norm(),
                       (c.point_m - paws[static_cast<std::size_t>(Leg::RF)]).head<2>().norm());
     };
+    const auto before = [&](const Candidate& a, const Candidate& b) {
+      return to_paw(a) < to_paw(b);
+    };
     const Candidate* reachable = nullptr;
     const Candidate* nearest = nullptr;
     for (const Candidate& c : candidates_) {
-      if (!c.confirmed) continue;
-      if (nearest == nullptr || to_paw(c) < to_paw(*nearest)) nearest = &c;
-      if (c.decision->leg && (reachable == nullptr || to_paw(c) < to_paw(*reachable)))
-        reachable = &c;
+      if (!c.confirmed || c.ruled_out) continue;
+      if (nearest == nullptr || before(c, *nearest)) nearest = &c;
+      if (c.decision->leg && (reachable == nullptr || before(c, *reachable))) reachable = &c;
     }
     if (reachable != nullptr) {
-      return choose(t, *reachable,
-                    "reachable by " + std::string(leg_name(*reachable->decision->leg)) +
-                        ", the nearest such at the end of the sweep");
+      return_to(t, model, now, *reachable,
+                "reachable by " + std::string(leg_name(*reachable->decision->leg)) +
+                    ", the nearest such at the end of the sweep");
+      return SkillResult::running();
     }
     if (nearest != nullptr) {
-      return choose(t, *nearest,
-                    "the nearest confirmed at the end of the sweep, none reachable (" +
-                        nearest->decision->reason + ")");
+      return_to(t, model, now, *nearest,
+                "the nearest confirmed at the end of the sweep, none reachable (" +
+                    nearest->decision->reason + ")");
+      return SkillResult::running();
     }
     return SkillResult::failed(
-        "not_found", fmt::format("no mark in a full head sweep ({} tilts, ±{:.2f} rad pan; {} "
-                                 "candidate(s) seen, none in {} consecutive frames)",
-                                 settings_.tilt_levels_rad.size(), settings_.pan_max_rad,
-                                 candidates_.size(), settings_.confirm_frames));
+        "not_found", fmt::format("no mark in a full head sweep ({} tilts, ±{:.2f} rad pan; {}; "
+                                 "confirmed: seen in {} consecutive frames)",
+                                 settings_.tilt_levels_rad.size(), settings_.pan_max_rad, tally(),
+                                 settings_.confirm_frames));
+  }
+
+  /// Chosen at the end of the sweep: turn the head back to where it saw the candidate.
+  void return_to(SkillTick& t, const RobotModel& model, const JointVector& now,
+                 const Candidate& chosen, std::string why) {
+    JointVector goal = now;
+    set_head_angles(goal, chosen.view);
+    segment_ = JointTrajectory(model, now, goal, head_joints(), settings_.max_speed_rad_s);
+    segment_start_s_ = t.time_in_state_s;
+    returning_.emplace(static_cast<std::size_t>(&chosen - candidates_.data()), std::move(why));
+    skills::send_joints(t, model, now, head_joints(), settings_.max_speed_rad_s,
+                        context().instance);
   }
 
   HeadSweepSettings settings_;
@@ -234,6 +305,7 @@ class HeadSweep final : public Skill {
   std::optional<JointTrajectory> segment_;
   double segment_start_s_ = 0.0;
   std::vector<Candidate> candidates_;
+  std::optional<std::pair<std::size_t, std::string>> returning_;  ///< chosen: index, why
 };
 
 }  // namespace

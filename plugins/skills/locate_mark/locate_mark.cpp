@@ -28,6 +28,7 @@
 #include <utility>
 #include <vector>
 
+#include <fmt/format.h>
 #include <Eigen/Geometry>
 
 #include "pawprint/core/errors.hpp"
@@ -130,6 +131,10 @@ class LocateMark final : public Skill {
         .may_read(skills::key::kSearchAim,
                   "the candidate the search chose: locate it and no other (none: the best "
                   "detection)")
+        .may_read(skills::key::kRuledOut, "the candidates lost before (added to)")
+        .may_write(skills::key::kRuledOut,
+                   "adds the search's candidate when it is lost here (not the mark seen from "
+                   "here), so the next search passes over it")
         .writes(skills::key::kTarget, "the averaged floor target (body frame)")
         .writes(skills::key::kTargetSpread,
                 "the spread of the averaged frames (RMS distance from their mean along the floor)")
@@ -159,7 +164,8 @@ class LocateMark final : public Skill {
       // The one to locate: with keep_paw the mark located before, else the search's choice.
       const Eigen::Vector3d* located = t.blackboard.find(skills::key::kTarget);
       const Eigen::Vector3d* chosen = t.blackboard.find(skills::key::kSearchAim);
-      if (settings_.keep_paw && located != nullptr)
+      from_located_ = settings_.keep_paw && located != nullptr;
+      if (from_located_)
         aim_ = *located;
       else if (chosen != nullptr)
         aim_ = *chosen;
@@ -304,6 +310,19 @@ class LocateMark final : public Skill {
         hidden_by_.clear();
         hidden_at_m_ = *last_mapped_m_;
         return look_from_another_pose(t, model, hidden_at_m_);
+      }
+      if (aim_ && !from_located_) {
+        // The search's choice is not the mark seen from here (e.g. a red patch larger than the
+        // mark, glimpsed partly in the sweep): the next search passes over it.
+        std::vector<Eigen::Vector3d> ruled_out;
+        if (const auto* before = t.blackboard.find(skills::key::kRuledOut)) ruled_out = *before;
+        ruled_out.push_back(*aim_);
+        t.blackboard.set(skills::key::kRuledOut, ruled_out);
+        return SkillResult::failed(
+            "lost", fmt::format("nothing the floor check keeps as the mark within {:.0f} mm of the "
+                                "search's candidate at ({:.3f}, {:.3f}) m in {} frames; the next "
+                                "search passes over it",
+                                settings_.aim_radius_m * 1000.0, aim_->x(), aim_->y(), missed_));
       }
       return SkillResult::failed(
           "lost", "the mark was not mapped in " + std::to_string(missed_) + " frames");
@@ -642,6 +661,7 @@ class LocateMark final : public Skill {
   std::vector<HeadAngles> tried_;  ///< head poses that saw the mark only partly hidden
   std::optional<Eigen::Vector3d> aim_;  ///< the one to locate (search.aim_m, or the located mark)
   bool aim_read_ = false;               ///< aim_ is set for this activation
+  bool from_located_ = false;           ///< aim_ is the mark located before (keep_paw)
   bool aimed_ = false;                  ///< the head was turned to aim_ if it was not in view
   Perception narrowed_;                 ///< around_aim's result for this tick
 };

@@ -233,6 +233,8 @@ std::string report_markdown(const json& report) {
     md << breakdown_table("floor", c["by_floor"]) << breakdown_table("lighting", c["by_lighting"])
        << breakdown_table("distractors", c["by_distractors"])
        << breakdown_table("red things (not the mark)", c["by_red_things"]);
+    if (c.contains("by_second_marks"))
+      md << breakdown_table("second marks (out of reach)", c["by_second_marks"]);
   }
   return md.str();
 }

@@ -227,6 +227,7 @@ std::string WorldVariations::to_string() const {
   if (lighting) parts.emplace_back("lighting");
   if (distractors) parts.emplace_back("distractors");
   if (red_things) parts.emplace_back("red_things");
+  if (second_marks) parts.emplace_back("second_marks");
   return parts.empty() ? "none" : join(parts, ",");
 }
 
@@ -243,12 +244,14 @@ WorldVariations parse_world_variations(const std::string& list) {
       v.distractors = true;
     else if (word == "red_things")
       v.red_things = true;
+    else if (word == "second_marks")
+      v.second_marks = true;
     else if (word == "all")
-      v.floor = v.lighting = v.distractors = v.red_things = true;
+      v.floor = v.lighting = v.distractors = v.red_things = v.second_marks = true;
     else if (word != "none" && !word.empty())
       throw std::invalid_argument(
           "--world-variations: '" + word +
-          "' is not one of floor, lighting, distractors, red_things, all, none");
+          "' is not one of floor, lighting, distractors, red_things, second_marks, all, none");
   }
   return v;
 }
@@ -582,6 +585,31 @@ EpisodeSpec sample_episode(std::uint64_t seed, int index, const SamplingRegion& 
   const std::size_t red_count = 1 + pick(2);
   for (std::size_t k = 0; k < red_count; ++k)
     place(kRedThings[pick(std::size(kRedThings))], count + k, variations.red_things, true);
+  // A second mark (drawn last, so the rest stays as it was): out of reach of both paws (where
+  // distractors go, beyond a zone's near-miss band; without a zone, in the far band), at least
+  // 0.1 m from the mark (the search merges detections within 30 mm into one candidate) and clear
+  // of the feet and the red things.
+  const double second_yaw = region.mark_yaw_rad.draw(u(rng));
+  const Interval& second_x = zone != nullptr ? region.distractor_x_m : region.far_x_m;
+  const Interval& second_y = zone != nullptr ? region.distractor_abs_y_m : region.far_abs_y_m;
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    const double side = u(rng) < 0.5 ? 1.0 : -1.0;
+    const Eigen::Vector2d p(second_x.draw(u(rng)), side * second_y.draw(u(rng)));
+    const double radius = mark_size_m * std::sqrt(0.5);
+    bool clear = (p - s.mark_m).norm() > 0.1 + radius;
+    for (const Eigen::Vector2d& foot : feet_m)
+      clear = clear && (p - foot).norm() > radius + region.distractor_clearance_m + kFootRadiusM;
+    for (const auto& [q, r] : placed)
+      clear = clear && (p - q).norm() > radius + region.distractor_clearance_m + r;
+    if (zone != nullptr) {
+      const Eigen::Vector2d floor_m = p - zone->world_offset_m;
+      clear = clear && !zone->usable(floor_m) &&
+              zone->distance_to_usable_m(floor_m) > zone->near_miss_within_m + radius;
+    }
+    if (!clear) continue;
+    if (variations.second_marks) s.second_marks.push_back({p, second_yaw, mark_size_m});
+    break;
+  }
   return s;
 }
 
@@ -598,7 +626,16 @@ World world_variant(const World& base, const EpisodeSpec& spec) {
     }
   }
   w.distractors.insert(w.distractors.end(), spec.distractors.begin(), spec.distractors.end());
-  if (!spec.floor.empty() || !spec.lighting.empty() || !spec.distractors.empty())
+  for (std::size_t k = 0; k < spec.second_marks.size() && !base.marks.empty(); ++k) {
+    Mark m = base.marks.front();
+    m.name = kSecondMarkPrefix + std::to_string(k);
+    m.position_m = spec.second_marks[k].position_m;
+    m.yaw_rad = spec.second_marks[k].yaw_rad;
+    m.path.reset();
+    w.marks.push_back(m);
+  }
+  if (!spec.floor.empty() || !spec.lighting.empty() || !spec.distractors.empty() ||
+      !spec.second_marks.empty())
     w.name = base.name + "+variant" + std::to_string(spec.index);
   return w;
 }
@@ -619,6 +656,14 @@ json variation_json(const EpisodeSpec& spec) {
          {"colour", {d.colour[0] * 255, d.colour[1] * 255, d.colour[2] * 255}},
          {"size_m", d.size_m},
          {"position_m", {d.position_m.x(), d.position_m.y()}}});
+  }
+  v["second_marks"] = json::array();
+  for (std::size_t k = 0; k < spec.second_marks.size(); ++k) {
+    const EpisodeSpec::SecondMark& m = spec.second_marks[k];
+    v["second_marks"].push_back({{"name", kSecondMarkPrefix + std::to_string(k)},
+                                 {"position_m", {m.position_m.x(), m.position_m.y()}},
+                                 {"yaw_rad", m.yaw_rad},
+                                 {"size_m", m.size_m}});
   }
   return v;
 }

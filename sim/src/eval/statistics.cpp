@@ -65,21 +65,31 @@ std::string red_things_key(const json& e) {
   return std::to_string(n);
 }
 
+std::string second_marks_key(const json& e) {
+  const json w = field(e, "world");
+  return std::to_string(w.is_object() && w.contains("second_marks") ? w["second_marks"].size() : 0);
+}
+
 /// The paw ended on something that is not the mark: its contact point, at the end, within the
-/// footprint of a distractor where the eval placed it (half its size, plus 10 mm of paw and roll),
-/// and not within the success distance of the mark.
+/// footprint of a distractor where the eval placed it (half its size, plus 10 mm of paw and roll)
+/// or of a second mark (half its diagonal, plus 10 mm), and not within the success distance of
+/// the mark.
 bool wrong_target_touch(const json& e, double success_mm) {
   const json end = field(e, "paw_end_m");
   const json d = field(e, "paw_to_mark_m");
   const json w = field(e, "world");
-  if (!end.is_array() || !w.is_object() || !w.contains("distractors")) return false;
+  if (!end.is_array() || !w.is_object()) return false;
   if (d.is_number() && d.get<double>() * 1e3 <= success_mm) return false;
   const double x = end[0].get<double>(), y = end[1].get<double>();
-  for (const json& t : w["distractors"]) {
-    const double dx = x - t["position_m"][0].get<double>();
-    const double dy = y - t["position_m"][1].get<double>();
-    if (std::hypot(dx, dy) <= 0.5 * t["size_m"].get<double>() + 0.010) return true;
-  }
+  const auto within = [&](const json& at, double radius_m) {
+    return std::hypot(x - at[0].get<double>(), y - at[1].get<double>()) <= radius_m + 0.010;
+  };
+  if (w.contains("distractors"))
+    for (const json& t : w["distractors"])
+      if (within(t["position_m"], 0.5 * t["size_m"].get<double>())) return true;
+  if (w.contains("second_marks"))
+    for (const json& t : w["second_marks"])
+      if (within(t["position_m"], t["size_m"].get<double>() * std::sqrt(0.5))) return true;
   return false;
 }
 
@@ -329,6 +339,7 @@ void complete_report(json& report, const Targets& targets) {
     c["by_lighting"] = breakdown(mine, success_mm, lighting_key);
     c["by_distractors"] = breakdown(mine, success_mm, distractors_key);
     c["by_red_things"] = breakdown(mine, success_mm, red_things_key);
+    c["by_second_marks"] = breakdown(mine, success_mm, second_marks_key);
     by_config[config.get<std::string>()] = c;
   }
   report["by_config"] = by_config;

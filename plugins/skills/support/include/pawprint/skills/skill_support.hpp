@@ -42,6 +42,11 @@ inline const Key<double> kRelocateChange{"mark.relocate_change_m"};
 /// nearest one), its floor point in the body frame; head_sweep → locate_mark, which locates that
 /// one and no other.
 inline const Key<Eigen::Vector3d> kSearchAim{"search.aim_m"};
+/// Candidates the search chose that locate_mark then lost (nothing within its aim radius that
+/// the floor check keeps as the mark: e.g. a larger red patch glimpsed partly in the sweep and
+/// rejected once seen whole), floor points in the body frame; locate_mark → head_sweep, which
+/// does not choose a candidate near one again in this behaviour run.
+inline const Key<std::vector<Eigen::Vector3d>> kRuledOut{"search.ruled_out_m"};
 /// The mark's pixel in the last frame it was seen; head_sweep, locate_mark.
 inline const Key<Eigen::Vector2d> kPixel{"mark.pixel"};
 /// The paw that reaches; locate_mark → shift_weight, reach_paw.

@@ -169,6 +169,8 @@ TEST(EvalVariations, ParsesTheListAndNamesTheValidWords) {
   EXPECT_TRUE(parse_world_variations("all").lighting);
   EXPECT_TRUE(parse_world_variations("all").red_things);
   EXPECT_EQ(parse_world_variations("red_things,floor").to_string(), "floor,red_things");
+  EXPECT_TRUE(parse_world_variations("all").second_marks);
+  EXPECT_EQ(parse_world_variations("second_marks").to_string(), "second_marks");
   EXPECT_FALSE(parse_world_variations("none").any());
   try {
     parse_world_variations("floor,lights");
@@ -432,6 +434,14 @@ TEST(EvalTargets, EachTargetPassesWhenMetAndFailsWhenBroken) {
   };
   fails("wrong-target touches (the paw on a distractor)",
         [&](auto& e) { ball_under_paw(e[101], 0.15); });
+  // On a second mark the eval laid (out of reach, so never the one to touch): 34 mm from its
+  // centre, within its half diagonal (28.3 mm) + 10 mm.
+  fails("wrong-target touches (the paw on a distractor)", [](auto& e) {
+    e[101]["world"]["second_marks"] = json::array(
+        {{{"name", "eval_second_mark_0"}, {"size_m", 0.04}, {"position_m", {0.3, 0.1}}}});
+    e[101]["paw_end_m"] = {0.3, 0.134};
+    e[101]["paw_to_mark_m"] = 0.2;
+  });
   {
     std::vector<json> eps = passing_run();
     ball_under_paw(eps[5], 0.002);
@@ -682,6 +692,58 @@ SamplingRegion zone_region() {
 // The robot's front paws start at world (0.09, ±0.07): the offset is that minus the zone's.
 const std::vector<Eigen::Vector2d> kStartFeet{
     {0.09, 0.07}, {0.09, -0.07}, {-0.1, 0.07}, {-0.1, -0.07}};
+
+// Second marks (issue 19): one per episode, a copy of the world's mark, out of reach of both paws
+// (outside the usable cells and beyond the near-miss band by more than its half diagonal), 0.1 m
+// clear of the mark, clear of the feet and the red things; drawn last, so the rest of the episode
+// is what it was without them. world_variant adds it as a mark after the world's own.
+TEST(EvalZoneSampling, SecondMarksLieOutOfReachAndLeaveTheRestAsItWas) {
+  const skills::ReachZone zone = hand_zone();
+  const SamplingZone z = prepare_sampling_zone(zone, zone_world_offset(zone, kStartFeet), 0.03);
+  const SamplingRegion region = zone_region();
+  WorldVariations without;
+  without.red_things = without.distractors = true;
+  WorldVariations with = without;
+  with.second_marks = true;
+  int placed = 0;
+  const int n = 300;
+  for (int i = 0; i < n; ++i) {
+    const EpisodeSpec plain = sample_episode(5, i, region, 0.2, without, kStartFeet, 0.04, &z);
+    const EpisodeSpec s = sample_episode(5, i, region, 0.2, with, kStartFeet, 0.04, &z);
+    EXPECT_TRUE(plain.second_marks.empty());
+    expect_same(plain, s);
+    ASSERT_LE(s.second_marks.size(), 1u);
+    for (const EpisodeSpec::SecondMark& m : s.second_marks) {
+      ++placed;
+      const Eigen::Vector2d floor_m = m.position_m - z.world_offset_m;
+      EXPECT_FALSE(usable_here(zone, floor_m)) << i;
+      EXPECT_GT(z.distance_to_usable_m(floor_m), 0.03 + 0.04 * std::sqrt(0.5)) << i;
+      EXPECT_GT((m.position_m - s.mark_m).norm(), 0.1) << i;
+      for (const Eigen::Vector2d& foot : kStartFeet) EXPECT_GT((m.position_m - foot).norm(), 0.04);
+      for (const Distractor& d : s.distractors) {
+        if (d.name.rfind(kRedThingPrefix, 0) == 0) {
+          EXPECT_GT((m.position_m - d.position_m).norm(), 0.5 * d.size_m + 0.028) << i;
+        }
+      }
+      EXPECT_EQ(m.size_m, 0.04);
+    }
+  }
+  EXPECT_GE(placed, n * 95 / 100);  // 100 draws find a place nearly always
+  World base;
+  Mark mark;
+  mark.name = "mark";
+  mark.size_m = 0.04;
+  base.marks.push_back(mark);
+  EpisodeSpec spec;
+  spec.second_marks.push_back({Eigen::Vector2d(0.3, 0.1), 0.5, 0.04});
+  const World w = world_variant(base, spec);
+  ASSERT_EQ(w.marks.size(), 2u);
+  EXPECT_EQ(w.marks[0].name, "mark");
+  EXPECT_EQ(w.marks[1].name, std::string(kSecondMarkPrefix) + "0");
+  EXPECT_EQ(w.marks[1].position_m, Eigen::Vector2d(0.3, 0.1));
+  EXPECT_EQ(w.marks[1].yaw_rad, 0.5);
+  EXPECT_EQ(w.marks[1].shape, mark.shape);
+}
 
 TEST(EvalZoneSampling, ZoneMarksLieInUsableCellsAndNearMissesInTheBandAroundThem) {
   const skills::ReachZone zone = hand_zone();

@@ -439,12 +439,99 @@ TEST(HeadSweep, KeepsCandidatesAndChoosesTheReachableOne) {
   EXPECT_FALSE(aim);
 }
 
+// A candidate near one locate_mark lost before (search.ruled_out_m: e.g. a red patch larger than
+// the mark, glimpsed in part) is passed over, even where a paw reaches it: the sweep goes on and
+// chooses the other one (before, the search chose the lost one again until the time limit).
+TEST(HeadSweep, PassesOverACandidateLocateMarkLostBefore) {
+  const Eigen::Vector3d reachable = near_paw(Leg::RF, 0.01, -0.005);
+  const Eigen::Vector3d far = near_paw(Leg::LF, 0.25, 0.05);
+  Harness h(reach_stance());
+  h.blackboard.set(skills::key::kRuledOut,
+                   std::vector<Eigen::Vector3d>{reachable + Eigen::Vector3d(0.02, 0.01, 0.0)});
+  auto skill = make_skill("head_sweep", {{"confirm_frames", std::int64_t{3}},
+                                         {"tilt_levels_rad", std::vector<double>{-0.8}},
+                                         {"max_speed_rad_s", 5.0}});
+  CameraFrame frame;
+  int frames = 0;
+  const SkillResult r = h.run(*skill, 2000, [&](int) {
+    h.perception = Perception{};
+    h.perception.frame = &frame;
+    const int f = frames++;
+    if (f < 6) h.perception.detections.push_back(seen_at(reachable));
+    if (f >= 10 && f < 16) h.perception.detections.push_back(seen_at(far));
+  });
+  ASSERT_EQ(r.status, BehaviorStatus::succeeded) << r.reason;
+  EXPECT_LT((h.blackboard.get(skills::key::kSearchAim) - far).norm(), 1e-12);
+  EXPECT_NE(r.reason.find("none reachable"), std::string::npos) << r.reason;
+  EXPECT_NE(r.reason.find("2 candidate(s), 1 confirmed, 1 passed over (lost before)"),
+            std::string::npos)
+      << r.reason;
+}
+
+// Chosen at the end of the sweep, a candidate is handed to locate_mark with the head back where
+// it last saw it whole (in the eval, locate_mark's look_at from the sweep's end saw nothing near
+// a near-miss mark by the paw: the leg hid it from there).
+TEST(HeadSweep, TurnsBackToWhereItLastSawTheCandidateItChoosesAtTheEnd) {
+  const Eigen::Vector3d far = near_paw(Leg::LF, 0.25, 0.05);
+  Harness h(reach_stance());
+  auto skill = make_skill("head_sweep", {{"confirm_frames", std::int64_t{3}},
+                                         {"tilt_levels_rad", std::vector<double>{-0.8}},
+                                         {"max_speed_rad_s", 5.0}});
+  CameraFrame frame;
+  int frames = 0;
+  HeadAngles last_whole;
+  const SkillResult r = h.run(*skill, 2000, [&](int) {
+    h.perception = Perception{};
+    frame.head = head_angles(h.sensors.joint_rad);
+    h.perception.frame = &frame;
+    const int f = frames++;
+    Detection d = seen_at(far);
+    if (f >= 20 && f < 24) last_whole = frame.head;
+    if (f >= 24) d.floor.whole = false;  // then seen only in part
+    if (f >= 20 && f < 26) h.perception.detections.push_back(d);
+  });
+  ASSERT_EQ(r.status, BehaviorStatus::succeeded) << r.reason;
+  const HeadAngles end = head_angles(h.blackboard.get(skills::key::kCommanded));
+  EXPECT_NEAR(end.tilt_rad, last_whole.tilt_rad, 1e-9);
+  EXPECT_NEAR(end.pan_rad, last_whole.pan_rad, 1e-9);
+  EXPECT_NEAR(end.nod_rad, last_whole.nod_rad, 1e-9);
+  std::printf("[ returns  ] to pan %.3f rad (the sweep ended at -0.9)\n", last_whole.pan_rad);
+  EXPECT_GT(std::fabs(last_whole.pan_rad), 0.1);           // not the sweep's first pose
+  EXPECT_GT(std::fabs(last_whole.pan_rad - (-0.9)), 0.1);  // nor its last
+}
+
 // A floor point `dx` ahead of and `dy` beside a front paw's contact point in the reach stance.
 Eigen::Vector3d near_paw(Leg leg, double dx, double dy) {
   const JointVector q = reach_stance();
   const Stance s = compute_stance(*model(), q);
   Eigen::Vector3d p = s.contact_m[static_cast<std::size_t>(leg)];
   return p + dx * Eigen::Vector3d::UnitX() + dy * Eigen::Vector3d::UnitY();
+}
+
+// The search's candidate not seen near its point from there (nothing the floor check keeps within
+// aim_radius_m): lost, and the candidate goes on search.ruled_out_m (added to what is there) so
+// that the next search passes over it.
+TEST(LocateMark, ACandidateItLosesIsPassedOverByTheNextSearch) {
+  Harness h(reach_stance());
+  const Eigen::Vector3d aim = near_paw(Leg::LF, 0.2, 0.05);
+  const Eigen::Vector3d before(0.3, -0.1, 0.0);
+  h.blackboard.set(skills::key::kSearchAim, aim);
+  h.blackboard.set(skills::key::kRuledOut, std::vector<Eigen::Vector3d>{before});
+  auto skill = make_skill("locate_mark", {{"max_missed_frames", std::int64_t{5}}});
+  CameraFrame frame;
+  const SkillResult r = h.run(*skill, 2000, [&](int) {
+    h.perception = Perception{};
+    frame.head = head_angles(h.sensors.joint_rad);
+    h.perception.frame = &frame;
+    // Something plausible 0.1 m off the candidate: not it.
+    h.perception.detections = {seen_at(aim + Eigen::Vector3d(0.0, 0.1, 0.0))};
+  });
+  EXPECT_EQ(r.outcome, "lost") << r.reason;
+  EXPECT_NE(r.reason.find("the next search passes over it"), std::string::npos) << r.reason;
+  const auto& ruled_out = h.blackboard.get(skills::key::kRuledOut);
+  ASSERT_EQ(ruled_out.size(), 2u);
+  EXPECT_EQ(ruled_out[0], before);
+  EXPECT_LT((ruled_out[1] - aim).norm(), 1e-12);
 }
 
 TEST(LocateMark, ChoosesTheNearerPawWithTheRealIk) {

@@ -112,10 +112,10 @@ class HeadSweep final : public Skill {
     const JointVector now = skills::commanded_joints(t);
     if (returning_) {
       // Chosen at the end of the sweep: back to the view of it first.
-      if (segment_->done(t.time_in_state_s - segment_start_s_))
-        return choose(t, candidates_[returning_->first], returning_->second);
       skills::send_joints(t, model, segment_->at(t.time_in_state_s - segment_start_s_),
                           head_joints(), settings_.max_speed_rad_s, context().instance);
+      if (segment_->done(t.time_in_state_s - segment_start_s_))
+        return choose(t, candidates_[returning_->first], returning_->second);
       return SkillResult::running();
     }
     for (Candidate& c : candidates_) {
@@ -233,17 +233,17 @@ class HeadSweep final : public Skill {
                                               c.point_m.x(), c.point_m.y(), why, tally()));
   }
 
-  /// "3 candidate(s), 2 confirmed, 1 passed over".
+  /// "3 candidate(s), 2 confirmed, 1 passed over (lost before)".
   std::string tally() const {
     int confirmed = 0;
+    for (const Candidate& k : candidates_) confirmed += k.confirmed && !k.ruled_out;
+    return fmt::format("{} candidate(s), {} confirmed{}", candidates_.size(), confirmed,
+                       passed_over());
+  }
+  std::string passed_over() const {
     int ruled_out = 0;
-    for (const Candidate& k : candidates_) {
-      confirmed += k.confirmed && !k.ruled_out;
-      ruled_out += k.ruled_out;
-    }
-    return fmt::format(
-        "{} candidate(s), {} confirmed{}", candidates_.size(), confirmed,
-        ruled_out > 0 ? fmt::format(", {} passed over (lost before)", ruled_out) : std::string());
+    for (const Candidate& k : candidates_) ruled_out += k.ruled_out;
+    return ruled_out > 0 ? fmt::format(", {} passed over (lost before)", ruled_out) : std::string();
   }
 
   /// The sweep is over: the confirmed candidate a front paw reaches nearest to it, else the
@@ -280,10 +280,10 @@ class HeadSweep final : public Skill {
       return SkillResult::running();
     }
     return SkillResult::failed(
-        "not_found", fmt::format("no mark in a full head sweep ({} tilts, ±{:.2f} rad pan; {}; "
-                                 "confirmed: seen in {} consecutive frames)",
-                                 settings_.tilt_levels_rad.size(), settings_.pan_max_rad, tally(),
-                                 settings_.confirm_frames));
+        "not_found", fmt::format("no mark in a full head sweep ({} tilts, ±{:.2f} rad pan; {} "
+                                 "candidate(s) seen, none in {} consecutive frames{})",
+                                 settings_.tilt_levels_rad.size(), settings_.pan_max_rad,
+                                 candidates_.size(), settings_.confirm_frames, passed_over()));
   }
 
   /// Chosen at the end of the sweep: turn the head back to where it saw the candidate.

@@ -13,5 +13,6 @@ pawprint_add_test(test_detection
     conformance_test.cpp
     cases_test.cpp
     detect_command_test.cpp
+    floor_check_images_test.cpp
   LIBRARIES pawprint_vision)
 add_dependencies(test_detection pawprint)

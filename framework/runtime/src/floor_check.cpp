@@ -196,10 +196,16 @@ void check_on_floor(Detection& detection, const FloorMapper& configured, const V
                         f.corner_ratio);
     return;
   }
-  if (model.shape == MarkShape::disc && f.corner_ratio > split) {
+  // The outline runs along pixel edges, so its farthest point lies up to half a pixel's diagonal
+  // beyond the shape's: a small disc's staircase has corners. Its limit grows by that share (a
+  // square's ratio only rises with it, so its test needs no allowance).
+  const double disc_limit = split + std::sqrt(0.5) * pixel.longer_side_m / std::sqrt(f.area_m2);
+  if (model.shape == MarkShape::disc && f.corner_ratio > disc_limit) {
     f.plausible = false;
-    f.why = fmt::format("cornered on the floor (corner ratio {:.3f}; a disc 0.564, a square 0.707)",
-                        f.corner_ratio);
+    f.why = fmt::format(
+        "cornered on the floor (corner ratio {:.3f}, at most {:.3f} here; a disc 0.564, a square "
+        "0.707)",
+        f.corner_ratio, disc_limit);
     return;
   }
   f.whole = true;

@@ -407,7 +407,11 @@ std::vector<Eigen::Vector2d> HoughShapeCore::outline(const cv::Rect& roi, int v_
     // ... and, with the colour gate, every mark-coloured pixel connected to its coloured pixels
     // (8-connected, within the shape's box grown by its size): the floor check must see the
     // whole red thing, e.g. a box's red sides below the square of its top face. Bounded, so a
-    // red carpet costs no more than a window.
+    // red carpet costs no more than a window; and if they reach the window's edge inside the
+    // image, they are the background (a red floor), not the thing's sides: the shape alone.
+    const std::vector<int> shape_first = first, shape_last = last;
+    const int shape_top = top, shape_bottom = bottom;
+    bool spills = false;
     const int gw = roi.width, gh = roi.height;
     const cv::Rect window = cv::Rect(roi.x - gw, roi.y - gh, 3 * gw, 3 * gh) & cv::Rect(0, 0, w, h);
     visited_.create(window.size(), CV_8UC1);
@@ -428,6 +432,9 @@ std::vector<Eigen::Vector2d> HoughShapeCore::outline(const cv::Rect& roi, int v_
       last[p.y] = std::max(last[p.y], p.x);
       top = std::min(top, p.y);
       bottom = std::max(bottom, p.y);
+      spills = spills || (p.x == window.x && p.x > 0) ||
+               (p.x == window.x + window.width - 1 && p.x < w - 1) ||
+               (p.y == window.y && p.y > 0) || (p.y == window.y + window.height - 1 && p.y < h - 1);
       for (int dy = -1; dy <= 1; ++dy) {
         for (int dx = -1; dx <= 1; ++dx) {
           const cv::Point q(p.x + dx, p.y + dy);
@@ -438,6 +445,12 @@ std::vector<Eigen::Vector2d> HoughShapeCore::outline(const cv::Rect& roi, int v_
           flood_.push_back(q);
         }
       }
+    }
+    if (spills) {
+      first = shape_first;
+      last = shape_last;
+      top = shape_top;
+      bottom = shape_bottom;
     }
   }
   // One run per row from its first to its last pixel; a row without any (not in a connected

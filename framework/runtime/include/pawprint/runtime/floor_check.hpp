@@ -15,8 +15,9 @@
 // * size outside size_m × (1 ± size_tolerance): not plausible;
 // * elongation above max_elongation × (1 + one pixel's floor length / size_m): not plausible
 //   (the limit grows where one pixel covers much of the mark);
-// * shape square (disc) with a corner ratio below (above) square_disc_corner_ratio: not
-//   plausible;
+// * shape square with a corner ratio below square_disc_corner_ratio, or disc with one above it
+//   plus half a pixel's floor diagonal over sqrt(area) (a small disc's pixel staircase has
+//   corners): not plausible;
 // * otherwise the whole mark.
 // A detector without an outline (Detector::reports_outline() false) is judged by the fallback
 // rule: its area is its pixel count times the floor area of one pixel at its centre, and only

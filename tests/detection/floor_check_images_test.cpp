@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// The floor check (pawprint/runtime/floor_check.hpp) on the detection test images (issue 19: "≥ 99 %
-// of real marks kept on the detection test images"). Each generated scene draws each object
+// The floor check (pawprint/runtime/floor_check.hpp) on the detection test images (issue 19: "≥ 99
+// % of real marks kept on the detection test images"). Each generated scene draws each object
 // through its own homography (object plane in metres → image pixels, scene.hpp), so the exact
 // floor mapping of a detection is the inverse of the homography of the object it covers: the
 // check's measurements are judged against the scene's ground truth, not against a mapper's
@@ -12,8 +12,8 @@
 #include <map>
 #include <string>
 
-#include <Eigen/LU>
 #include <gtest/gtest.h>
+#include <Eigen/LU>
 
 #include "detector_harness.hpp"
 #include "pawprint/runtime/floor_check.hpp"
@@ -91,8 +91,8 @@ void check_detector(const std::string& plugin) {
             worst_size = std::max(worst_size, std::fabs(d.floor.size_m / object.size_m - 1.0));
             worst_elongation = std::max(worst_elongation, d.floor.elongation);
           }
-          EXPECT_TRUE(d.floor.plausible) << plugin << " " << spec.name << (ycbcr ? " ycbcr" : "")
-                                         << ": " << d.floor.why;
+          EXPECT_TRUE(d.floor.plausible)
+              << plugin << " " << spec.name << (ycbcr ? " ycbcr" : "") << ": " << d.floor.why;
           continue;
         }
         for (const scenes::FlatObject& o : spec.distractors) {
@@ -112,10 +112,11 @@ void check_detector(const std::string& plugin) {
       }
     }
   }
-  std::printf("[ images   ] %s: %d of %d detected marks kept (%d judged whole; size within %.1f "
-              "%%, elongation at most %.3f when whole); %d of %d red-strip detections rejected\n",
-              plugin.c_str(), t.kept, t.marks, t.whole, 100.0 * worst_size, worst_elongation,
-              t.strips_rejected, t.strips);
+  std::printf(
+      "[ images   ] %s: %d of %d detected marks kept (%d judged whole; size within %.1f "
+      "%%, elongation at most %.3f when whole); %d of %d red-strip detections rejected\n",
+      plugin.c_str(), t.kept, t.marks, t.whole, 100.0 * worst_size, worst_elongation,
+      t.strips_rejected, t.strips);
   EXPECT_GE(t.marks, 150) << "the set must cover many marks";
   EXPECT_GE(t.kept, t.marks * 99 / 100);
 }

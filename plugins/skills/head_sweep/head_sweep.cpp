@@ -125,7 +125,9 @@ class HeadSweep final : public Skill {
         c.decision = skills::decide_paw(model, t.tick.stages, t.tick.sensors.joint_rad, c.point_m,
                                         settings_.margin_m, path_);
       }
-      if (c.confirmed && c.decision->leg && c.streak > 0) {
+      // Only a candidate the floor check judged whole in some frame ends the sweep: a thing seen
+      // only in part (a small red patch or a red box at the image edge) is plausible but unknown.
+      if (c.confirmed && c.decision->leg && c.streak > 0 && c.whole_frames > 0) {
         skills::send_joints(t, model, now, head_joints(), settings_.max_speed_rad_s,
                             context().instance);
         return choose(t, c,
@@ -246,10 +248,11 @@ class HeadSweep final : public Skill {
     return ruled_out > 0 ? fmt::format(", {} passed over (lost before)", ruled_out) : std::string();
   }
 
-  /// The sweep is over: the confirmed candidate a front paw reaches nearest to it, else the
-  /// confirmed one nearest a front paw (not one judged whole in some frame before one seen only in
-  /// part: a mark by the paw is often seen only partly hidden by it). One that is not the mark
-  /// (a larger red patch glimpsed in part) is lost by locate_mark and passed over next time.
+  /// The sweep is over: the confirmed candidate a front paw reaches nearest to it (one judged
+  /// whole in some frame before one seen only in part), else the confirmed one nearest a front
+  /// paw (whole or not: a mark by the paw is often seen only partly hidden by it). One that is not
+  /// the mark (a larger red patch glimpsed in part) is lost by locate_mark and passed over next
+  /// time.
   SkillResult end_of_sweep(SkillTick& t, const RobotModel& model, const JointVector& now) {
     const std::array<Eigen::Vector3d, 4> paws =
         skills::paw_contacts(model, t.tick.sensors.joint_rad);
@@ -260,12 +263,18 @@ class HeadSweep final : public Skill {
     const auto before = [&](const Candidate& a, const Candidate& b) {
       return to_paw(a) < to_paw(b);
     };
+    // Of the reachable ones, one judged whole in some frame before one seen only in part.
+    const auto reachable_before = [&](const Candidate& a, const Candidate& b) {
+      if ((a.whole_frames > 0) != (b.whole_frames > 0)) return a.whole_frames > 0;
+      return before(a, b);
+    };
     const Candidate* reachable = nullptr;
     const Candidate* nearest = nullptr;
     for (const Candidate& c : candidates_) {
       if (!c.confirmed || c.ruled_out) continue;
       if (nearest == nullptr || before(c, *nearest)) nearest = &c;
-      if (c.decision->leg && (reachable == nullptr || before(c, *reachable))) reachable = &c;
+      if (c.decision->leg && (reachable == nullptr || reachable_before(c, *reachable)))
+        reachable = &c;
     }
     if (reachable != nullptr) {
       return_to(t, model, now, *reachable,

@@ -379,6 +379,24 @@ TEST(HeadSweep, SucceedsOnTheNthConsecutiveFrameWithAReachableMark) {
   EXPECT_LT((h.blackboard.get(skills::key::kSearchAim) - mark).norm(), 1e-12);
 }
 
+// head_sweep at one tilt (-0.8 rad), fast (5 rad/s), confirm_frames 3, driven on `h` with a
+// frame every tick (its head: the measured head angles) whose detections `seen(frame, index)`
+// gives.
+SkillResult quick_sweep(
+    Harness& h, const std::function<std::vector<Detection>(const CameraFrame&, int)>& seen) {
+  auto skill = make_skill("head_sweep", {{"confirm_frames", std::int64_t{3}},
+                                         {"tilt_levels_rad", std::vector<double>{-0.8}},
+                                         {"max_speed_rad_s", 5.0}});
+  CameraFrame frame;
+  int frames = 0;
+  return h.run(*skill, 2000, [&](int) {
+    h.perception = Perception{};
+    frame.head = head_angles(h.sensors.joint_rad);
+    h.perception.frame = &frame;
+    h.perception.detections = seen(frame, frames++);
+  });
+}
+
 // Candidates, not the first hit (issue 19): an unreachable mark confirmed first does not end the
 // sweep; at its end the reachable candidate is chosen. Without one, the nearest confirmed one is
 // (locate_mark then says why it is out of reach); a thing seen in one frame only is not confirmed.
@@ -388,16 +406,7 @@ TEST(HeadSweep, KeepsCandidatesAndChoosesTheReachableOne) {
   const Eigen::Vector3d farther = near_paw(Leg::LF, 0.35, 0.05);
   const auto sweep = [&](const std::function<std::vector<Detection>(int frame)>& seen) {
     Harness h(reach_stance());
-    auto skill = make_skill("head_sweep", {{"confirm_frames", std::int64_t{3}},
-                                           {"tilt_levels_rad", std::vector<double>{-0.8}},
-                                           {"max_speed_rad_s", 5.0}});
-    CameraFrame frame;
-    int frames = 0;
-    const SkillResult r = h.run(*skill, 2000, [&](int) {
-      h.perception = Perception{};
-      h.perception.frame = &frame;
-      h.perception.detections = seen(frames++);
-    });
+    const SkillResult r = quick_sweep(h, [&](const CameraFrame&, int f) { return seen(f); });
     return std::pair(r, h.blackboard.find(skills::key::kSearchAim)
                             ? std::optional(h.blackboard.get(skills::key::kSearchAim))
                             : std::nullopt);
@@ -448,17 +457,11 @@ TEST(HeadSweep, PassesOverACandidateLocateMarkLostBefore) {
   Harness h(reach_stance());
   h.blackboard.set(skills::key::kRuledOut,
                    std::vector<Eigen::Vector3d>{reachable + Eigen::Vector3d(0.02, 0.01, 0.0)});
-  auto skill = make_skill("head_sweep", {{"confirm_frames", std::int64_t{3}},
-                                         {"tilt_levels_rad", std::vector<double>{-0.8}},
-                                         {"max_speed_rad_s", 5.0}});
-  CameraFrame frame;
-  int frames = 0;
-  const SkillResult r = h.run(*skill, 2000, [&](int) {
-    h.perception = Perception{};
-    h.perception.frame = &frame;
-    const int f = frames++;
-    if (f < 6) h.perception.detections.push_back(seen_at(reachable));
-    if (f >= 10 && f < 16) h.perception.detections.push_back(seen_at(far));
+  const SkillResult r = quick_sweep(h, [&](const CameraFrame&, int f) {
+    std::vector<Detection> d;
+    if (f < 6) d.push_back(seen_at(reachable));
+    if (f >= 10 && f < 16) d.push_back(seen_at(far));
+    return d;
   });
   ASSERT_EQ(r.status, BehaviorStatus::succeeded) << r.reason;
   EXPECT_LT((h.blackboard.get(skills::key::kSearchAim) - far).norm(), 1e-12);
@@ -474,21 +477,12 @@ TEST(HeadSweep, PassesOverACandidateLocateMarkLostBefore) {
 TEST(HeadSweep, TurnsBackToWhereItLastSawTheCandidateItChoosesAtTheEnd) {
   const Eigen::Vector3d far = near_paw(Leg::LF, 0.25, 0.05);
   Harness h(reach_stance());
-  auto skill = make_skill("head_sweep", {{"confirm_frames", std::int64_t{3}},
-                                         {"tilt_levels_rad", std::vector<double>{-0.8}},
-                                         {"max_speed_rad_s", 5.0}});
-  CameraFrame frame;
-  int frames = 0;
   HeadAngles last_whole;
-  const SkillResult r = h.run(*skill, 2000, [&](int) {
-    h.perception = Perception{};
-    frame.head = head_angles(h.sensors.joint_rad);
-    h.perception.frame = &frame;
-    const int f = frames++;
+  const SkillResult r = quick_sweep(h, [&](const CameraFrame& frame, int f) {
     Detection d = seen_at(far);
     if (f >= 20 && f < 24) last_whole = frame.head;
     if (f >= 24) d.floor.whole = false;  // then seen only in part
-    if (f >= 20 && f < 26) h.perception.detections.push_back(d);
+    return f >= 20 && f < 26 ? std::vector<Detection>{d} : std::vector<Detection>{};
   });
   ASSERT_EQ(r.status, BehaviorStatus::succeeded) << r.reason;
   const HeadAngles end = head_angles(h.blackboard.get(skills::key::kCommanded));
@@ -498,6 +492,30 @@ TEST(HeadSweep, TurnsBackToWhereItLastSawTheCandidateItChoosesAtTheEnd) {
   std::printf("[ returns  ] to pan %.3f rad (the sweep ended at -0.9)\n", last_whole.pan_rad);
   EXPECT_GT(std::fabs(last_whole.pan_rad), 0.1);           // not the sweep's first pose
   EXPECT_GT(std::fabs(last_whole.pan_rad - (-0.9)), 0.1);  // nor its last
+}
+
+// Only a candidate the floor check judged whole in some frame ends the sweep early: one seen only
+// in part (in the eval a 12 mm red patch and a red box at the image edge, 'reachable', ended the
+// sweep and then could not be located, where the mark beside them was reachable) does not.
+TEST(HeadSweep, OnlyACandidateSeenWholeEndsTheSweepEarly) {
+  const Eigen::Vector3d part = near_paw(Leg::RF, 0.005, 0.0);
+  const Eigen::Vector3d mark = near_paw(Leg::LF, 0.01, 0.005);
+  const auto partly = [](Detection d) {
+    d.floor.whole = false;
+    d.partly_hidden = true;
+    return d;
+  };
+  Harness h(reach_stance());
+  const SkillResult r = quick_sweep(h, [&](const CameraFrame&, int f) {
+    std::vector<Detection> d;
+    if (f < 8) d.push_back(partly(seen_at(part)));
+    if (f >= 20 && f < 30) d.push_back(seen_at(mark));
+    return d;
+  });
+  ASSERT_EQ(r.status, BehaviorStatus::succeeded) << r.reason;
+  EXPECT_LT((h.blackboard.get(skills::key::kSearchAim) - mark).norm(), 1e-12);
+  EXPECT_NE(r.reason.find("seen in 3 consecutive frames and reachable by LF"), std::string::npos)
+      << r.reason;
 }
 
 // A floor point `dx` ahead of and `dy` beside a front paw's contact point in the reach stance.

@@ -248,8 +248,8 @@ class HeadSweep final : public Skill {
     return ruled_out > 0 ? fmt::format(", {} passed over (lost before)", ruled_out) : std::string();
   }
 
-  /// The sweep is over: the confirmed candidate a front paw reaches nearest to it (one judged
-  /// whole in some frame before one seen only in part), else the confirmed one nearest a front
+  /// The sweep is over: the confirmed candidate a front paw reaches nearest to it (seen only in
+  /// part: one judged whole would have ended the sweep), else the confirmed one nearest a front
   /// paw (whole or not: a mark by the paw is often seen only partly hidden by it). One that is not
   /// the mark (a larger red patch glimpsed in part) is lost by locate_mark and passed over next
   /// time.
@@ -263,18 +263,12 @@ class HeadSweep final : public Skill {
     const auto before = [&](const Candidate& a, const Candidate& b) {
       return to_paw(a) < to_paw(b);
     };
-    // Of the reachable ones, one judged whole in some frame before one seen only in part.
-    const auto reachable_before = [&](const Candidate& a, const Candidate& b) {
-      if ((a.whole_frames > 0) != (b.whole_frames > 0)) return a.whole_frames > 0;
-      return before(a, b);
-    };
     const Candidate* reachable = nullptr;
     const Candidate* nearest = nullptr;
     for (const Candidate& c : candidates_) {
       if (!c.confirmed || c.ruled_out) continue;
       if (nearest == nullptr || before(c, *nearest)) nearest = &c;
-      if (c.decision->leg && (reachable == nullptr || reachable_before(c, *reachable)))
-        reachable = &c;
+      if (c.decision->leg && (reachable == nullptr || before(c, *reachable))) reachable = &c;
     }
     if (reachable != nullptr) {
       return_to(t, model, now, *reachable,

@@ -494,30 +494,6 @@ TEST(HeadSweep, TurnsBackToWhereItLastSawTheCandidateItChoosesAtTheEnd) {
   EXPECT_GT(std::fabs(last_whole.pan_rad - (-0.9)), 0.1);  // nor its last
 }
 
-// Only a candidate the floor check judged whole in some frame ends the sweep early: one seen only
-// in part (in the eval a 12 mm red patch and a red box at the image edge, 'reachable', ended the
-// sweep and then could not be located, where the mark beside them was reachable) does not.
-TEST(HeadSweep, OnlyACandidateSeenWholeEndsTheSweepEarly) {
-  const Eigen::Vector3d part = near_paw(Leg::RF, 0.005, 0.0);
-  const Eigen::Vector3d mark = near_paw(Leg::LF, 0.01, 0.005);
-  const auto partly = [](Detection d) {
-    d.floor.whole = false;
-    d.partly_hidden = true;
-    return d;
-  };
-  Harness h(reach_stance());
-  const SkillResult r = quick_sweep(h, [&](const CameraFrame&, int f) {
-    std::vector<Detection> d;
-    if (f < 8) d.push_back(partly(seen_at(part)));
-    if (f >= 20 && f < 30) d.push_back(seen_at(mark));
-    return d;
-  });
-  ASSERT_EQ(r.status, BehaviorStatus::succeeded) << r.reason;
-  EXPECT_LT((h.blackboard.get(skills::key::kSearchAim) - mark).norm(), 1e-12);
-  EXPECT_NE(r.reason.find("seen in 3 consecutive frames and reachable by LF"), std::string::npos)
-      << r.reason;
-}
-
 // A floor point `dx` ahead of and `dy` beside a front paw's contact point in the reach stance.
 Eigen::Vector3d near_paw(Leg leg, double dx, double dy) {
   const JointVector q = reach_stance();

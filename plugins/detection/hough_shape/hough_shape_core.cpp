@@ -407,11 +407,13 @@ std::vector<Eigen::Vector2d> HoughShapeCore::outline(const cv::Rect& roi, int v_
     // ... and, with the colour gate, every mark-coloured pixel connected to its coloured pixels
     // (8-connected, within the shape's box grown by its size): the floor check must see the
     // whole red thing, e.g. a box's red sides below the square of its top face. Bounded, so a
-    // red carpet costs no more than a window; and if they reach the window's edge inside the
-    // image, they are the background (a red floor), not the thing's sides: the shape alone.
+    // red carpet costs no more than a window; and if they reach every edge of the window that
+    // lies inside the image (at least two), they are the background (a red floor), not the
+    // thing's sides: the shape alone. (Touching one edge is a neighbouring red thing, and the
+    // thing's sides must still count: a red box's top face alone is a square of the mark's size.)
     const std::vector<int> shape_first = first, shape_last = last;
     const int shape_top = top, shape_bottom = bottom;
-    bool spills = false;
+    bool touches[4] = {false, false, false, false};  // left, right, top, bottom
     const int gw = roi.width, gh = roi.height;
     const cv::Rect window = cv::Rect(roi.x - gw, roi.y - gh, 3 * gw, 3 * gh) & cv::Rect(0, 0, w, h);
     visited_.create(window.size(), CV_8UC1);
@@ -432,9 +434,10 @@ std::vector<Eigen::Vector2d> HoughShapeCore::outline(const cv::Rect& roi, int v_
       last[p.y] = std::max(last[p.y], p.x);
       top = std::min(top, p.y);
       bottom = std::max(bottom, p.y);
-      spills = spills || (p.x == window.x && p.x > 0) ||
-               (p.x == window.x + window.width - 1 && p.x < w - 1) ||
-               (p.y == window.y && p.y > 0) || (p.y == window.y + window.height - 1 && p.y < h - 1);
+      touches[0] = touches[0] || p.x == window.x;
+      touches[1] = touches[1] || p.x == window.x + window.width - 1;
+      touches[2] = touches[2] || p.y == window.y;
+      touches[3] = touches[3] || p.y == window.y + window.height - 1;
       for (int dy = -1; dy <= 1; ++dy) {
         for (int dx = -1; dx <= 1; ++dx) {
           const cv::Point q(p.x + dx, p.y + dy);
@@ -446,7 +449,15 @@ std::vector<Eigen::Vector2d> HoughShapeCore::outline(const cv::Rect& roi, int v_
         }
       }
     }
-    if (spills) {
+    const bool inside[4] = {window.x > 0, window.x + window.width<w, window.y> 0,
+                            window.y + window.height < h};
+    int inner_edges = 0;
+    bool spills = true;
+    for (int k = 0; k < 4; ++k) {
+      inner_edges += inside[k];
+      spills = spills && (!inside[k] || touches[k]);
+    }
+    if (spills && inner_edges >= 2) {
       first = shape_first;
       last = shape_last;
       top = shape_top;

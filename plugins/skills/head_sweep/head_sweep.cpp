@@ -125,9 +125,7 @@ class HeadSweep final : public Skill {
         c.decision = skills::decide_paw(model, t.tick.stages, t.tick.sensors.joint_rad, c.point_m,
                                         settings_.margin_m, path_);
       }
-      // Only a candidate the floor check judged whole in some frame ends the sweep: a thing seen
-      // only in part (a small red patch or a red box at the image edge) is plausible but unknown.
-      if (c.confirmed && c.decision->leg && c.streak > 0 && c.whole_frames > 0) {
+      if (c.confirmed && c.decision->leg && c.streak > 0) {
         skills::send_joints(t, model, now, head_joints(), settings_.max_speed_rad_s,
                             context().instance);
         return choose(t, c,
@@ -248,11 +246,10 @@ class HeadSweep final : public Skill {
     return ruled_out > 0 ? fmt::format(", {} passed over (lost before)", ruled_out) : std::string();
   }
 
-  /// The sweep is over: the confirmed candidate a front paw reaches nearest to it (seen only in
-  /// part: one judged whole would have ended the sweep), else the confirmed one nearest a front
-  /// paw (whole or not: a mark by the paw is often seen only partly hidden by it). One that is not
-  /// the mark (a larger red patch glimpsed in part) is lost by locate_mark and passed over next
-  /// time.
+  /// The sweep is over: the confirmed candidate a front paw reaches nearest to it, else the
+  /// confirmed one nearest a front paw (whole or not: a mark by the paw is often seen only partly
+  /// hidden by it). One that is not the mark (a larger red patch glimpsed in part) is lost by
+  /// locate_mark and passed over next time.
   SkillResult end_of_sweep(SkillTick& t, const RobotModel& model, const JointVector& now) {
     const std::array<Eigen::Vector3d, 4> paws =
         skills::paw_contacts(model, t.tick.sensors.joint_rad);

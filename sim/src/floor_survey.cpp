@@ -229,6 +229,8 @@ AccuracyReport measure_accuracy(FloorSurvey& survey, const FloorMapper& mapper, 
   std::vector<double> a, a_near, b, b_near, elongations, size_errors;
   const double radius = survey.target_size_m() / std::sqrt(2.0);  // a square's half-diagonal
   const long max_draws = 200L * options.samples + 1000;
+  // The scheduler's fallback for the floor check where the mapper does not map.
+  const CameraModelMapper camera_model(robot.camera().intrinsics());
   for (long draw = 0; draw < max_draws && report.placed < options.samples; ++draw) {
     const Eigen::Vector2d p(x0 + (x1 - x0) * unit(rng), y0 + (y1 - y0) * unit(rng));
     const double yaw = 2.0 * M_PI * unit(rng);
@@ -275,7 +277,6 @@ AccuracyReport measure_accuracy(FloorSurvey& survey, const FloorMapper& mapper, 
     }
     if (options.mark != nullptr) {
       Detection& d = found.front();
-      const CameraModelMapper camera_model(robot.camera().intrinsics());
       check_on_floor(d, mapper, view, *options.mark, &camera_model);
       ++report.floor_checked;
       report.floor_whole += d.floor.whole;

@@ -449,8 +449,8 @@ std::vector<Eigen::Vector2d> HoughShapeCore::outline(const cv::Rect& roi, int v_
         }
       }
     }
-    const bool inside[4] = {window.x > 0, window.x + window.width<w, window.y> 0,
-                            window.y + window.height < h};
+    const bool inside[4] = {window.x > 0, (window.x + window.width) < w, window.y > 0,
+                            (window.y + window.height) < h};
     int inner_edges = 0;
     bool spills = true;
     for (int k = 0; k < 4; ++k) {

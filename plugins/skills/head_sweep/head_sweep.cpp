@@ -53,7 +53,6 @@ struct Candidate {
   /// Head angles of the frame it was last seen whole in (else last seen in): where the head
   /// returns when the sweep chooses it at its end, so locate_mark starts from a view of it.
   HeadAngles view;
-  bool view_whole = false;
   std::optional<skills::PawDecision> decision;  ///< once confirmed: can a front paw reach it
 };
 
@@ -202,19 +201,17 @@ class HeadSweep final : public Skill {
       seen[best] = true;
       // Without a floor check (no mark model) a detection not partly hidden counts as whole.
       const bool whole = d.floor.checked ? d.floor.whole : !d.partly_hidden;
-      // Its point: the mean of the frames that saw it whole once there is one (a partial view's
-      // centroid lies off the mark's centre), else of every frame.
-      if (whole && c.whole_frames == 0) {
-        c.point_m = *p;
-      } else if (whole || c.whole_frames == 0) {
+      // Its point and view: from the frames that saw it whole once there is one (a partial
+      // view's centroid lies off the mark's centre), else from every frame. The first whole
+      // frame (n = 0) replaces what the partial ones gave.
+      if (whole || c.whole_frames == 0) {
         const int n = whole ? c.whole_frames : c.frames;
         c.point_m = (c.point_m * n + *p) / (n + 1);
+        c.view = frame.head;
       }
       ++c.frames;
       ++c.streak;
       if (whole) ++c.whole_frames;
-      if (whole || !c.view_whole) c.view = frame.head;
-      c.view_whole = c.view_whole || whole;
     }
     if (const auto* lost = t.blackboard.find(skills::key::kRuledOut)) {
       for (Candidate& c : candidates_)
@@ -257,15 +254,13 @@ class HeadSweep final : public Skill {
       return std::min((c.point_m - paws[static_cast<std::size_t>(Leg::LF)]).head<2>().norm(),
                       (c.point_m - paws[static_cast<std::size_t>(Leg::RF)]).head<2>().norm());
     };
-    const auto before = [&](const Candidate& a, const Candidate& b) {
-      return to_paw(a) < to_paw(b);
-    };
     const Candidate* reachable = nullptr;
     const Candidate* nearest = nullptr;
     for (const Candidate& c : candidates_) {
       if (!c.confirmed || c.ruled_out) continue;
-      if (nearest == nullptr || before(c, *nearest)) nearest = &c;
-      if (c.decision->leg && (reachable == nullptr || before(c, *reachable))) reachable = &c;
+      if (nearest == nullptr || to_paw(c) < to_paw(*nearest)) nearest = &c;
+      if (c.decision->leg && (reachable == nullptr || to_paw(c) < to_paw(*reachable)))
+        reachable = &c;
     }
     if (reachable != nullptr) {
       return_to(t, model, now, *reachable,

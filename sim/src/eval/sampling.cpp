@@ -592,10 +592,10 @@ EpisodeSpec sample_episode(std::uint64_t seed, int index, const SamplingRegion& 
   const double second_yaw = region.mark_yaw_rad.draw(u(rng));
   const Interval& second_x = zone != nullptr ? region.distractor_x_m : region.far_x_m;
   const Interval& second_y = zone != nullptr ? region.distractor_abs_y_m : region.far_abs_y_m;
+  const double radius = mark_size_m * std::sqrt(0.5);
   for (int attempt = 0; attempt < 100; ++attempt) {
     const double side = u(rng) < 0.5 ? 1.0 : -1.0;
     const Eigen::Vector2d p(second_x.draw(u(rng)), side * second_y.draw(u(rng)));
-    const double radius = mark_size_m * std::sqrt(0.5);
     bool clear = (p - s.mark_m).norm() > 0.1 + radius;
     for (const Eigen::Vector2d& foot : feet_m)
       clear = clear && (p - foot).norm() > radius + region.distractor_clearance_m + kFootRadiusM;

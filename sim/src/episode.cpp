@@ -105,8 +105,11 @@ EpisodeResult run_episode(const std::filesystem::path& config_file, const Episod
           // The target first appears when the state that located it is left: the body's pose
           // now is the one it was located with.
           if (const auto target = o.probe->located_target(*pipeline->behavior())) {
-            r.locate_error_m =
-                locate_error_m(sim->body_pose(), *target, sim->mark(marks.front()).position_m);
+            // To the mark nearest the located point: with two marks the paw may go to either.
+            for (const std::string& m : marks) {
+              const double e = locate_error_m(sim->body_pose(), *target, sim->mark(m).position_m);
+              if (!r.locate_error_m || e < *r.locate_error_m) r.locate_error_m = e;
+            }
             r.front_paws_at_locate_m = front_paws();
           }
         }
@@ -155,7 +158,15 @@ EpisodeResult run_episode(const std::filesystem::path& config_file, const Episod
         paw.in_contact ? paw.contact_m
                        : Eigen::Vector3d(paw.ball_centre_m -
                                          sim->robot().ball_radius_m() * Eigen::Vector3d::UnitZ());
-    r.paw_to_mark_m = (point.head<2>() - r.mark_m).norm();
+    // To the nearest mark (the world's first unless there are more): a paw on any mark is on
+    // a mark; touched_mark says which.
+    for (const std::string& m : marks) {
+      const double d = (point.head<2>() - sim->mark(m).position_m).norm();
+      if (!r.paw_to_mark_m || d < *r.paw_to_mark_m) {
+        r.paw_to_mark_m = d;
+        r.touched_mark = m;
+      }
+    }
     r.paw_end_m = point.head<2>();
   }
   r.fell = r.fell || sim->fallen();

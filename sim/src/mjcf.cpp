@@ -245,6 +245,22 @@ std::string build_mjcf(const RobotModel& model, const World& world, const SimOpt
           << "    </body>\n";
         break;
       }
+      case DistractorKind::cup: {
+        // Loose like a ball or a box. The open top: a disc of the cup's colour in shadow on the
+        // top face, inside the rim (visual only; the solid is the outer cylinder).
+        const double half_height = 0.6 * d.size_m;
+        const Rgb inside{0.35 * d.colour[0], 0.35 * d.colour[1], 0.35 * d.colour[2]};
+        x << "    <body name=\"" << d.name << "_body\" pos=\"" << at << num(half_height) << "\">\n"
+          << "      <freejoint/>\n"
+          << "      <geom name=\"" << d.name << "\" type=\"cylinder\" size=\"" << num(r) << " "
+          << num(half_height) << "\" mass=\"" << num(kLooseObjectKg) << "\" rgba=\""
+          << rgba(d.colour) << "\"/>\n"
+          << "      <geom name=\"" << d.name << "_inside\" type=\"cylinder\" size=\""
+          << num(0.9 * r) << " 0.0005\" pos=\"0 0 " << num(half_height + 0.0005) << "\" rgba=\""
+          << rgba(inside) << "\" " << kVisualOnly << "/>\n"
+          << "    </body>\n";
+        break;
+      }
       case DistractorKind::patch:  // flat on the floor, like a disc mark (and as thin)
         x << "    <geom name=\"" << d.name << "\" type=\"cylinder\" size=\"" << num(r) << " "
           << num(kMarkThickness_m / 2.0) << "\" pos=\"" << at << num(kMarkThickness_m / 2.0)

@@ -225,7 +225,8 @@ const std::vector<std::pair<std::string, DistractorKind>>& distractor_kinds() {
       {"blob", DistractorKind::blob},
       {"ball", DistractorKind::ball},
       {"box", DistractorKind::box},
-      {"patch", DistractorKind::patch}};
+      {"patch", DistractorKind::patch},
+      {"cup", DistractorKind::cup}};
   return kinds;
 }
 

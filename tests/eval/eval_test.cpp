@@ -151,7 +151,7 @@ TEST(EvalSampling, RedThingsAreNotTheMarkAndLeaveTheRestAsItWas) {
       }
     }
   }
-  EXPECT_EQ(kinds, (std::set<std::string>{"ball", "box", "patch"}));
+  EXPECT_EQ(kinds, (std::set<std::string>{"ball", "box", "patch", "cup"}));
 }
 
 TEST(EvalSampling, ShardsPartitionTheRun) {
@@ -693,11 +693,13 @@ SamplingRegion zone_region() {
 const std::vector<Eigen::Vector2d> kStartFeet{
     {0.09, 0.07}, {0.09, -0.07}, {-0.1, 0.07}, {-0.1, -0.07}};
 
-// Second marks (issue 19): one per episode, a copy of the world's mark, out of reach of both paws
-// (outside the usable cells and beyond the near-miss band by more than its half diagonal), 0.1 m
-// clear of the mark, clear of the feet and the red things; drawn last, so the rest of the episode
-// is what it was without them. world_variant adds it as a mark after the world's own.
-TEST(EvalZoneSampling, SecondMarksLieOutOfReachAndLeaveTheRestAsItWas) {
+// Second marks (issue 19): one per episode, a copy of the world's mark, 0.1 m clear of the mark
+// and clear of the red things; drawn last, so the rest of the episode is what it was without them.
+// Beside about half the zone marks it is reachable too: every point 10 mm around its centre is a
+// usable cell. Otherwise (and beside every near miss and far mark) it is out of reach of both paws
+// (outside the usable cells and beyond the near-miss band by more than its half diagonal) and
+// clear of the feet. world_variant adds it as a mark after the world's own.
+TEST(EvalZoneSampling, SecondMarksLieReachableOrOutOfReachAndLeaveTheRestAsItWas) {
   const skills::ReachZone zone = hand_zone();
   const SamplingZone z = prepare_sampling_zone(zone, zone_world_offset(zone, kStartFeet), 0.03);
   const SamplingRegion region = zone_region();
@@ -705,7 +707,7 @@ TEST(EvalZoneSampling, SecondMarksLieOutOfReachAndLeaveTheRestAsItWas) {
   without.red_things = without.distractors = true;
   WorldVariations with = without;
   with.second_marks = true;
-  int placed = 0;
+  int placed = 0, reachable = 0, zone_marks = 0;
   const int n = 300;
   for (int i = 0; i < n; ++i) {
     const EpisodeSpec plain = sample_episode(5, i, region, 0.2, without, kStartFeet, 0.04, &z);
@@ -713,13 +715,25 @@ TEST(EvalZoneSampling, SecondMarksLieOutOfReachAndLeaveTheRestAsItWas) {
     EXPECT_TRUE(plain.second_marks.empty());
     expect_same(plain, s);
     ASSERT_LE(s.second_marks.size(), 1u);
+    zone_marks += s.kind == MarkKind::zone;
     for (const EpisodeSpec::SecondMark& m : s.second_marks) {
       ++placed;
       const Eigen::Vector2d floor_m = m.position_m - z.world_offset_m;
-      EXPECT_FALSE(usable_here(zone, floor_m)) << i;
-      EXPECT_GT(z.distance_to_usable_m(floor_m), 0.03 + 0.04 * std::sqrt(0.5)) << i;
+      if (m.reachable) {
+        ++reachable;
+        EXPECT_EQ(s.kind, MarkKind::zone) << i;
+        for (int k = 0; k < 16; ++k) {
+          const double a = k * M_PI / 8.0;
+          EXPECT_TRUE(usable_here(zone, floor_m + 0.01 * Eigen::Vector2d(std::cos(a), std::sin(a))))
+              << i << " " << k;
+        }
+      } else {
+        EXPECT_FALSE(usable_here(zone, floor_m)) << i;
+        EXPECT_GT(z.distance_to_usable_m(floor_m), 0.03 + 0.04 * std::sqrt(0.5)) << i;
+        for (const Eigen::Vector2d& foot : kStartFeet)
+          EXPECT_GT((m.position_m - foot).norm(), 0.04);
+      }
       EXPECT_GT((m.position_m - s.mark_m).norm(), 0.1) << i;
-      for (const Eigen::Vector2d& foot : kStartFeet) EXPECT_GT((m.position_m - foot).norm(), 0.04);
       for (const Distractor& d : s.distractors) {
         if (d.name.rfind(kRedThingPrefix, 0) == 0) {
           EXPECT_GT((m.position_m - d.position_m).norm(), 0.5 * d.size_m + 0.028) << i;
@@ -728,7 +742,12 @@ TEST(EvalZoneSampling, SecondMarksLieOutOfReachAndLeaveTheRestAsItWas) {
       EXPECT_EQ(m.size_m, 0.04);
     }
   }
-  EXPECT_GE(placed, n * 95 / 100);  // 100 draws find a place nearly always
+  std::printf("[ second marks ] %d placed of %d, %d reachable beside %d zone marks\n", placed, n,
+              reachable, zone_marks);
+  // About half the zone marks get a reachable one (a few draws find no cell 0.1 m from the mark).
+  EXPECT_GE(reachable, zone_marks / 4);
+  EXPECT_LE(reachable, zone_marks * 6 / 10);
+  EXPECT_GE(placed, n * 90 / 100);  // the draws find a place nearly always
   World base;
   Mark mark;
   mark.name = "mark";

@@ -102,11 +102,12 @@ struct Thing {
   Rgb colour;
 };
 
-// Red and red-orange balls and boxes, and flat red patches of a size no mark has, one at a time, at
-// floor points seen by a grid of pixels in each head pose: every one the detector reports whole in
-// the image (not cut by its edge, not touching the robot) must be rejected by the floor check. A
-// detection of nothing (the colour may not pass the detector's test) is counted, not judged.
-TEST(FloorCheck, RenderedBallsBoxesAndWrongSizedPatchesAreRejected) {
+// Red and red-orange balls, boxes and an open cup, and flat red patches of a size no mark has, one
+// at a time, at floor points seen by a grid of pixels in each head pose: every one the detector
+// reports whole in the image (not cut by its edge, not touching the robot) must be rejected by the
+// floor check. A detection of nothing (the colour may not pass the detector's test) is counted,
+// not judged.
+TEST(FloorCheck, RenderedBallsBoxesCupsAndWrongSizedPatchesAreRejected) {
   const MarkModel mark;
   const std::vector<Thing> things{
       {DistractorKind::ball, 0.03, {0.85, 0.1, 0.1}},
@@ -115,6 +116,7 @@ TEST(FloorCheck, RenderedBallsBoxesAndWrongSizedPatchesAreRejected) {
       {DistractorKind::box, 0.03, {0.85, 0.1, 0.1}},
       {DistractorKind::box, 0.04, {0.85, 0.1, 0.1}},
       {DistractorKind::box, 0.045, {1.0, 0.3, 0.05}},
+      {DistractorKind::cup, 0.045, {0.85, 0.1, 0.1}},
       {DistractorKind::patch, 0.02, {0.85, 0.1, 0.1}},
       {DistractorKind::patch, 0.075, {0.85, 0.1, 0.1}},
   };

@@ -187,8 +187,10 @@ TEST(ReachMarkConfig, OfTwoMarksTheReachableOneIsReached) {
   o.max_time_s = 60.0;
   o.mark_position_m = Eigen::Vector2d(0.135, -0.105);  // the shipped mark's mirror image: RF's
   o.mark_yaw_rad = -0.26;
-  o.world_variant = [](const Simulator& config) {
+  std::string first;
+  o.world_variant = [&](const Simulator& config) {
     World w = config.world();
+    first = w.marks.front().name;
     Mark second = w.marks.front();
     second.name = "second";
     second.position_m = {0.14, 0.0};  // ahead of the chest: no paw reaches it
@@ -213,6 +215,7 @@ TEST(ReachMarkConfig, OfTwoMarksTheReachableOneIsReached) {
   EXPECT_EQ(*r.leg, Leg::RF);
   ASSERT_TRUE(r.paw_to_mark_m);
   EXPECT_LE(*r.paw_to_mark_m, 0.010);
+  EXPECT_EQ(r.touched_mark, first);  // the reachable one, not the one ahead of the chest
   EXPECT_FALSE(r.fell);
 }
 

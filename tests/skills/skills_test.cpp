@@ -528,6 +528,52 @@ TEST(LocateMark, ACandidateItLosesIsPassedOverByTheNextSearch) {
   EXPECT_LT((ruled_out[1] - aim).norm(), 1e-12);
 }
 
+// The search's candidate that locate never judges the whole mark from any pose it may use, and
+// that the robot never hides (in the eval: a red box glimpsed at the image edge in the sweep,
+// taken for a reachable candidate): lost and ruled out, so the next search passes over it and can
+// find the mark (it was `unreachable`, which ended the episode). Hidden by the robot instead, it
+// stays `unreachable`: that one is there, the leg is in the way.
+TEST(LocateMark, ACandidateNeverJudgedWholeIsLostAndRuledOutUnlessTheRobotHidIt) {
+  const Eigen::Vector3d aim = near_paw(Leg::LF, 0.04, 0.03);
+  for (const bool by_robot : {false, true}) {
+    Harness h(reach_stance());
+    h.blackboard.set(skills::key::kSearchAim, aim);
+    auto skill = make_skill("locate_mark", {{"max_view_changes", std::int64_t{2}}});
+    CameraFrame frame;
+    const SkillResult r = h.run(*skill, 3000, [&](int) {
+      h.perception = Perception{};
+      frame.head = head_angles(h.sensors.joint_rad);
+      h.perception.frame = &frame;
+      Detection d = seen_at(aim);
+      d.floor.whole = false;
+      d.floor.why = "longest floor side 61 mm";
+      if (by_robot) {
+        d.partly_hidden = true;
+        d.hidden_by = "robot: left front leg";
+      }
+      h.perception.detections = {d};
+      FloorPoint p;
+      p.point_m = aim;
+      h.perception.target = p;
+    });
+    const auto* ruled_out = h.blackboard.find(skills::key::kRuledOut);
+    if (by_robot) {
+      EXPECT_EQ(r.outcome, "unreachable") << r.reason;
+      EXPECT_NE(r.reason.find("partly hidden by the robot"), std::string::npos) << r.reason;
+      EXPECT_EQ(ruled_out, nullptr);
+    } else {
+      EXPECT_EQ(r.outcome, "lost") << r.reason;
+      EXPECT_NE(r.reason.find("not judged the whole mark (longest floor side 61 mm)"),
+                std::string::npos)
+          << r.reason;
+      EXPECT_NE(r.reason.find("the next search passes over it"), std::string::npos) << r.reason;
+      ASSERT_NE(ruled_out, nullptr);
+      ASSERT_EQ(ruled_out->size(), 1u);
+      EXPECT_LT(((*ruled_out)[0] - aim).norm(), 1e-12);
+    }
+  }
+}
+
 TEST(LocateMark, ChoosesTheNearerPawWithTheRealIk) {
   Stages stages({{"left_front", "LF"}, {"right_front", "RF"}});
   const JointVector q = reach_stance();

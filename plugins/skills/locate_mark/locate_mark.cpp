@@ -13,7 +13,8 @@
 // pose, locate_mark looks from another one: a re-aim at the mark (look_at) with another nod angle,
 // which moves the camera, that the link shapes predict to see the mark whole; then its other
 // locate_poses_rad. A mark seen only partly hidden from every pose it may use, or from
-// max_view_changes + 1 poses, ends `unreachable` with the reason.
+// max_view_changes + 1 poses, ends `unreachable` with the reason; but the search's candidate that
+// was never seen whole and never hidden by the robot ends `lost` and is ruled out (give_up).
 // The frames averaged must also hold still (steady_count_ratio, steady_centre_px): with the head
 // still, a detection that grows, shrinks or moves means something moves over or near the mark (in
 // the eval: a ball the robot had pushed, rolling across it) or the mark moves; the oldest frame is
@@ -270,6 +271,7 @@ class LocateMark final : public Skill {
       window_.clear();
       hidden_by_ =
           best_seen->partly_hidden ? best_seen->hidden_by : kNotJudgedWhole + best_seen->floor.why;
+      if (hidden_by_.rfind("robot: ", 0) == 0) hidden_by_robot_ = true;
       hidden_at_m_ = seen.target->point_m;
       if (++hidden_frames_ < settings_.frames) return SkillResult::running();
       return look_from_another_pose(t, model, seen.target->point_m);
@@ -280,6 +282,7 @@ class LocateMark final : public Skill {
         sample.detection = Seen{best_seen->pixel_count, best_seen->centre_px,
                                 best_seen->floor.whole ? best_seen->floor.size_m : 0.0};
       window_.push_back(sample);
+      seen_whole_ = true;
       if (static_cast<int>(window_.size()) > settings_.frames) window_.pop_front();
       missed_ = 0;
       if (!seen.detections.empty())
@@ -314,10 +317,7 @@ class LocateMark final : public Skill {
       if (aim_ && !from_located_) {
         // The search's choice is not the mark seen from here (e.g. a red patch larger than the
         // mark, glimpsed partly in the sweep): the next search passes over it.
-        std::vector<Eigen::Vector3d> ruled_out;
-        if (const auto* before = t.blackboard.find(skills::key::kRuledOut)) ruled_out = *before;
-        ruled_out.push_back(*aim_);
-        t.blackboard.set(skills::key::kRuledOut, ruled_out);
+        rule_out_aim(t);
         return SkillResult::failed(
             "lost", fmt::format("nothing the floor check keeps as the mark within {:.0f} mm of the "
                                 "search's candidate at ({:.3f}, {:.3f}) m in {} frames; the next "
@@ -487,10 +487,9 @@ class LocateMark final : public Skill {
                                                     : "the " + hidden_by_);
     };
     if (static_cast<int>(tried_.size()) > settings_.max_view_changes) {
-      return SkillResult::failed(
-          "unreachable", not_whole() + " from each of the " + std::to_string(tried_.size()) +
-                             " head poses tried (max_view_changes " +
-                             std::to_string(settings_.max_view_changes) + ")");
+      return give_up(t, not_whole() + " from each of the " + std::to_string(tried_.size()) +
+                            " head poses tried (max_view_changes " +
+                            std::to_string(settings_.max_view_changes) + ")");
     }
     auto tried = [&](const HeadAngles& h, double tolerance_rad) {
       return std::any_of(tried_.begin(), tried_.end(),
@@ -566,16 +565,37 @@ class LocateMark final : public Skill {
         }
       }
     }
-    if (!next) {
-      return SkillResult::failed("unreachable",
-                                 not_whole() + " from every head pose locate may use");
-    }
+    if (!next) return give_up(t, not_whole() + " from every head pose locate may use");
     JointVector goal = now;
     set_head_angles(goal, *next);
     head_move_ = JointTrajectory(model, now, goal, head_joints(), 1.0);
     head_move_s_ = t.time_in_state_s;
     centring_ = false;
     return SkillResult::running();
+  }
+
+  /// Puts the search's candidate on search.ruled_out_m: the next search passes over it.
+  void rule_out_aim(SkillTick& t) const {
+    std::vector<Eigen::Vector3d> ruled_out;
+    if (const auto* before = t.blackboard.find(skills::key::kRuledOut)) ruled_out = *before;
+    ruled_out.push_back(*aim_);
+    t.blackboard.set(skills::key::kRuledOut, ruled_out);
+  }
+
+  /// No head pose left to see it whole from. A mark the robot hid, or one seen whole in some
+  /// frame, is `unreachable` (it is there). The search's candidate that was never judged the
+  /// whole mark and never hidden by the robot (a part of a larger red thing glimpsed at the image
+  /// edge in the sweep, say) is `lost` and ruled out: the next search passes over it and may find
+  /// the mark (before, such a glimpse ended the episode `unreachable` with the mark in reach).
+  SkillResult give_up(SkillTick& t, const std::string& why) const {
+    if (!aim_ || from_located_ || seen_whole_ || hidden_by_robot_)
+      return SkillResult::failed("unreachable", why);
+    rule_out_aim(t);
+    return SkillResult::failed(
+        "lost",
+        fmt::format("{}; never judged the whole mark, so the search's candidate at ({:.3f}, "
+                    "{:.3f}) m is not taken for it: the next search passes over it",
+                    why, aim_->x(), aim_->y()));
   }
 
   /// Why the frames in window_ do not hold still (steady_count_ratio, steady_centre_px), or none.
@@ -659,6 +679,8 @@ class LocateMark final : public Skill {
   std::string not_mapped_why_;     ///< the mapper's reason the last time it did not map the mark
   bool maps_off_poses_ = false;    ///< the mapper mapped the mark away from the locate poses
   std::vector<HeadAngles> tried_;  ///< head poses that saw the mark only partly hidden
+  bool seen_whole_ = false;        ///< a frame of this activation was averaged (seen whole)
+  bool hidden_by_robot_ = false;   ///< a frame of this activation saw it partly hidden by the robot
   std::optional<Eigen::Vector3d> aim_;  ///< the one to locate (search.aim_m, or the located mark)
   bool aim_read_ = false;               ///< aim_ is set for this activation
   bool from_located_ = false;           ///< aim_ is the mark located before (keep_paw)

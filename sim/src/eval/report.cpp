@@ -45,6 +45,7 @@ json episode_record(const EpisodeSpec& drawn_spec, const std::string& config,
   j["reason"] = r.reason;
   j["paw"] = r.leg ? json(std::string(leg_name(*r.leg))) : json();
   j["paw_to_mark_m"] = r.paw_to_mark_m ? json(*r.paw_to_mark_m) : json();
+  j["touched_mark"] = r.touched_mark.empty() ? json() : json(r.touched_mark);
   j["paw_end_m"] = r.paw_end_m ? json{r.paw_end_m->x(), r.paw_end_m->y()} : json();
   j["locate_error_m"] = r.locate_error_m ? json(*r.locate_error_m) : json();
   j["front_paws_at_locate_m"] =
@@ -162,6 +163,8 @@ std::string report_markdown(const json& report) {
        << " |\n"
        << "| wrong-target touches (the paw on a distractor) | "
        << s.value("wrong_target_touches", 0) << " |\n"
+       << "| the paw on a reachable second mark instead (either may be touched) | "
+       << s.value("second_mark_touches", 0) << " |\n"
        << "| falls | " << s["falls"].get<int>() << " |\n"
        << "| joint targets clamped by the backend | " << s["clamped_targets"] << " |\n"
        << "| simulated time per episode, median / max | "
@@ -233,8 +236,7 @@ std::string report_markdown(const json& report) {
     md << breakdown_table("floor", c["by_floor"]) << breakdown_table("lighting", c["by_lighting"])
        << breakdown_table("distractors", c["by_distractors"])
        << breakdown_table("red things (not the mark)", c["by_red_things"]);
-    if (c.contains("by_second_marks"))
-      md << breakdown_table("second marks (out of reach)", c["by_second_marks"]);
+    if (c.contains("by_second_marks")) md << breakdown_table("second marks", c["by_second_marks"]);
   }
   return md.str();
 }

@@ -178,14 +178,16 @@ const DistractorTemplate kDistractors[] = {
     {"pink_box", DistractorKind::box, {255, 120, 180}, {0.03, 0.045}},
 };
 // Things of the mark's own colour (the world's mark is (217, 26, 26)) and a red-orange that the
-// colour tests accept: 3-D objects, and flat patches of a size no 40 mm mark has on the floor
-// (the mark model's 25 % tolerance, and a margin). A flat patch of the mark's size and shape is a
-// second mark, not a distractor.
+// colour tests accept: 3-D objects (balls, boxes, open cups), and flat patches of a size no 40 mm
+// mark has on the floor (the mark model's 25 % tolerance, and a margin). A flat patch of the mark's
+// size and shape is a second mark, not a distractor.
 const DistractorTemplate kRedThings[] = {
     {"red_ball", DistractorKind::ball, {217, 26, 26}, {0.03, 0.05}},
     {"red_orange_ball", DistractorKind::ball, {255, 77, 13}, {0.03, 0.05}},
     {"red_box", DistractorKind::box, {217, 26, 26}, {0.03, 0.045}},
     {"red_orange_box", DistractorKind::box, {255, 77, 13}, {0.03, 0.045}},
+    {"red_cup", DistractorKind::cup, {217, 26, 26}, {0.035, 0.06}},
+    {"red_orange_cup", DistractorKind::cup, {255, 77, 13}, {0.035, 0.06}},
     {"small_red_patch", DistractorKind::patch, {217, 26, 26}, {0.012, 0.024}},
     {"large_red_patch", DistractorKind::patch, {217, 26, 26}, {0.065, 0.09}},
 };
@@ -585,29 +587,51 @@ EpisodeSpec sample_episode(std::uint64_t seed, int index, const SamplingRegion& 
   const std::size_t red_count = 1 + pick(2);
   for (std::size_t k = 0; k < red_count; ++k)
     place(kRedThings[pick(std::size(kRedThings))], count + k, variations.red_things, true);
-  // A second mark (drawn last, so the rest stays as it was): out of reach of both paws (where
-  // distractors go, beyond a zone's near-miss band; without a zone, in the far band), at least
-  // 0.1 m from the mark (the search merges detections within 30 mm into one candidate) and clear
-  // of the feet and the red things.
+  // A second mark (drawn last, so the rest stays as it was), its centre at least 0.1 m from the
+  // mark's (the search merges detections within 30 mm into one candidate) and clear of the red
+  // things. Beside a zone mark, half of them are reachable too (either may be touched): uniform
+  // over both paws' usable cells, every point kSecondMarkInsideM around it usable, because only
+  // the first mark is laid in the stance the robot really stands in (a few millimetres from where
+  // the sampling assumes it). The rest lie out of reach of both paws: where distractors go,
+  // beyond a zone's near-miss band (without a zone, in the far band), clear of the feet too.
   const double second_yaw = region.mark_yaw_rad.draw(u(rng));
+  const bool second_reachable = u(rng) < 0.5 && zone != nullptr && s.kind == MarkKind::zone;
   const Interval& second_x = zone != nullptr ? region.distractor_x_m : region.far_x_m;
   const Interval& second_y = zone != nullptr ? region.distractor_abs_y_m : region.far_abs_y_m;
   const double radius = mark_size_m * std::sqrt(0.5);
-  for (int attempt = 0; attempt < 100; ++attempt) {
-    const double side = u(rng) < 0.5 ? 1.0 : -1.0;
-    const Eigen::Vector2d p(second_x.draw(u(rng)), side * second_y.draw(u(rng)));
-    bool clear = (p - s.mark_m).norm() > 0.1 + radius;
-    for (const Eigen::Vector2d& foot : feet_m)
-      clear = clear && (p - foot).norm() > radius + region.distractor_clearance_m + kFootRadiusM;
+  for (int attempt = 0; attempt < (second_reachable ? 1000 : 100); ++attempt) {
+    Eigen::Vector2d p;
+    bool clear = true;
+    if (second_reachable) {
+      const SamplingZone::Paw& paw = zone->paws[pick(2)];
+      if (paw.usable.empty()) continue;
+      const double cell = zone->zone.paws[0].cell_m;
+      const Eigen::Vector2d floor_m =
+          paw.usable[pick(paw.usable.size())] + cell * Eigen::Vector2d(u(rng) - 0.5, u(rng) - 0.5);
+      for (int k = 0; k < 16; ++k) {
+        const double a = k * kPi / 8.0;
+        clear = clear && zone->usable(floor_m + kSecondMarkInsideM *
+                                                    Eigen::Vector2d(std::cos(a), std::sin(a)));
+      }
+      p = floor_m + zone->world_offset_m;
+    } else {
+      const double side = u(rng) < 0.5 ? 1.0 : -1.0;
+      p = Eigen::Vector2d(second_x.draw(u(rng)), side * second_y.draw(u(rng)));
+      for (const Eigen::Vector2d& foot : feet_m)
+        clear = clear && (p - foot).norm() > radius + region.distractor_clearance_m + kFootRadiusM;
+      if (zone != nullptr) {
+        const Eigen::Vector2d floor_m = p - zone->world_offset_m;
+        clear = clear && !zone->usable(floor_m) &&
+                zone->distance_to_usable_m(floor_m) > zone->near_miss_within_m + radius;
+      }
+    }
+    // Centres 0.1 m apart, and an out-of-reach one its half diagonal more.
+    clear = clear && (p - s.mark_m).norm() > 0.1 + (second_reachable ? 0.0 : radius);
     for (const auto& [q, r] : placed)
       clear = clear && (p - q).norm() > radius + region.distractor_clearance_m + r;
-    if (zone != nullptr) {
-      const Eigen::Vector2d floor_m = p - zone->world_offset_m;
-      clear = clear && !zone->usable(floor_m) &&
-              zone->distance_to_usable_m(floor_m) > zone->near_miss_within_m + radius;
-    }
     if (!clear) continue;
-    if (variations.second_marks) s.second_marks.push_back({p, second_yaw, mark_size_m});
+    if (variations.second_marks)
+      s.second_marks.push_back({p, second_yaw, mark_size_m, second_reachable});
     break;
   }
   return s;
@@ -661,6 +685,7 @@ json variation_json(const EpisodeSpec& spec) {
   for (std::size_t k = 0; k < spec.second_marks.size(); ++k) {
     const EpisodeSpec::SecondMark& m = spec.second_marks[k];
     v["second_marks"].push_back({{"name", kSecondMarkPrefix + std::to_string(k)},
+                                 {"reachable", m.reachable},
                                  {"position_m", {m.position_m.x(), m.position_m.y()}},
                                  {"yaw_rad", m.yaw_rad},
                                  {"size_m", m.size_m}});

@@ -65,9 +65,14 @@ std::string red_things_key(const json& e) {
   return std::to_string(n);
 }
 
+/// "none", "out_of_reach" or "reachable" (a reachable one beside the mark; records before
+/// reachable second marks: "out_of_reach").
 std::string second_marks_key(const json& e) {
   const json w = field(e, "world");
-  return std::to_string(w.is_object() && w.contains("second_marks") ? w["second_marks"].size() : 0);
+  if (!w.is_object() || !w.contains("second_marks") || w["second_marks"].empty()) return "none";
+  for (const json& m : w["second_marks"])
+    if (m.value("reachable", false)) return "reachable";
+  return "out_of_reach";
 }
 
 /// The paw ended on something that is not the mark: its contact point, at the end, within the
@@ -130,7 +135,8 @@ std::string episode_kind(const json& e) {
 
 json summarise(const std::vector<json>& episodes, double success_mm) {
   int reachable = 0, successes = 0, near = 0, near_correct = 0, near_unreachable = 0,
-      near_reached = 0, far = 0, far_correct = 0, falls = 0, claimed_missed = 0, wrong_target = 0;
+      near_reached = 0, far = 0, far_correct = 0, falls = 0, claimed_missed = 0, wrong_target = 0,
+      on_second_mark = 0;
   double near_reached_max_outside_m = 0.0;
   std::uint64_t clamped = 0;
   std::vector<double> errors_mm, locate_mm, wall_s, sim_s;
@@ -145,6 +151,11 @@ json summarise(const std::vector<json>& episodes, double success_mm) {
     if (e["outcome"] == "succeeded" && !(d.is_number() && d.get<double>() * 1e3 <= success_mm))
       ++claimed_missed;
     wrong_target += wrong_target_touch(e, success_mm);
+    // The paw on a second mark (reachable, beside the mark: either may be touched).
+    const json touched = field(e, "touched_mark");
+    if (touched.is_string() && touched.get<std::string>().rfind(kSecondMarkPrefix, 0) == 0 &&
+        d.is_number() && d.get<double>() * 1e3 <= success_mm)
+      ++on_second_mark;
     const json located = field(e, "locate_error_m");
     if (located.is_number()) locate_mm.push_back(located.get<double>() * 1e3);
     const std::string kind = episode_kind(e);
@@ -186,6 +197,7 @@ json summarise(const std::vector<json>& episodes, double success_mm) {
                    {"max", percentile(errors_mm, 1.0)}};
   s["claimed_success_missed"] = claimed_missed;
   s["wrong_target_touches"] = wrong_target;
+  s["second_mark_touches"] = on_second_mark;
   s["locate_error_mm"] = {{"episodes", locate_mm.size()},
                           {"median", percentile(locate_mm, 0.5)},
                           {"p95", percentile(locate_mm, 0.95)},

@@ -95,12 +95,15 @@ struct EpisodeResult {
   Eigen::Vector2d mark_m = Eigen::Vector2d::Zero();  ///< ground truth, world
   /// Where EpisodeOptions::lay_mark_in_stance laid it (position, yaw), if it did.
   std::optional<std::pair<Eigen::Vector2d, double>> mark_laid;
-  /// Horizontal distance from the chosen paw's contact point (ground truth) to the mark centre.
+  /// Horizontal distance from the chosen paw's contact point (ground truth) to the centre of the
+  /// nearest mark of the world (its only one, or a second mark the behaviour chose instead).
   std::optional<double> paw_to_mark_m;
+  std::string touched_mark;  ///< the name of that nearest mark ("" without a chosen paw)
   /// Where that point is at the end (world x, y): what the paw is on.
   std::optional<Eigen::Vector2d> paw_end_m;
-  /// Located target (EpisodeOptions::probe) to the true mark centre (locate_error_m), with the
-  /// body's pose when the state that located it was left: the perception error alone.
+  /// Located target (EpisodeOptions::probe) to the true centre of the mark nearest it
+  /// (locate_error_m), with the body's pose when the state that located it was left: the
+  /// perception error alone.
   std::optional<double> locate_error_m;
   /// Ground truth then: the front paws' (LF, RF) floor contacts, world x, y (where the zone's
   /// world offset, sampling.hpp zone_world_offset, can be checked against).

@@ -51,9 +51,11 @@ struct Mark {
 };
 
 /// blob: a glowing flat spot (glare); ball, box: loose solid objects; patch: a flat coloured disc
-/// on the floor (like a disc mark of another size).
-enum class DistractorKind { blob, ball, box, patch };
-/// The world files' names of the distractor kinds ("blob", "ball", "box", "patch"), in enum order.
+/// on the floor (like a disc mark of another size); cup: a loose open cup standing on the floor
+/// (a cylinder `size_m` across and 1.2 times as tall, its inside seen through the open top).
+enum class DistractorKind { blob, ball, box, patch, cup };
+/// The world files' names of the distractor kinds ("blob", "ball", "box", "patch", "cup"), in enum
+/// order.
 const std::vector<std::pair<std::string, DistractorKind>>& distractor_kinds();
 const std::string& distractor_kind_name(DistractorKind kind);
 struct Distractor {

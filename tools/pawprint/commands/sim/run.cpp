@@ -69,6 +69,7 @@ nlohmann::json to_json(const EpisodeResult& r) {
   j["finished"] = r.finished;
   j["paw"] = r.leg ? nlohmann::json(std::string(pawprint::leg_name(*r.leg))) : nlohmann::json();
   j["paw_to_mark_m"] = r.paw_to_mark_m ? nlohmann::json(*r.paw_to_mark_m) : nullptr;
+  j["touched_mark"] = r.touched_mark.empty() ? nlohmann::json() : nlohmann::json(r.touched_mark);
   j["paw_in_contact"] = r.paw_in_contact;
   j["mark_m"] = {r.mark_m.x(), r.mark_m.y()};
   j["fell"] = r.fell;

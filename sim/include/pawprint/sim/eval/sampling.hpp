@@ -83,8 +83,9 @@ struct WorldVariations {
   /// Things of the mark's colour that are not the mark: red and red-orange balls and boxes, red
   /// floor patches too small or too large for the mark (issue 19; the floor check's cases).
   bool red_things = false;
-  /// A second mark, a copy of the world's first (shape, size, colour), laid out of reach of both
-  /// paws (issue 19: the mark seen first is not the one to touch when the other is reachable).
+  /// A second mark, a copy of the world's first (shape, size, colour): beside half the zone marks
+  /// reachable too (either may be touched), else out of reach of both paws (issue 19: the mark
+  /// seen first is not the one to touch when the other is reachable).
   bool second_marks = false;
   bool any() const { return floor || lighting || distractors || red_things || second_marks; }
   std::string to_string() const;  ///< "floor,lighting" / "none"
@@ -93,6 +94,10 @@ struct WorldVariations {
 inline constexpr const char* kRedThingPrefix = "eval_red_thing_";
 /// The name prefix of the second marks (marks of the world, after its first).
 inline constexpr const char* kSecondMarkPrefix = "eval_second_mark_";
+/// How far inside the zone a reachable second mark lies (every point this far around its centre
+/// is usable): the robot stands a few millimetres from where the sampling assumes, and only the
+/// first mark is laid in the stance it really has.
+inline constexpr double kSecondMarkInsideM = 0.010;
 /// Parses "floor,lighting,distractors,red_things" (any subset), "all" (every one) or "none";
 /// throws std::invalid_argument naming the valid words.
 WorldVariations parse_world_variations(const std::string& list);
@@ -153,11 +158,13 @@ struct EpisodeSpec {
   std::string lighting;        ///< name in variation_lightings(), "" = the config's lighting
   Eigen::Vector3d light_direction_m = Eigen::Vector3d::Zero();  ///< set with `lighting`
   std::vector<Distractor> distractors;                          ///< added to the config's
-  /// Second marks: copies of the world's first mark (its size as sampled), out of reach.
+  /// Second marks: copies of the world's first mark (its size as sampled), out of reach or,
+  /// beside a zone mark, reachable too.
   struct SecondMark {
     Eigen::Vector2d position_m = Eigen::Vector2d::Zero();  ///< world
     double yaw_rad = 0.0;
     double size_m = 0.04;
+    bool reachable = false;  ///< inside the zone (kSecondMarkInsideM from its edge)
   };
   std::vector<SecondMark> second_marks;
 };

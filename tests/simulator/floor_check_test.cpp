@@ -19,6 +19,7 @@
 #include "pawprint/kinematics/camera_geometry.hpp"
 #include "pawprint/runtime/floor_check.hpp"
 #include "pawprint/runtime/self_occlusion.hpp"
+#include "pawprint/sim/eval/sampling.hpp"
 #include "pawprint/sim/floor_survey.hpp"
 #include "pawprint/sim/simulator.hpp"
 #include "robot_fixture.hpp"
@@ -93,6 +94,48 @@ TEST(FloorCheck, RenderedMarksAreKeptAtAnyYawAndDistance) {
     EXPECT_GE(checked, 200) << name;
     EXPECT_EQ(plausible, checked) << name;
     EXPECT_GE(whole, 0.97 * checked) << name;
+  }
+}
+
+// The same on every floor and lighting the eval varies (eval/sampling.hpp: variation_floors,
+// variation_lightings; the light slanted as the eval may draw it), with both detectors: issue 19's
+// target is >= 99 % of real marks kept. Fewer marks per view than above (8 combinations).
+TEST(FloorCheck, RenderedMarksAreKeptOnEveryFloorAndLighting) {
+  const MarkModel mark;
+  for (const char* name : {"color_mask", "hough_shape"}) {
+    auto det = detector(name);
+    auto mapper = calibration_mapper();
+    ASSERT_TRUE(det && mapper);
+    for (const auto& [floor_name, floor] : variation_floors()) {
+      for (const auto& [light_name, lighting] : variation_lightings()) {
+        int checked = 0, plausible = 0;
+        for (const HeadAngles& head : {kHeads[0], kHeads[1], kHeads[3]}) {
+          World w = plain_world();
+          w.floor = floor;
+          w.lighting = lighting;
+          w.lighting.direction = {0.4, -0.3, -1.0};
+          Mark m;
+          m.name = "mark";
+          m.size_m = mark.size_m;
+          w.marks.push_back(m);
+          FloorSurvey survey(test::ers7(), w, stance_with_head(head));
+          AccuracyOptions o;
+          o.samples = 15;
+          o.seed = 11;
+          o.mark = &mark;
+          const AccuracyReport r = measure_accuracy(survey, *mapper, det.get(), o);
+          checked += r.floor_checked;
+          plausible += r.floor_plausible;
+          for (const std::string& why : r.floor_rejections)
+            std::printf("  %s on %s, %s: rejected %s\n", name, floor_name.c_str(),
+                        light_name.c_str(), why.c_str());
+        }
+        std::printf("%s on %s, %s: %d of %d kept\n", name, floor_name.c_str(), light_name.c_str(),
+                    plausible, checked);
+        EXPECT_GE(checked, 20) << name << " " << floor_name << " " << light_name;
+        EXPECT_GE(plausible, 0.99 * checked) << name << " " << floor_name << " " << light_name;
+      }
+    }
   }
 }
 

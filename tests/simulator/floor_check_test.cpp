@@ -61,6 +61,23 @@ std::unique_ptr<FloorMapper> calibration_mapper() {
   return test::configured_plugin<FloorMapper>("calibration", "", context);
 }
 
+// `samples` real marks of the model's size placed over the view of `head` in world `w` at random
+// yaws (FloorSurvey's measure_accuracy), each detection held to the floor check.
+AccuracyReport rendered_marks(World w, const HeadAngles& head, const MarkModel& mark,
+                              const FloorMapper& mapper, Detector& det, int samples,
+                              std::uint64_t seed) {
+  Mark m;
+  m.name = "mark";
+  m.size_m = mark.size_m;
+  w.marks.push_back(m);
+  FloorSurvey survey(test::ers7(), w, stance_with_head(head));
+  AccuracyOptions o;
+  o.samples = samples;
+  o.seed = seed;
+  o.mark = &mark;
+  return measure_accuracy(survey, mapper, &det, o);
+}
+
 // Real 40 mm squares placed over the view of each head pose at random yaws (FloorSurvey's
 // measure_accuracy): the first detection of each, after the self-occlusion check, must be judged
 // plausible, and the whole mark unless partly hidden.
@@ -72,17 +89,7 @@ TEST(FloorCheck, RenderedMarksAreKeptAtAnyYawAndDistance) {
     ASSERT_TRUE(det && mapper);
     int checked = 0, plausible = 0, whole = 0;
     for (const HeadAngles& head : kHeads) {
-      World w = plain_world();
-      Mark m;
-      m.name = "mark";
-      m.size_m = mark.size_m;
-      w.marks.push_back(m);
-      FloorSurvey survey(test::ers7(), w, stance_with_head(head));
-      AccuracyOptions o;
-      o.samples = 60;
-      o.seed = 7;
-      o.mark = &mark;
-      const AccuracyReport r = measure_accuracy(survey, *mapper, det.get(), o);
+      const AccuracyReport r = rendered_marks(plain_world(), head, mark, *mapper, *det, 60, 7);
       checked += r.floor_checked;
       plausible += r.floor_plausible;
       whole += r.floor_whole;
@@ -114,16 +121,7 @@ TEST(FloorCheck, RenderedMarksAreKeptOnEveryFloorAndLighting) {
           w.floor = floor;
           w.lighting = lighting;
           w.lighting.direction = {0.4, -0.3, -1.0};
-          Mark m;
-          m.name = "mark";
-          m.size_m = mark.size_m;
-          w.marks.push_back(m);
-          FloorSurvey survey(test::ers7(), w, stance_with_head(head));
-          AccuracyOptions o;
-          o.samples = 15;
-          o.seed = 11;
-          o.mark = &mark;
-          const AccuracyReport r = measure_accuracy(survey, *mapper, det.get(), o);
+          const AccuracyReport r = rendered_marks(w, head, mark, *mapper, *det, 15, 11);
           checked += r.floor_checked;
           plausible += r.floor_plausible;
           for (const std::string& why : r.floor_rejections)

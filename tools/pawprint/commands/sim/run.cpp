@@ -149,8 +149,10 @@ void run(const Options& o) {
               << "\n";
     char line[160];
     if (r.paw_to_mark_m) {
-      std::snprintf(line, sizeof line, "paw to mark:  %.1f mm (ground truth%s)\n",
-                    *r.paw_to_mark_m * 1e3, r.paw_in_contact ? "" : "; paw NOT on the floor");
+      // The nearest mark's name (the world may have more than one).
+      std::snprintf(line, sizeof line, "paw to mark:  %.1f mm (ground truth, mark '%s'%s)\n",
+                    *r.paw_to_mark_m * 1e3, r.touched_mark.c_str(),
+                    r.paw_in_contact ? "" : "; paw NOT on the floor");
       std::cout << line;
     }
     std::snprintf(line, sizeof line, "time:         %.2f s simulated, %.2f s wall\n", r.sim_time_s,

@@ -377,6 +377,7 @@ TEST(HeadSweep, SucceedsOnTheNthConsecutiveFrameWithAReachableMark) {
   EXPECT_EQ(done_tick, 11);
   EXPECT_EQ(h.blackboard.get(skills::key::kPixel), Eigen::Vector2d(50, 60));
   EXPECT_LT((h.blackboard.get(skills::key::kSearchAim) - mark).norm(), 1e-12);
+  EXPECT_TRUE(h.blackboard.get(skills::key::kSearchAimReachable));
 }
 
 // head_sweep at one tilt (-0.8 rad), fast (5 rad/s), confirm_frames 3, driven on `h` with a
@@ -465,6 +466,7 @@ TEST(HeadSweep, PassesOverACandidateLocateMarkLostBefore) {
   });
   ASSERT_EQ(r.status, BehaviorStatus::succeeded) << r.reason;
   EXPECT_LT((h.blackboard.get(skills::key::kSearchAim) - far).norm(), 1e-12);
+  EXPECT_FALSE(h.blackboard.get(skills::key::kSearchAimReachable));
   EXPECT_NE(r.reason.find("none reachable"), std::string::npos) << r.reason;
   EXPECT_NE(r.reason.find("2 candidate(s), 1 confirmed, 1 passed over (lost before)"),
             std::string::npos)
@@ -532,12 +534,15 @@ TEST(LocateMark, ACandidateItLosesIsPassedOverByTheNextSearch) {
 // that the robot never hides (in the eval: a red box glimpsed at the image edge in the sweep,
 // taken for a reachable candidate): lost and ruled out, so the next search passes over it and can
 // find the mark (it was `unreachable`, which ended the episode). Hidden by the robot instead, it
-// stays `unreachable`: that one is there, the leg is in the way.
-TEST(LocateMark, ACandidateNeverJudgedWholeIsLostAndRuledOutUnlessTheRobotHidIt) {
+// stays `unreachable`: that one is there, the leg is in the way. So does a choice the search
+// judged out of reach (the eval's far marks timed out when a full sweep was repeated for it).
+TEST(LocateMark, AReachableCandidateNeverJudgedWholeIsLostAndRuledOutUnlessTheRobotHidIt) {
   const Eigen::Vector3d aim = near_paw(Leg::LF, 0.04, 0.03);
-  for (const bool by_robot : {false, true}) {
+  for (const auto& [by_robot, reachable] :
+       {std::pair{false, true}, std::pair{true, true}, std::pair{false, false}}) {
     Harness h(reach_stance());
     h.blackboard.set(skills::key::kSearchAim, aim);
+    h.blackboard.set(skills::key::kSearchAimReachable, reachable);
     auto skill = make_skill("locate_mark", {{"max_view_changes", std::int64_t{2}}});
     CameraFrame frame;
     const SkillResult r = h.run(*skill, 3000, [&](int) {
@@ -560,6 +565,11 @@ TEST(LocateMark, ACandidateNeverJudgedWholeIsLostAndRuledOutUnlessTheRobotHidIt)
     if (by_robot) {
       EXPECT_EQ(r.outcome, "unreachable") << r.reason;
       EXPECT_NE(r.reason.find("partly hidden by the robot"), std::string::npos) << r.reason;
+      EXPECT_EQ(ruled_out, nullptr);
+    } else if (!reachable) {
+      // The nearest of a full sweep that saw nothing reachable: searching again costs a sweep.
+      EXPECT_EQ(r.outcome, "unreachable") << r.reason;
+      EXPECT_NE(r.reason.find("not judged the whole mark"), std::string::npos) << r.reason;
       EXPECT_EQ(ruled_out, nullptr);
     } else {
       EXPECT_EQ(r.outcome, "lost") << r.reason;
@@ -761,6 +771,74 @@ TEST(LocateMark, ReportsUnreachableWithTheReason) {
   EXPECT_EQ(r.outcome, "unreachable");
   EXPECT_NE(r.reason.find("neither front paw"), std::string::npos) << r.reason;
   EXPECT_FALSE(h.blackboard.has(skills::key::kLeg));
+}
+
+// The search's choice not seen from the locate pose nearest it (its point is off the mark's centre
+// when the sweep saw only part of the mark at the image edge; in the eval a lookup-table config
+// then ended `unreachable` with the mark in the zone): the next locate poses nearest it are tried,
+// and the mark is located from one that sees it. Seen from none, `unreachable` with the reason.
+TEST(LocateMark, TheSearchsChoiceNotSeenFromTheNearestLocatePoseIsLookedForFromTheNext) {
+  const Eigen::Vector3d aim = near_paw(Leg::LF, 0.01, 0.0);
+  // a: aiming at it (the nearest); b: another locate pose.
+  const HeadAngles look = locate_mark::look_at(*model(), aim, HeadAngles{-1.0, 0.45, -0.2}, -0.2);
+  const HeadAngles a{look.tilt_rad, look.pan_rad, -0.2},
+      b{look.tilt_rad + 0.3, look.pan_rad - 0.3, -0.2};
+  for (const bool seen_from_b : {true, false}) {
+    JointVector start = reach_stance();
+    set_head_angles(start, HeadAngles{-1.0, 0.45, -0.2});
+    Harness h(start);
+    h.blackboard.set(skills::key::kSearchAim, aim);
+    h.blackboard.set(skills::key::kSearchAimReachable, true);
+    auto skill =
+        make_skill("locate_mark",
+                   {{"max_missed_frames", std::int64_t{5}},
+                    {"locate_poses_rad", std::vector<double>{a.tilt_rad, a.pan_rad, a.nod_rad,
+                                                             b.tilt_rad, b.pan_rad, b.nod_rad}}});
+    CameraFrame frame;
+    std::vector<HeadAngles> visited;
+    const auto same_pose = [](const HeadAngles& x, const HeadAngles& y, double tolerance_rad) {
+      return std::fabs(x.tilt_rad - y.tilt_rad) <= tolerance_rad &&
+             std::fabs(x.pan_rad - y.pan_rad) <= tolerance_rad &&
+             std::fabs(x.nod_rad - y.nod_rad) <= tolerance_rad;
+    };
+    const auto at = [&](const HeadAngles& x) {
+      const HeadAngles now = head_angles(h.sensors.joint_rad);
+      return std::fabs(now.tilt_rad - x.tilt_rad) + std::fabs(now.pan_rad - x.pan_rad) +
+                 std::fabs(now.nod_rad - x.nod_rad) <
+             1e-9;
+    };
+    const SkillResult r = h.run(*skill, 3000, [&](int i) {
+      h.perception = Perception{};
+      frame.head = head_angles(h.sensors.joint_rad);
+      h.perception.frame = &frame;
+      for (const HeadAngles& x : {a, b})
+        if (at(x) && (visited.empty() || !same_pose(visited.back(), x, 1e-9))) visited.push_back(x);
+      // Seen (not mapped) from the sweep's pose on the first frame, then only from b.
+      if (i == 0 || (seen_from_b && at(b))) {
+        h.perception.detections = {seen_at(aim)};
+        FloorPoint p;
+        if (i == 0) {
+          p.status = MappingStatus::pose_not_calibrated;
+          p.reason = "no lookup table for this head";
+        } else {
+          p.point_m = aim;
+        }
+        h.perception.target = p;
+      }
+    });
+    ASSERT_GE(visited.size(), 2u) << r.outcome << ": " << r.reason;
+    EXPECT_TRUE(same_pose(visited[0], a, 1e-9)) << "the nearest pose first";
+    EXPECT_TRUE(same_pose(visited[1], b, 1e-9));
+    if (seen_from_b) {
+      EXPECT_EQ(r.status, BehaviorStatus::succeeded) << r.reason;
+      EXPECT_LT((h.blackboard.get(skills::key::kTarget) - aim).norm(), 1e-9);
+    } else {
+      EXPECT_EQ(r.outcome, "unreachable") << r.reason;
+      EXPECT_NE(r.reason.find("outside the region the locate poses cover"), std::string::npos)
+          << r.reason;
+      EXPECT_EQ(h.blackboard.find(skills::key::kRuledOut), nullptr);
+    }
+  }
 }
 
 // A mark the mapper cannot map (a lookup table has no table for this pose): with fixed locate

@@ -99,6 +99,7 @@ class HeadSweep final : public Skill {
     return SkillPorts()
         .writes(skills::key::kPixel, "the mark's pixel in the last frame with a detection")
         .writes(skills::key::kSearchAim, "the chosen candidate's floor point (body frame)")
+        .writes(skills::key::kSearchAimReachable, "whether a front paw reaches that candidate")
         .may_read(skills::key::kRuledOut, "candidates locate_mark lost before: passed over")
         .may_read(skills::key::kCommanded,
                   "starts from the joints last commanded (the measured ones if none was)")
@@ -226,6 +227,7 @@ class HeadSweep final : public Skill {
 
   SkillResult choose(SkillTick& t, const Candidate& c, const std::string& why) {
     t.blackboard.set(skills::key::kSearchAim, c.point_m);
+    t.blackboard.set(skills::key::kSearchAimReachable, c.decision && c.decision->leg.has_value());
     return SkillResult::succeeded(fmt::format("candidate at ({:.3f}, {:.3f}) m {} ({})",
                                               c.point_m.x(), c.point_m.y(), why, tally()));
   }

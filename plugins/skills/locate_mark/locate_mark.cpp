@@ -7,7 +7,9 @@
 // unreachable (with the reason), lost (the mark is not mapped for `max_missed_frames` frames).
 // With locate_poses_rad, a mark still not mapped from the fixed pose is `unreachable`: the poses
 // cover the region the paws reach, so a mark they cannot map lies outside it (without this a
-// lookup-table config would go back to searching, find the same mark, and loop).
+// lookup-table config would go back to searching, find the same mark, and loop). The search's
+// choice is first looked for from the next locate poses nearest it (its point is off the mark's
+// centre when the sweep saw only part of the mark), at most max_view_changes of them.
 // A mark seen partly hidden (Detection::partly_hidden: by the robot's own body or the image
 // edge) is never averaged: its centroid is not its centre. After `frames` such frames at one head
 // pose, locate_mark looks from another one: a re-aim at the mark (look_at) with another nod angle,
@@ -133,6 +135,9 @@ class LocateMark final : public Skill {
                   "the candidate the search chose: locate it and no other (none: the best "
                   "detection)")
         .may_read(skills::key::kRuledOut, "the candidates lost before (added to)")
+        .may_read(skills::key::kSearchAimReachable,
+                  "whether the search judged its choice reachable (a reachable one never judged "
+                  "whole is handed back to the search)")
         .may_write(skills::key::kRuledOut,
                    "adds the search's candidate when it is lost here (not the mark seen from "
                    "here), so the next search passes over it")
@@ -170,6 +175,8 @@ class LocateMark final : public Skill {
         aim_ = *located;
       else if (chosen != nullptr)
         aim_ = *chosen;
+      const bool* reachable = t.blackboard.find(skills::key::kSearchAimReachable);
+      aim_reachable_ = !from_located_ && chosen != nullptr && reachable != nullptr && *reachable;
       aim_read_ = true;
     }
     const double head_age = t.time_in_state_s - head_move_s_;
@@ -301,9 +308,18 @@ class LocateMark final : public Skill {
                       "frames: it lies outside the region the locate poses cover",
                       at_fixed_pose_->tilt_rad, at_fixed_pose_->pan_rad, at_fixed_pose_->nod_rad,
                       missed_);
-        return SkillResult::failed(
-            "unreachable",
-            why + (not_mapped_why_.empty() ? "" : " (the mapper: " + not_mapped_why_ + ")"));
+        outside_poses_why_ =
+            why + (not_mapped_why_.empty() ? "" : " (the mapper: " + not_mapped_why_ + ")");
+        if (aim_) {
+          // The pose was chosen for the search's point, which is off the mark's centre when the
+          // sweep saw only part of it (at the image edge): the next locate poses nearest it may
+          // see it (max_view_changes bounds the tries; then `unreachable` with this reason).
+          missed_ = 0;
+          hidden_by_.clear();
+          hidden_at_m_ = last_mapped_m_ ? *last_mapped_m_ : *aim_;
+          return look_from_another_pose(t, model, hidden_at_m_);
+        }
+        return SkillResult::failed("unreachable", outside_poses_why_);
       }
       if (last_mapped_m_) {
         // Mapped here before (e.g. before centring), not detected now: the head move may have
@@ -583,12 +599,17 @@ class LocateMark final : public Skill {
   }
 
   /// No head pose left to see it whole from. A mark the robot hid, or one seen whole in some
-  /// frame, is `unreachable` (it is there). The search's candidate that was never judged the
-  /// whole mark and never hidden by the robot (a part of a larger red thing glimpsed at the image
-  /// edge in the sweep, say) is `lost` and ruled out: the next search passes over it and may find
-  /// the mark (before, such a glimpse ended the episode `unreachable` with the mark in reach).
+  /// frame, is `unreachable` (it is there). The search's choice it judged reachable that was
+  /// never judged the whole mark and never hidden by the robot (a part of a larger red thing
+  /// glimpsed at the image edge in the sweep, say) is `lost` and ruled out: the next search passes
+  /// over it and may find the mark (before, such a glimpse ended the episode `unreachable` with
+  /// the mark in reach). A choice the search judged out of reach stays `unreachable`: it was the
+  /// nearest of a full sweep that saw nothing reachable, and another sweep costs its time again.
   SkillResult give_up(SkillTick& t, const std::string& why) const {
-    if (!aim_ || from_located_ || seen_whole_ || hidden_by_robot_)
+    // Not mapped from the first locate pose, nor detected from the others tried.
+    if (!outside_poses_why_.empty() && !seen_whole_ && hidden_by_.empty())
+      return SkillResult::failed("unreachable", outside_poses_why_ + "; " + why);
+    if (!aim_reachable_ || seen_whole_ || hidden_by_robot_)
       return SkillResult::failed("unreachable", why);
     rule_out_aim(t);
     return SkillResult::failed(
@@ -684,6 +705,8 @@ class LocateMark final : public Skill {
   std::optional<Eigen::Vector3d> aim_;  ///< the one to locate (search.aim_m, or the located mark)
   bool aim_read_ = false;               ///< aim_ is set for this activation
   bool from_located_ = false;           ///< aim_ is the mark located before (keep_paw)
+  bool aim_reachable_ = false;          ///< aim_ is the search's choice, judged reachable there
+  std::string outside_poses_why_;       ///< set: the aim was not mapped from the first locate pose
   bool aimed_ = false;                  ///< the head was turned to aim_ if it was not in view
   Perception narrowed_;                 ///< around_aim's result for this tick
 };

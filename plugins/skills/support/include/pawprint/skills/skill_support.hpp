@@ -42,6 +42,11 @@ inline const Key<double> kRelocateChange{"mark.relocate_change_m"};
 /// nearest one), its floor point in the body frame; head_sweep → locate_mark, which locates that
 /// one and no other.
 inline const Key<Eigen::Vector3d> kSearchAim{"search.aim_m"};
+/// Whether the search judged its choice reachable by a front paw (skills::decide_paw); head_sweep
+/// → locate_mark. A reachable choice locate never sees whole is handed back to the search (lost,
+/// ruled out): the sweep may have stopped at it early, or passed a reachable mark for it. An
+/// unreachable one was the nearest of a full sweep with nothing reachable: `unreachable` stands.
+inline const Key<bool> kSearchAimReachable{"search.aim_reachable"};
 /// Candidates the search chose that locate_mark then lost (nothing within its aim radius that
 /// the floor check keeps as the mark: e.g. a larger red patch glimpsed partly in the sweep and
 /// rejected once seen whole), floor points in the body frame; locate_mark → head_sweep, which

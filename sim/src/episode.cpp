@@ -100,6 +100,11 @@ EpisodeResult run_episode(const std::filesystem::path& config_file, const Episod
             r.mark_laid = o.lay_mark_in_stance(*r.front_paws_in_stance_m);
             sim->place_mark(marks.front(), r.mark_laid->first, r.mark_laid->second);
           }
+          if (o.lay_other_marks_in_stance) {
+            r.other_marks_laid = o.lay_other_marks_in_stance(*r.front_paws_in_stance_m);
+            for (const LaidMark& m : r.other_marks_laid)
+              sim->place_mark(m.name, m.position_m, m.yaw_rad);
+          }
         }
         if (!r.locate_error_m && o.probe) {
           // The target first appears when the state that located it is left: the body's pose

@@ -764,6 +764,29 @@ TEST(EvalZoneSampling, SecondMarksLieReachableOrOutOfReachAndLeaveTheRestAsItWas
   EXPECT_EQ(w.marks[1].shape, mark.shape);
 }
 
+// A second mark laid by the standing robot (EpisodeOptions::lay_other_marks_in_stance) is
+// recorded where it was laid, with where it was drawn: the wrong-target check and the breakdowns
+// read the record.
+TEST(EvalReport, SecondMarksAreRecordedWhereTheyWereLaid) {
+  EpisodeSpec spec;
+  spec.second_marks.push_back({Eigen::Vector2d(0.13, 0.11), 0.1, 0.04, true});
+  EpisodeResult r;
+  r.other_marks_laid.push_back(
+      {std::string(kSecondMarkPrefix) + "0", Eigen::Vector2d(0.125, 0.118), 0.15});
+  const json j = episode_record(spec, "a.yaml", r, nullptr);
+  const json& m = j["world"]["second_marks"][0];
+  EXPECT_NEAR(m["position_m"][0].get<double>(), 0.125, 1e-12);
+  EXPECT_NEAR(m["position_m"][1].get<double>(), 0.118, 1e-12);
+  EXPECT_NEAR(m["yaw_rad"].get<double>(), 0.15, 1e-12);
+  EXPECT_NEAR(m["drawn_m"][0].get<double>(), 0.13, 1e-12);
+  EXPECT_NEAR(m["drawn_m"][1].get<double>(), 0.11, 1e-12);
+  EXPECT_EQ(m["reachable"], true);
+  // Not laid: recorded as drawn, without drawn_m.
+  const json plain = episode_record(spec, "a.yaml", EpisodeResult{}, nullptr);
+  EXPECT_NEAR(plain["world"]["second_marks"][0]["position_m"][0].get<double>(), 0.13, 1e-12);
+  EXPECT_FALSE(plain["world"]["second_marks"][0].contains("drawn_m"));
+}
+
 TEST(EvalZoneSampling, ZoneMarksLieInUsableCellsAndNearMissesInTheBandAroundThem) {
   const skills::ReachZone zone = hand_zone();
   const Eigen::Vector2d offset = zone_world_offset(zone, kStartFeet);

@@ -20,6 +20,13 @@ json episode_record(const EpisodeSpec& drawn_spec, const std::string& config,
     drawn.mark_yaw_rad = r.mark_laid->second;
     j["mark_drawn_m"] = {drawn_spec.mark_m.x(), drawn_spec.mark_m.y()};
   }
+  // Second marks where they were laid (their drawn places: `drawn_m`).
+  for (std::size_t k = 0; k < drawn.second_marks.size(); ++k)
+    for (const LaidMark& m : r.other_marks_laid)
+      if (m.name == kSecondMarkPrefix + std::to_string(k)) {
+        drawn.second_marks[k].position_m = m.position_m;
+        drawn.second_marks[k].yaw_rad = m.yaw_rad;
+      }
   std::optional<StanceJudgement> judged;
   // Judged where the paws stood when the mark was located (what the decision was made from),
   // else when the first state was left.
@@ -41,6 +48,9 @@ json episode_record(const EpisodeSpec& drawn_spec, const std::string& config,
   j["mark_m"] = {spec.mark_m.x(), spec.mark_m.y()};
   j["mark_yaw_rad"] = spec.mark_yaw_rad;
   j["world"] = variation_json(spec);
+  for (std::size_t k = 0; k < drawn_spec.second_marks.size() && !r.other_marks_laid.empty(); ++k)
+    j["world"]["second_marks"][k]["drawn_m"] = {drawn_spec.second_marks[k].position_m.x(),
+                                                drawn_spec.second_marks[k].position_m.y()};
   j["outcome"] = r.outcome;
   j["reason"] = r.reason;
   j["paw"] = r.leg ? json(std::string(leg_name(*r.leg))) : json();

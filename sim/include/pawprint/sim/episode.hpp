@@ -44,6 +44,13 @@ struct EpisodeProgress {
   std::optional<Eigen::Vector3d> target_m;  ///< this tick's mapped target, body frame
 };
 
+/// A mark laid by the standing robot: its name in the world, where (world x, y) and its yaw.
+struct LaidMark {
+  std::string name;
+  Eigen::Vector2d position_m = Eigen::Vector2d::Zero();
+  double yaw_rad = 0.0;
+};
+
 struct EpisodeOptions {
   double max_time_s = 60.0;  ///< simulated seconds before the episode is cut (outcome time_limit)
   /// Set: the episode runs in the world this returns instead of the config's (it is given the
@@ -59,6 +66,9 @@ struct EpisodeOptions {
   /// not where a planned stance would have put its paws (eval/sampling.hpp lay_in_stance).
   std::function<std::pair<Eigen::Vector2d, double>(const std::array<Eigen::Vector2d, 2>&)>
       lay_mark_in_stance;
+  /// The same for other marks of the world, by name (the eval's second marks).
+  std::function<std::vector<LaidMark>(const std::array<Eigen::Vector2d, 2>&)>
+      lay_other_marks_in_stance;
   std::optional<std::uint64_t> seed;  ///< reset the simulator with this seed first
   /// Render pictures (head view with the detections drawn, third-person view) when each state is
   /// left and at the end. Costs ~50 ms each.
@@ -95,6 +105,7 @@ struct EpisodeResult {
   Eigen::Vector2d mark_m = Eigen::Vector2d::Zero();  ///< ground truth, world
   /// Where EpisodeOptions::lay_mark_in_stance laid it (position, yaw), if it did.
   std::optional<std::pair<Eigen::Vector2d, double>> mark_laid;
+  std::vector<LaidMark> other_marks_laid;  ///< by EpisodeOptions::lay_other_marks_in_stance
   /// Horizontal distance from the chosen paw's contact point (ground truth) to the centre of the
   /// nearest mark of the world (its only one, or a second mark the behaviour chose instead).
   std::optional<double> paw_to_mark_m;

@@ -186,6 +186,19 @@ void run_eval(const Options& o) {
         e.lay_mark_in_stance = [&spec, &z = zone->second](const std::array<Eigen::Vector2d, 2>& p) {
           return sim::lay_in_stance(spec, z, p);
         };
+        // The second marks too, each at its drawn place relative to the paws.
+        e.lay_other_marks_in_stance = [&spec,
+                                       &z = zone->second](const std::array<Eigen::Vector2d, 2>& p) {
+          std::vector<sim::LaidMark> laid;
+          for (std::size_t k = 0; k < spec.second_marks.size(); ++k) {
+            sim::EpisodeSpec one = spec;
+            one.mark_m = spec.second_marks[k].position_m;
+            one.mark_yaw_rad = spec.second_marks[k].yaw_rad;
+            const auto [at, yaw] = sim::lay_in_stance(one, z, p);
+            laid.push_back({sim::kSecondMarkPrefix + std::to_string(k), at, yaw});
+          }
+          return laid;
+        };
       }
       if (variations.any())
         e.world_variant = [&spec](const sim::Simulator& s) {

@@ -590,10 +590,10 @@ EpisodeSpec sample_episode(std::uint64_t seed, int index, const SamplingRegion& 
   // A second mark (drawn last, so the rest stays as it was), its centre at least 0.1 m from the
   // mark's (the search merges detections within 30 mm into one candidate) and clear of the red
   // things. Beside a zone mark, half of them are reachable too (either may be touched): uniform
-  // over both paws' usable cells, every point kSecondMarkInsideM around it usable, because only
-  // the first mark is laid in the stance the robot really stands in (a few millimetres from where
-  // the sampling assumes it). The rest lie out of reach of both paws: where distractors go,
-  // beyond a zone's near-miss band (without a zone, in the far band), clear of the feet too.
+  // over both paws' usable cells, every point kSecondMarkInsideM around it usable (a margin: the
+  // eval lays it by the standing robot, but judges only the first mark in that stance). The rest
+  // lie out of reach of both paws: where distractors go, beyond a zone's near-miss band (without
+  // a zone, in the far band), clear of the feet too.
   const double second_yaw = region.mark_yaw_rad.draw(u(rng));
   const bool second_reachable = u(rng) < 0.5 && zone != nullptr && s.kind == MarkKind::zone;
   const Interval& second_x = zone != nullptr ? region.distractor_x_m : region.far_x_m;

@@ -95,8 +95,8 @@ inline constexpr const char* kRedThingPrefix = "eval_red_thing_";
 /// The name prefix of the second marks (marks of the world, after its first).
 inline constexpr const char* kSecondMarkPrefix = "eval_second_mark_";
 /// How far inside the zone a reachable second mark lies (every point this far around its centre
-/// is usable): the robot stands a few millimetres from where the sampling assumes, and only the
-/// first mark is laid in the stance it really has.
+/// is usable): a margin, since the eval judges only the first mark in the stance the robot
+/// really stands in (the second is laid by it, but not judged).
 inline constexpr double kSecondMarkInsideM = 0.010;
 /// Parses "floor,lighting,distractors,red_things" (any subset), "all" (every one) or "none";
 /// throws std::invalid_argument naming the valid words.

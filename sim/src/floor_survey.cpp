@@ -226,7 +226,7 @@ AccuracyReport measure_accuracy(FloorSurvey& survey, const FloorMapper& mapper, 
   const double y0 = std::min(shoulders[0].y(), shoulders[1].y()) - r;
   const double y1 = std::max(shoulders[0].y(), shoulders[1].y()) + r;
   AccuracyReport report;
-  std::vector<double> a, a_near, b, b_near, elongations, size_errors;
+  std::vector<double> a, a_near, b, b_near, elongations, size_errors, hue_offsets;
   const double radius = survey.target_size_m() / std::sqrt(2.0);  // a square's half-diagonal
   const long max_draws = 200L * options.samples + 1000;
   // The scheduler's fallback for the floor check where the mapper does not map.
@@ -277,13 +277,17 @@ AccuracyReport measure_accuracy(FloorSurvey& survey, const FloorMapper& mapper, 
     }
     if (options.mark != nullptr) {
       Detection& d = found.front();
-      check_on_floor(d, mapper, view, *options.mark, &camera_model);
+      check_on_floor(d, frame, mapper, view, *options.mark, &camera_model);
       ++report.floor_checked;
       report.floor_whole += d.floor.whole;
       report.floor_plausible += d.floor.plausible;
       if (!d.floor.plausible) report.floor_rejections.push_back(d.floor.why);
       if (d.floor.from_outline) elongations.push_back(d.floor.elongation);
       if (d.floor.whole) size_errors.push_back(std::fabs(d.floor.size_m - options.mark->size_m));
+      if (d.floor.color_judged && options.mark->hue_deg) {
+        const double off = std::fmod(d.floor.hue_deg - *options.mark->hue_deg + 540.0, 360.0);
+        hue_offsets.push_back(std::fabs(off - 180.0));
+      }
     }
     const FloorPoint fb = mapper.to_floor(found.front().centre_px, view);
     if (!fb.ok()) {
@@ -300,6 +304,7 @@ AccuracyReport measure_accuracy(FloorSurvey& survey, const FloorMapper& mapper, 
   report.detected_near = stats(b_near);
   report.floor_elongation = stats(elongations);
   report.floor_size_error = stats(size_errors);
+  report.floor_hue_offset = stats(hue_offsets);
   return report;
 }
 

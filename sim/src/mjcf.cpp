@@ -266,6 +266,11 @@ std::string build_mjcf(const RobotModel& model, const World& world, const SimOpt
           << num(kMarkThickness_m / 2.0) << "\" pos=\"" << at << num(kMarkThickness_m / 2.0)
           << "\" rgba=\"" << rgba(d.colour) << "\" " << kVisualOnly << "/>\n";
         break;
+      case DistractorKind::square_patch:  // flat on the floor, like a square mark at yaw 0
+        x << "    <geom name=\"" << d.name << "\" type=\"box\" size=\"" << num(r) << " " << num(r)
+          << " " << num(kMarkThickness_m / 2.0) << "\" pos=\"" << at << num(kMarkThickness_m / 2.0)
+          << "\" rgba=\"" << rgba(d.colour) << "\" " << kVisualOnly << "/>\n";
+        break;
     }
   }
 

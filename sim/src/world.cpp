@@ -222,11 +222,9 @@ std::optional<World> read_world(const ConfigNode& root) {
 
 const std::vector<std::pair<std::string, DistractorKind>>& distractor_kinds() {
   static const std::vector<std::pair<std::string, DistractorKind>> kinds = {
-      {"blob", DistractorKind::blob},
-      {"ball", DistractorKind::ball},
-      {"box", DistractorKind::box},
-      {"patch", DistractorKind::patch},
-      {"cup", DistractorKind::cup}};
+      {"blob", DistractorKind::blob}, {"ball", DistractorKind::ball},
+      {"box", DistractorKind::box},   {"patch", DistractorKind::patch},
+      {"cup", DistractorKind::cup},   {"square_patch", DistractorKind::square_patch}};
   return kinds;
 }
 

@@ -65,7 +65,7 @@ void check_detector(const std::string& plugin) {
   ASSERT_NE(detector, nullptr);
   ASSERT_TRUE(detector->reports_outline()) << plugin;
   Tally t;
-  double worst_size = 0.0, worst_elongation = 0.0;
+  double worst_size = 0.0, worst_elongation = 0.0, worst_hue = 0.0;
   for (const scenes::Scene& scene : scenes::standard_set()) {
     const scenes::SceneSpec& spec = scene.spec;
     for (const bool ycbcr : {false, true}) {
@@ -83,13 +83,17 @@ void check_detector(const std::string& plugin) {
           if (object.aspect != 1.0) continue;
           d.partly_hidden = truth.visible_fraction < 0.999;
           if (d.partly_hidden) d.hidden_by = "image edge";
-          check_on_floor(d, HomographyMapper(truth.homography), flat_floor(), model_of(object));
+          check_on_floor(d, frame.image, HomographyMapper(truth.homography), flat_floor(),
+                         model_of(object));
           ++t.marks;
           t.kept += d.floor.plausible;
           t.whole += d.floor.whole;
           if (!d.partly_hidden) {
             worst_size = std::max(worst_size, std::fabs(d.floor.size_m / object.size_m - 1.0));
             worst_elongation = std::max(worst_elongation, d.floor.elongation);
+          }
+          if (d.floor.color_judged) {  // the class is red: hue 0
+            worst_hue = std::max(worst_hue, std::min(d.floor.hue_deg, 360.0 - d.floor.hue_deg));
           }
           EXPECT_TRUE(d.floor.plausible)
               << plugin << " " << spec.name << (ycbcr ? " ycbcr" : "") << ": " << d.floor.why;
@@ -101,8 +105,9 @@ void check_detector(const std::string& plugin) {
           scenes::FlatObject square = o;
           square.aspect = 1.0;
           square.size_m = 0.04;
-          check_on_floor(d, HomographyMapper(scenes::object_homography(o, spec.camera)),
-                         flat_floor(), model_of(square));
+          check_on_floor(d, frame.image,
+                         HomographyMapper(scenes::object_homography(o, spec.camera)), flat_floor(),
+                         model_of(square));
           ++t.strips;
           t.strips_rejected += !d.floor.plausible;
           EXPECT_FALSE(d.floor.plausible) << plugin << " " << spec.name << ": kept a red strip";
@@ -114,8 +119,9 @@ void check_detector(const std::string& plugin) {
   }
   std::printf(
       "[ images   ] %s: %d of %d detected marks kept (%d judged whole; size within %.1f "
-      "%%, elongation at most %.3f when whole); %d of %d red-strip detections rejected\n",
-      plugin.c_str(), t.kept, t.marks, t.whole, 100.0 * worst_size, worst_elongation,
+      "%%, elongation at most %.3f when whole; hue within %.1f deg of red); %d of %d red-strip "
+      "detections rejected\n",
+      plugin.c_str(), t.kept, t.marks, t.whole, 100.0 * worst_size, worst_elongation, worst_hue,
       t.strips_rejected, t.strips);
   EXPECT_GE(t.marks, 150) << "the set must cover many marks";
   EXPECT_GE(t.kept, t.marks * 99 / 100);

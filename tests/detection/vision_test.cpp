@@ -9,12 +9,14 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
+#include "pawprint/core/detector.hpp"
 #include "pawprint/vision/color.hpp"
 #include "pawprint/vision/cv_view.hpp"
 #include "pawprint/vision/frame_file.hpp"
 #include "pawprint/vision/image_io.hpp"
 #include "pawprint/vision/mark_color.hpp"
 #include "pawprint/vision/overlay.hpp"
+#include "pawprint/vision/region_hue.hpp"
 
 namespace pawprint::vision {
 namespace {
@@ -491,6 +493,79 @@ TEST(Overlay, DrawsAtTheCentreOnAnEnlargedCopy) {
   // Far from anything drawn the frame stays black.
   const std::uint8_t* q = out.row(80) + 3 * 110;
   EXPECT_EQ(q[0] + q[1] + q[2], 0);
+}
+
+// The hue of a region against OpenCV's own RGB -> HSV (float, hue in degrees): a 20 x 20 square of
+// reds scattered from -12° to +12° on a blue-grey floor, with an orange rim the camera would blend
+// in (left out), a few grey pixels (too pale: left out) and noise.
+TEST(RegionHue, IsTheMedianHueOfTheColouredPixelsOffTheRimAsOpenCvMeasuresIt) {
+  Image image = Image::make(64, 48, PixelFormat::rgb8);
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> g_or_b(0, 50);
+  const auto set = [&](int u, int v, int r, int g, int b) {
+    image.row(v)[3 * u] = static_cast<std::uint8_t>(r);
+    image.row(v)[3 * u + 1] = static_cast<std::uint8_t>(g);
+    image.row(v)[3 * u + 2] = static_cast<std::uint8_t>(b);
+  };
+  for (int v = 0; v < 48; ++v)
+    for (int u = 0; u < 64; ++u) set(u, v, 110, 120, 130);
+  const int u0 = 20, v0 = 10, n = 20;
+  for (int v = v0; v < v0 + n; ++v) {
+    for (int u = u0; u < u0 + n; ++u) {
+      const bool rim = u == u0 || v == v0 || u == u0 + n - 1 || v == v0 + n - 1;
+      if (rim) {
+        set(u, v, 230, 120, 30);  // orange, 27°
+      } else if ((u + v) % 17 == 0) {
+        set(u, v, 200, 190, 185);  // saturation 0.075
+      } else {
+        set(u, v, 220, g_or_b(rng), g_or_b(rng));
+      }
+    }
+  }
+  const std::vector<Eigen::Vector2d> outline{{u0 - 0.5, v0 - 0.5},
+                                             {u0 + n - 0.5, v0 - 0.5},
+                                             {u0 + n - 0.5, v0 + n - 0.5},
+                                             {u0 - 0.5, v0 + n - 0.5}};
+  // The expectation: OpenCV's hue of every pixel off the rim with saturation >= 0.25.
+  cv::Mat rgb(image.height, image.width, CV_8UC3, image.data.data(), image.stride);
+  cv::Mat as_float, hsv;
+  rgb.convertTo(as_float, CV_32FC3, 1.0 / 255.0);
+  cv::cvtColor(as_float, hsv, cv::COLOR_RGB2HSV);
+  std::vector<double> offsets;
+  for (int v = v0 + 1; v < v0 + n - 1; ++v) {
+    for (int u = u0 + 1; u < u0 + n - 1; ++u) {
+      const cv::Vec3f h = hsv.at<cv::Vec3f>(v, u);
+      if (h[1] < 0.25f) continue;
+      offsets.push_back(h[0] > 180.0f ? h[0] - 360.0 : h[0]);
+    }
+  }
+  std::sort(offsets.begin(), offsets.end());
+  const RegionHue got = region_hue(image, outline, {29.5, 19.5}, 0.0, 0.25);
+  ASSERT_EQ(got.pixels, static_cast<int>(offsets.size()));
+  EXPECT_LT(got.pixels, 18 * 18);  // the grey pixels were left out
+  EXPECT_NEAR(got.offset_deg, offsets[offsets.size() / 2], 0.01);
+  EXPECT_LT(std::abs(got.offset_deg), 3.0);  // the orange rim did not pull it
+  // Measured against another reference hue: the same hue, offset by it.
+  EXPECT_NEAR(region_hue(image, outline, {}, 30.0, 0.25).offset_deg, got.offset_deg - 30.0, 0.01);
+  // The ERS-7's YCbCr layout: the same pixels converted back, hues within a degree or two.
+  const RegionHue from_ycbcr = region_hue(rgb_to_ycbcr_ers7(image), outline, {}, 0.0, 0.25);
+  EXPECT_NEAR(from_ycbcr.pixels, got.pixels, 3);
+  EXPECT_NEAR(from_ycbcr.offset_deg, got.offset_deg, 2.0);
+
+  // Without an outline: the 3 x 3 pixels at the centre, here the rim's orange corner (3 of them
+  // inside the region's orange corner, the rest grey floor: too pale).
+  const RegionHue corner = region_hue(image, {}, {u0, v0}, 0.0, 0.25);
+  EXPECT_EQ(corner.pixels, 3 + 1);  // the rim's 3 orange pixels and one red one off it
+  // A region one pixel thin has no pixel off its rim: all of it counts.
+  const std::vector<Eigen::Vector2d> row_of_rim{{u0 - 0.5, v0 - 0.5},
+                                                {u0 + n - 0.5, v0 - 0.5},
+                                                {u0 + n - 0.5, v0 + 0.5},
+                                                {u0 - 0.5, v0 + 0.5}};
+  const RegionHue thin = region_hue(image, row_of_rim, {}, 0.0, 0.25);
+  EXPECT_EQ(thin.pixels, n);
+  EXPECT_NEAR(thin.offset_deg, 60.0 * 90.0 / 200.0, 1e-9);  // orange (230, 120, 30): 27°
+  EXPECT_THROW(region_hue(Image::make(4, 4, PixelFormat::mono8), outline, {}, 0.0, 0.25),
+               std::invalid_argument);
 }
 
 }  // namespace

@@ -142,16 +142,24 @@ TEST(EvalSampling, RedThingsAreNotTheMarkAndLeaveTheRestAsItWas) {
         const double side = d.size_m * std::sqrt(M_PI) / 2.0;  // a disc's area as a square's
         EXPECT_TRUE(side < 0.03 || side > 0.05) << d.name << " " << d.size_m;
       }
-      EXPECT_GT((d.position_m - red.mark_m).norm(), 0.5 * d.size_m + 0.02 + 0.0282) << d.name;
+      if (d.kind == DistractorKind::square_patch) {  // the mark's size: only its colour differs
+        EXPECT_GE(d.size_m, 0.035) << d.name;
+        EXPECT_LE(d.size_m, 0.045) << d.name;
+        EXPECT_GT(d.colour[1], 0.25) << d.name << ": red-orange, not the mark's red";
+      }
+      const auto radius = [](const Distractor& t) {
+        return t.kind == DistractorKind::square_patch ? t.size_m * std::sqrt(0.5) : 0.5 * t.size_m;
+      };
+      EXPECT_GT((d.position_m - red.mark_m).norm(), radius(d) + 0.02 + 0.0282) << d.name;
       for (const Eigen::Vector2d& foot : kFeet)
-        EXPECT_GT((d.position_m - foot).norm(), 0.5 * d.size_m + 0.02) << d.name;
+        EXPECT_GT((d.position_m - foot).norm(), radius(d) + 0.02) << d.name;
       for (std::size_t j = 0; j < k; ++j) {
         EXPECT_GT((d.position_m - things[j].position_m).norm(),
-                  0.5 * (d.size_m + things[j].size_m) + 0.02);
+                  radius(d) + radius(things[j]) + 0.02);
       }
     }
   }
-  EXPECT_EQ(kinds, (std::set<std::string>{"ball", "box", "patch", "cup"}));
+  EXPECT_EQ(kinds, (std::set<std::string>{"ball", "box", "patch", "cup", "square_patch"}));
 }
 
 TEST(EvalSampling, ShardsPartitionTheRun) {

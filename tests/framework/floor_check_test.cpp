@@ -138,18 +138,60 @@ Detection disc(double radius_px) {
   return region(200 - static_cast<int>(radius_px), first, last);
 }
 
+// A frame of one colour, large enough for every region of these tests.
+Image plain_frame(std::uint8_t r, std::uint8_t g, std::uint8_t b) {
+  Image frame = Image::make(320, 320, PixelFormat::rgb8);
+  for (int v = 0; v < frame.height; ++v) {
+    for (int u = 0; u < frame.width; ++u) {
+      frame.row(v)[3 * u] = r;
+      frame.row(v)[3 * u + 1] = g;
+      frame.row(v)[3 * u + 2] = b;
+    }
+  }
+  return frame;
+}
+const Image kRedFrame = plain_frame(217, 26, 26);  // the simulator's mark red: hue 0°
+
 TEST(FloorCheck, EachVerdictOfTheRule) {
   const FlatMapper mapper;
   const ViewGeometry view;
-  const MarkModel square;  // 40 mm, ±25 %, elongation 1.15 (+ 1 mm / 40 mm here: 1.179)
-  const auto check = [&](Detection d, const MarkModel& m) {
-    check_on_floor(d, mapper, view, m);
+  const MarkModel square;  // 40 mm, ±25 %, elongation 1.15 (+ 1 mm / 40 mm here: 1.179), red
+  const auto check = [&](Detection d, const MarkModel& m, const Image& frame = kRedFrame) {
+    check_on_floor(d, frame, mapper, view, m);
     return d.floor;
   };
   FloorCheck f = check(rectangle(40, 40), square);
   EXPECT_TRUE(f.checked && f.plausible && f.whole && f.from_outline) << f.why;
   EXPECT_NEAR(f.size_m, 0.040, 1e-12);
   EXPECT_NEAR((f.centre_m - Eigen::Vector3d(0.1195, 0.1195, 0.0)).norm(), 0.0, 1e-12);
+  // Its colour: the 38 x 38 pixels off the rim, all of hue 0.
+  EXPECT_TRUE(f.color_judged);
+  EXPECT_EQ(f.colored_pixels, 38 * 38);
+  EXPECT_NEAR(f.hue_deg, 0.0, 1e-12);
+
+  // The colour class: red-orange (255, 77, 13) has hue 60 (77 - 13) / (255 - 13) = 15.9°, more
+  // than 10° from red; with a 20° tolerance it is red enough; `any` has no colour test.
+  f = check(rectangle(40, 40), square, plain_frame(255, 77, 13));
+  EXPECT_FALSE(f.plausible);
+  EXPECT_NEAR(f.hue_deg, 60.0 * 64.0 / 242.0, 1e-9);
+  EXPECT_NE(f.why.find("its hue 16° is not red's (0° ± 10°)"), std::string::npos) << f.why;
+  MarkModel tolerant = square;
+  tolerant.hue_tolerance_deg = 20.0;
+  EXPECT_TRUE(check(rectangle(40, 40), tolerant, plain_frame(255, 77, 13)).whole);
+  // A magenta-ish red on the other side of 0°: (217, 26, 60) is at 360 - 60 * 34 / 191 = 349.3°.
+  f = check(rectangle(40, 40), square, plain_frame(217, 26, 60));
+  EXPECT_FALSE(f.plausible);
+  EXPECT_NEAR(f.hue_deg, 360.0 - 60.0 * 34.0 / 191.0, 1e-9);
+  MarkModel any_colour = square;
+  any_colour.color = "any";
+  any_colour.hue_deg.reset();
+  f = check(rectangle(40, 40), any_colour, plain_frame(255, 77, 13));
+  EXPECT_TRUE(f.whole && !f.color_judged) << f.why;
+  // Grey has no hue: plausible by size and shape, but not the whole mark.
+  f = check(rectangle(40, 40), square, plain_frame(120, 120, 120));
+  EXPECT_TRUE(f.plausible && !f.whole && !f.color_judged);
+  EXPECT_EQ(f.colored_pixels, 0);
+  EXPECT_NE(f.why.find("its colour is not judged: 0 pixels"), std::string::npos) << f.why;
 
   f = check(rectangle(29, 29), square);  // 29 mm < 30 mm
   EXPECT_FALSE(f.plausible);
@@ -214,7 +256,7 @@ TEST(FloorCheck, EachVerdictOfTheRule) {
     void on_configure(const ParamSet&) override {}
   } everywhere;
   Detection edge_square = region(100, std::vector<int>(40, -5), std::vector<int>(40, 34));
-  check_on_floor(edge_square, mapper, view, square, &everywhere);
+  check_on_floor(edge_square, kRedFrame, mapper, view, square, &everywhere);
   EXPECT_TRUE(edge_square.floor.whole && edge_square.floor.by_camera_model)
       << edge_square.floor.why;
   EXPECT_NEAR(edge_square.floor.size_m, 0.040, 1e-12);

@@ -94,9 +94,11 @@ TEST(FloorCheck, RenderedMarksAreKeptAtAnyYawAndDistance) {
       plausible += r.floor_plausible;
       whole += r.floor_whole;
       for (const std::string& why : r.floor_rejections) ADD_FAILURE() << name << ": " << why;
-      std::printf("%s head (%.2f, %.2f): %d placed, %d checked, elongation median %.3f max %.3f\n",
-                  name, head.tilt_rad, head.pan_rad, r.placed, r.floor_checked,
-                  r.floor_elongation.median_m, r.floor_elongation.max_m);
+      std::printf(
+          "%s head (%.2f, %.2f): %d placed, %d checked, elongation median %.3f max %.3f, hue "
+          "offset median %.1f max %.1f deg\n",
+          name, head.tilt_rad, head.pan_rad, r.placed, r.floor_checked, r.floor_elongation.median_m,
+          r.floor_elongation.max_m, r.floor_hue_offset.median_m, r.floor_hue_offset.max_m);
     }
     EXPECT_GE(checked, 200) << name;
     EXPECT_EQ(plausible, checked) << name;
@@ -143,11 +145,11 @@ struct Thing {
   Rgb colour;
 };
 
-// Red and red-orange balls, boxes and an open cup, and flat red patches of a size no mark has, one
-// at a time, at floor points seen by a grid of pixels in each head pose: every one the detector
-// reports whole in the image (not cut by its edge, not touching the robot) must be rejected by the
-// floor check. A detection of nothing (the colour may not pass the detector's test) is counted,
-// not judged.
+// Red and red-orange balls, boxes and an open cup, flat red patches of a size no mark has and a
+// red-orange one of the mark's size (its hue is 16°, the mark's red 0° ± 10°), one at a time, at
+// floor points seen by a grid of pixels in each head pose: every one the detector reports whole in
+// the image (not cut by its edge, not touching the robot) must be rejected by the floor check. A
+// detection of nothing (the colour may not pass the detector's test) is counted, not judged.
 TEST(FloorCheck, RenderedBallsBoxesCupsAndWrongSizedPatchesAreRejected) {
   const MarkModel mark;
   const std::vector<Thing> things{
@@ -160,6 +162,8 @@ TEST(FloorCheck, RenderedBallsBoxesCupsAndWrongSizedPatchesAreRejected) {
       {DistractorKind::cup, 0.045, {0.85, 0.1, 0.1}},
       {DistractorKind::patch, 0.02, {0.85, 0.1, 0.1}},
       {DistractorKind::patch, 0.075, {0.85, 0.1, 0.1}},
+      // The mark's size and shape in red-orange: only its colour class tells it from the mark.
+      {DistractorKind::square_patch, 0.04, {1.0, 0.3, 0.05}},
   };
   const auto robot = test::ers7();
   const PinholeIntrinsics& k = robot->camera().intrinsics();
@@ -204,7 +208,12 @@ TEST(FloorCheck, RenderedBallsBoxesCupsAndWrongSizedPatchesAreRejected) {
             auto found = detect_with_self_occlusion(*detectors[i], frame, *robot, q);
             for (Detection& det : found) {
               if (det.partly_hidden) continue;
-              check_on_floor(det, *mapper, view, mark);
+              check_on_floor(det, frame.image, *mapper, view, mark);
+              if (thing.kind == DistractorKind::square_patch) {
+                EXPECT_NE(det.floor.why.find("hue"), std::string::npos)
+                    << "a red-orange patch of the mark's size rejected for its hue, not: "
+                    << det.floor.why;
+              }
               ++judged[i];
               rejected[i] += !det.floor.plausible;
               if (det.floor.plausible) {
@@ -214,7 +223,7 @@ TEST(FloorCheck, RenderedBallsBoxesCupsAndWrongSizedPatchesAreRejected) {
                               << det.floor.size_m << " m, elongation " << det.floor.elongation
                               << ", corner ratio " << det.floor.corner_ratio;
               }
-              closest = std::min(closest, det.floor.elongation);
+              if (det.floor.from_outline) closest = std::min(closest, det.floor.elongation);
             }
           }
         }

@@ -18,4 +18,11 @@ double MarkModel::circumradius_m() const {
   return shape == MarkShape::disc ? size_m / 2.0 : size_m * std::sqrt(0.5);
 }
 
+const std::vector<std::pair<std::string, double>>& mark_color_classes() {
+  static const std::vector<std::pair<std::string, double>> classes{
+      {"red", 0.0},    {"orange", 30.0}, {"yellow", 60.0},  {"green", 120.0},
+      {"cyan", 180.0}, {"blue", 240.0},  {"magenta", 300.0}};
+  return classes;
+}
+
 }  // namespace pawprint

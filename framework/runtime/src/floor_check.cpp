@@ -10,6 +10,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "pawprint/kinematics/camera_geometry.hpp"
+#include "pawprint/vision/region_hue.hpp"
 
 namespace pawprint {
 
@@ -112,11 +113,41 @@ FloorPoint CameraModelMapper::to_floor(const Eigen::Vector2d& pixel,
   return f;
 }
 
-void check_on_floor(Detection& detection, const FloorMapper& configured, const ViewGeometry& view,
-                    const MarkModel& model, const FloorMapper* fallback) {
+void check_on_floor(Detection& detection, const Image& frame, const FloorMapper& configured,
+                    const ViewGeometry& view, const MarkModel& model, const FloorMapper* fallback) {
   FloorCheck& f = detection.floor;
   f = FloorCheck{};
   f.checked = true;
+  // The colour first: it needs no mapping, and a thing of another colour is not the mark
+  // wherever it lies.
+  std::string color_unjudged;
+  if (model.hue_deg) {
+    const vision::RegionHue hue = vision::region_hue(
+        frame, detection.outline_px, detection.centre_px, *model.hue_deg, model.min_saturation);
+    f.colored_pixels = hue.pixels;
+    if (hue.pixels >= kMinColoredPixels) {
+      f.color_judged = true;
+      f.hue_deg = std::fmod(*model.hue_deg + hue.offset_deg + 360.0, 360.0);
+      if (std::abs(hue.offset_deg) > model.hue_tolerance_deg) {
+        f.plausible = false;
+        f.why = fmt::format("its hue {:.0f}° is not {}'s ({:.0f}° ± {:.0f}°)", f.hue_deg,
+                            model.color, *model.hue_deg, model.hue_tolerance_deg);
+        return;
+      }
+    } else {
+      color_unjudged = fmt::format(
+          "its colour is not judged: {} pixels of saturation {:.2f} or more (at least {})",
+          hue.pixels, model.min_saturation, kMinColoredPixels);
+    }
+  }
+  // Size and shape passed: whole, if its colour was judged too.
+  const auto judged_whole = [&] {
+    if (!color_unjudged.empty()) {
+      f.why = color_unjudged;
+      return;
+    }
+    f.whole = true;
+  };
   const double lo = model.size_m * (1.0 - model.size_tolerance);
   const double hi = model.size_m * (1.0 + model.size_tolerance);
   // The outline (without one, the centre's pixel) on the floor through `mapper`, or the status of
@@ -175,7 +206,7 @@ void check_on_floor(Detection& detection, const FloorMapper& configured, const V
     return;
   }
   if (!f.from_outline) {  // the fallback rule judges the size only
-    f.whole = true;
+    judged_whole();
     return;
   }
   // An outline on the pixel grid is up to a pixel longer or shorter than the mark: far away, where
@@ -208,7 +239,7 @@ void check_on_floor(Detection& detection, const FloorMapper& configured, const V
         f.corner_ratio, disc_limit);
     return;
   }
-  f.whole = true;
+  judged_whole();
 }
 
 }  // namespace pawprint

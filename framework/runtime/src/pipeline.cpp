@@ -110,6 +110,28 @@ std::optional<MarkModel> read_mark(const ConfigNode& node) {
               "the most elongated floor outline that is the mark (1: a square or a disc), "
               "times 1 + one pixel's floor length / size_m")
       .range(1.0, 10.0);
+  std::vector<std::string> colors;
+  for (const auto& [name, hue] : mark_color_classes()) colors.push_back(name);
+  colors.emplace_back("any");
+  schema.choice("color", colors, "red",
+                "the mark's colour class: a detection whose coloured pixels' median hue lies more "
+                "than hue_tolerance_deg from the class's hue (HSV: red 0, orange 30, yellow 60, "
+                "green 120, cyan 180, blue 240, magenta 300 degrees) is not the mark; any: no "
+                "colour test");
+  schema
+      .number("hue_tolerance_deg", 10.0,
+              "the farthest a mark's median hue lies from its class's hue, in degrees; above 0")
+      .range(0.0, 90.0)
+      .validate([](const ConfigNode& n) {
+        if (auto x = n.as_number(); x && *x <= 0.0) {
+          n.error(fmt::format("hue_tolerance_deg must be above 0, got {}", *x));
+        }
+      });
+  schema
+      .number("min_saturation", 0.25,
+              "pixels of at least this HSV saturation (max - min) / max count towards a "
+              "detection's hue (a grey floor, glare and the robot's shell have almost none)")
+      .range(0.0, 0.95);
   const ParamSet p = validate_params(node, schema, "the mark model");
   MarkModel m;
   const std::string& shape = p.get_string("shape");
@@ -117,6 +139,13 @@ std::optional<MarkModel> read_mark(const ConfigNode& node) {
   m.size_m = p.get_number("size_m");
   m.size_tolerance = p.get_number("size_tolerance");
   m.max_elongation = p.get_number("max_elongation");
+  m.color = p.get_string("color");
+  m.hue_deg.reset();
+  for (const auto& [name, hue] : mark_color_classes()) {
+    if (name == m.color) m.hue_deg = hue;
+  }
+  m.hue_tolerance_deg = p.get_number("hue_tolerance_deg");
+  m.min_saturation = p.get_number("min_saturation");
   return m;
 }
 

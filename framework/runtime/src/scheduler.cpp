@@ -109,7 +109,7 @@ BehaviorStatus Scheduler::tick() {
         if (const MarkModel* mark = pipeline_.mark_model(); mark != nullptr && view) {
           std::vector<Detection> plausible;
           for (Detection& d : perception_.detections) {
-            check_on_floor(d, *mapper, *view, *mark, camera_model_.get());
+            check_on_floor(d, frame_->image, *mapper, *view, *mark, camera_model_.get());
             (d.floor.plausible ? plausible : perception_.rejected).push_back(std::move(d));
           }
           perception_.detections = std::move(plausible);

@@ -178,9 +178,10 @@ const DistractorTemplate kDistractors[] = {
     {"pink_box", DistractorKind::box, {255, 120, 180}, {0.03, 0.045}},
 };
 // Things of the mark's own colour (the world's mark is (217, 26, 26)) and a red-orange that the
-// colour tests accept: 3-D objects (balls, boxes, open cups), and flat patches of a size no 40 mm
-// mark has on the floor (the mark model's 25 % tolerance, and a margin). A flat patch of the mark's
-// size and shape is a second mark, not a distractor.
+// detectors' colour tests accept: 3-D objects (balls, boxes, open cups), flat red patches of a
+// size no 40 mm mark has on the floor (the mark model's 25 % tolerance, and a margin), and
+// red-orange patches of the mark's size (hue 16°, outside the red class's 0° ± 10°). A flat red
+// patch of the mark's size and shape is a second mark, not a distractor.
 const DistractorTemplate kRedThings[] = {
     {"red_ball", DistractorKind::ball, {217, 26, 26}, {0.03, 0.05}},
     {"red_orange_ball", DistractorKind::ball, {255, 77, 13}, {0.03, 0.05}},
@@ -190,6 +191,8 @@ const DistractorTemplate kRedThings[] = {
     {"red_orange_cup", DistractorKind::cup, {255, 77, 13}, {0.035, 0.06}},
     {"small_red_patch", DistractorKind::patch, {217, 26, 26}, {0.012, 0.024}},
     {"large_red_patch", DistractorKind::patch, {217, 26, 26}, {0.065, 0.09}},
+    // The mark's size and shape in red-orange: only the mark model's colour class rejects it.
+    {"red_orange_square", DistractorKind::square_patch, {255, 77, 13}, {0.035, 0.045}},
 };
 
 }  // namespace
@@ -561,7 +564,10 @@ EpisodeSpec sample_episode(std::uint64_t seed, int index, const SamplingRegion& 
       const double side = u(rng) < 0.5 ? 1.0 : -1.0;
       const Eigen::Vector2d p(region.distractor_x_m.draw(u(rng)),
                               side * region.distractor_abs_y_m.draw(u(rng)));
-      const double gap = 0.5 * size + region.distractor_clearance_m;
+      // Its radius: a square's half diagonal, else half its size.
+      const double radius =
+          t.kind == DistractorKind::square_patch ? size * std::sqrt(0.5) : 0.5 * size;
+      const double gap = radius + region.distractor_clearance_m;
       bool clear = (p - s.mark_m).norm() > gap + mark_size_m * std::sqrt(0.5);
       for (const Eigen::Vector2d& foot : feet_m)
         clear = clear && (p - foot).norm() > gap + kFootRadiusM;
@@ -576,7 +582,7 @@ EpisodeSpec sample_episode(std::uint64_t seed, int index, const SamplingRegion& 
         d.size_m = size;
         d.position_m = p;
         s.distractors.push_back(d);
-        placed.emplace_back(p, 0.5 * size);
+        placed.emplace_back(p, radius);
       }
       return;
     }

@@ -87,6 +87,8 @@ nlohmann::json to_json(const FloorCheck& c) {
     j["corner_ratio"] = c.corner_ratio;
     j["centre_m"] = {c.centre_m.x(), c.centre_m.y(), c.centre_m.z()};
   }
+  j["colored_pixels"] = c.colored_pixels;
+  if (c.color_judged) j["hue_deg"] = c.hue_deg;
   if (!c.why.empty()) j["why"] = c.why;
   return j;
 }
@@ -96,6 +98,7 @@ std::string to_text(const FloorCheck& c) {
   if (c.from_outline) {
     out += fmt::format(", elongation {:.2f}, corner ratio {:.3f}", c.elongation, c.corner_ratio);
   }
+  if (c.color_judged) out += fmt::format(", hue {:.0f}°", c.hue_deg);
   if (!c.why.empty()) out += " (" + c.why + ")";
   return out;
 }
@@ -135,7 +138,7 @@ void locate(const Options& o) {
     // With the scheduler's fallback where the mapper does not map (a table away from its pose).
     const CameraModelMapper camera_model(l.robot->camera().intrinsics());
     for (Detection& d : found) {
-      check_on_floor(d, *l.pipeline->mapper(), l.view, *mark, &camera_model);
+      check_on_floor(d, frame.image, *l.pipeline->mapper(), l.view, *mark, &camera_model);
     }
   }
   nlohmann::json list = nlohmann::json::array();

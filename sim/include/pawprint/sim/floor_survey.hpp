@@ -53,6 +53,9 @@ struct AccuracyReport {
   std::vector<std::string> floor_rejections;  ///< why, for each rejected one
   ErrorStats floor_elongation;  ///< of the marks judged from their outline (values, not metres)
   ErrorStats floor_size_error;  ///< |size on the floor − the model's size|, metres
+  /// |median hue − the colour class's hue| of the marks whose colour was judged (degrees, not
+  /// metres): how far the rendered marks lie inside the class's tolerance.
+  ErrorStats floor_hue_offset;
 };
 struct AccuracyOptions {
   int samples = 200;

@@ -53,16 +53,16 @@ struct Mark {
 /// blob: a glowing flat spot (glare); ball, box: loose solid objects; patch: a flat coloured disc
 /// on the floor (like a disc mark of another size); cup: a loose open cup standing on the floor
 /// (a cylinder `size_m` across and 1.2 times as tall, its inside seen through the open top).
-enum class DistractorKind { blob, ball, box, patch, cup };
-/// The world files' names of the distractor kinds ("blob", "ball", "box", "patch", "cup"), in enum
-/// order.
+enum class DistractorKind { blob, ball, box, patch, cup, square_patch };
+/// The world files' names of the distractor kinds ("blob", "ball", "box", "patch", "cup",
+/// "square_patch"), in enum order.
 const std::vector<std::pair<std::string, DistractorKind>>& distractor_kinds();
 const std::string& distractor_kind_name(DistractorKind kind);
 struct Distractor {
   std::string name;
   DistractorKind kind = DistractorKind::ball;
   Rgb colour{1.0, 0.5, 0.0};
-  double size_m = 0.05;  ///< diameter (blob, ball, patch) or side (box)
+  double size_m = 0.05;  ///< diameter (blob, ball, patch, cup) or side (box, square_patch)
   Eigen::Vector2d position_m = Eigen::Vector2d::Zero();
 };
 

@@ -39,6 +39,12 @@ struct FloorCheck {
   /// Farthest outline point from the centroid over sqrt(area): 0.707 for a square, 0.564 for a
   /// disc.
   double corner_ratio = 0.0;
+  /// The colour test (the mark model's `color:`): whether it judged the detection's hue (not for
+  /// `any`, nor with too few coloured pixels), their median HSV hue in degrees [0, 360) and how
+  /// many pixels it was taken over.
+  bool color_judged = false;
+  double hue_deg = 0.0;
+  int colored_pixels = 0;
   std::string why;  ///< why not plausible, or why not judged whole; empty for a whole mark
 };
 

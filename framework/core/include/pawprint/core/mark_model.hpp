@@ -1,9 +1,14 @@
 // SPDX-License-Identifier: Apache-2.0
-// The physical mark a behaviour looks for, from the config's `mark:` section: its shape and its
-// size on the floor, with tolerances. One home for what "the mark" is: the floor check
-// (pawprint/runtime/floor_check.hpp) holds every detection to it, skills read it through
-// StageAccess::mark_model(). SI units (metres).
+// The physical mark a behaviour looks for, from the config's `mark:` section: its shape, its
+// size on the floor and its colour class, with tolerances. One home for what "the mark" is: the
+// floor check (pawprint/runtime/floor_check.hpp) holds every detection to it, skills read it
+// through StageAccess::mark_model(). SI units (metres).
 #pragma once
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
 
 namespace pawprint {
 
@@ -25,11 +30,25 @@ struct MarkModel {
   /// The corner ratio (farthest outline point from the centroid over sqrt(area)) that divides a
   /// square (0.707) from a disc (0.564), for shape square and disc.
   double square_disc_corner_ratio = 0.635;
+  /// The colour class (`color:`, a name of mark_color_classes() or `any`) and its hue in degrees
+  /// (HSV hue: 0 red, 120 green, 240 blue); no hue for `any`, which has no colour test.
+  std::string color = "red";
+  std::optional<double> hue_deg = 0.0;
+  /// A detection is of the mark's colour if the median hue of its coloured pixels lies within
+  /// this of hue_deg (pawprint/vision/region_hue.hpp)...
+  double hue_tolerance_deg = 10.0;
+  /// ... counting the pixels of at least this HSV saturation ((max - min) / max of R, G, B): a
+  /// grey floor, glare and the robot's white shell have almost none.
+  double min_saturation = 0.25;
 
   /// The model shape's size of a floor area: a square's side, a disc's diameter.
   double size_of_area(double area_m2) const;
   /// The radius of the smallest disc holding the mark at any yaw (a square's half diagonal).
   double circumradius_m() const;
 };
+
+/// The colour classes a mark model names, with their hues in degrees: red 0, orange 30,
+/// yellow 60, green 120, cyan 180, blue 240, magenta 300.
+const std::vector<std::pair<std::string, double>>& mark_color_classes();
 
 }  // namespace pawprint

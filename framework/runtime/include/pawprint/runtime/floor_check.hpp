@@ -8,6 +8,10 @@
 // self-occlusion check; `pawprint locate` prints its verdicts.
 //
 // The rule, in order (FloorCheck::why says which part decided):
+// * the median hue of the detection's coloured pixels inside its outline
+//   (pawprint/vision/region_hue.hpp) more than hue_tolerance_deg from the model's colour class:
+//   not plausible (a red-orange patch of the mark's size and shape is not a red mark); fewer than
+//   kMinColoredPixels coloured pixels: the colour is not judged and the detection is not whole;
 // * outline not all mapped, by the mapper nor by the robot description's camera model (the
 //   scheduler's fallback when the mapper cannot map, e.g. a lookup table away from its poses):
 //   plausible, not whole;
@@ -33,10 +37,15 @@
 
 namespace pawprint {
 
-/// Fills `detection.floor`. If `mapper` does not map the outline (a lookup table away from its
-/// poses), `fallback` (if given) maps it instead, and FloorCheck::by_camera_model says so.
-void check_on_floor(Detection& detection, const FloorMapper& mapper, const ViewGeometry& view,
-                    const MarkModel& model, const FloorMapper* fallback = nullptr);
+/// The fewest coloured pixels the colour test judges a hue from.
+inline constexpr int kMinColoredPixels = 4;
+
+/// Fills `detection.floor`; `frame` is the image `detection` was found in (for its colour). If
+/// `mapper` does not map the outline (a lookup table away from its poses), `fallback` (if given)
+/// maps it instead, and FloorCheck::by_camera_model says so.
+void check_on_floor(Detection& detection, const Image& frame, const FloorMapper& mapper,
+                    const ViewGeometry& view, const MarkModel& model,
+                    const FloorMapper* fallback = nullptr);
 
 /// The robot description's nominal pinhole camera as a mapper (the ray through the pixel meets
 /// the view's floor plane): the floor check's fallback, so that a detection is judged at every

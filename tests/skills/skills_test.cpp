@@ -505,29 +505,42 @@ Eigen::Vector3d near_paw(Leg leg, double dx, double dy) {
 }
 
 // The search's candidate not seen near its point from there (nothing the floor check keeps within
-// aim_radius_m): lost, and the candidate goes on search.ruled_out_m (added to what is there) so
-// that the next search passes over it.
-TEST(LocateMark, ACandidateItLosesIsPassedOverByTheNextSearch) {
-  Harness h(reach_stance());
-  const Eigen::Vector3d aim = near_paw(Leg::LF, 0.2, 0.05);
-  const Eigen::Vector3d before(0.3, -0.1, 0.0);
-  h.blackboard.set(skills::key::kSearchAim, aim);
-  h.blackboard.set(skills::key::kRuledOut, std::vector<Eigen::Vector3d>{before});
-  auto skill = make_skill("locate_mark", {{"max_missed_frames", std::int64_t{5}}});
-  CameraFrame frame;
-  const SkillResult r = h.run(*skill, 2000, [&](int) {
-    h.perception = Perception{};
-    frame.head = head_angles(h.sensors.joint_rad);
-    h.perception.frame = &frame;
-    // Something plausible 0.1 m off the candidate: not it.
-    h.perception.detections = {seen_at(aim + Eigen::Vector3d(0.0, 0.1, 0.0))};
-  });
-  EXPECT_EQ(r.outcome, "lost") << r.reason;
-  EXPECT_NE(r.reason.find("the next search passes over it"), std::string::npos) << r.reason;
-  const auto& ruled_out = h.blackboard.get(skills::key::kRuledOut);
-  ASSERT_EQ(ruled_out.size(), 2u);
-  EXPECT_EQ(ruled_out[0], before);
-  EXPECT_LT((ruled_out[1] - aim).norm(), 1e-12);
+// aim_radius_m). Judged reachable by the search: lost, and the candidate goes on
+// search.ruled_out_m (added to what is there) so that the next search passes over it. Judged out
+// of reach (the nearest of a sweep that saw nothing reachable): unreachable, nothing ruled out
+// (before, the search swept again and again until the episode's time limit).
+TEST(LocateMark, ACandidateItLosesIsPassedOverByTheNextSearchIfItWasJudgedReachable) {
+  for (const bool reachable : {true, false}) {
+    SCOPED_TRACE(reachable ? "judged reachable" : "judged out of reach");
+    Harness h(reach_stance());
+    const Eigen::Vector3d aim = near_paw(Leg::LF, 0.2, 0.05);
+    const Eigen::Vector3d before(0.3, -0.1, 0.0);
+    h.blackboard.set(skills::key::kSearchAim, aim);
+    h.blackboard.set(skills::key::kSearchAimReachable, reachable);
+    h.blackboard.set(skills::key::kRuledOut, std::vector<Eigen::Vector3d>{before});
+    auto skill = make_skill("locate_mark", {{"max_missed_frames", std::int64_t{5}}});
+    CameraFrame frame;
+    const SkillResult r = h.run(*skill, 2000, [&](int) {
+      h.perception = Perception{};
+      frame.head = head_angles(h.sensors.joint_rad);
+      h.perception.frame = &frame;
+      // Something plausible 0.1 m off the candidate: not it.
+      h.perception.detections = {seen_at(aim + Eigen::Vector3d(0.0, 0.1, 0.0))};
+    });
+    const auto& ruled_out = h.blackboard.get(skills::key::kRuledOut);
+    if (reachable) {
+      EXPECT_EQ(r.outcome, "lost") << r.reason;
+      EXPECT_NE(r.reason.find("the next search passes over it"), std::string::npos) << r.reason;
+      ASSERT_EQ(ruled_out.size(), 2u);
+      EXPECT_EQ(ruled_out[0], before);
+      EXPECT_LT((ruled_out[1] - aim).norm(), 1e-12);
+    } else {
+      EXPECT_EQ(r.outcome, "unreachable") << r.reason;
+      EXPECT_NE(r.reason.find("judged out of reach"), std::string::npos) << r.reason;
+      ASSERT_EQ(ruled_out.size(), 1u);
+      EXPECT_EQ(ruled_out[0], before);
+    }
+  }
 }
 
 // The search's candidate that locate never judges the whole mark from any pose it may use, and

@@ -89,7 +89,9 @@ RegionHue region_hue(const Image& image, const std::vector<Eigen::Vector2d>& out
     // Off the rim: a pixel whose 4 neighbours are inside too (neighbours outside the box are not).
     std::vector<std::uint8_t> eroded(inside.size(), 0);
     bool any = false;
-    const auto in = [&](int u, int v) { return u >= u0 && u <= u1 && v >= v0 && v <= v1 && at(u, v); };
+    const auto in = [&](int u, int v) {
+      return u >= u0 && u <= u1 && v >= v0 && v <= v1 && at(u, v);
+    };
     for (int v = v0; v <= v1; ++v) {
       for (int u = u0; u <= u1; ++u) {
         if (in(u, v) && in(u - 1, v) && in(u + 1, v) && in(u, v - 1) && in(u, v + 1)) {

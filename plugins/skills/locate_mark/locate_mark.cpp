@@ -17,6 +17,8 @@
 // locate_poses_rad. A mark seen only partly hidden from every pose it may use, or from
 // max_view_changes + 1 poses, ends `unreachable` with the reason; but the search's candidate that
 // was never seen whole and never hidden by the robot ends `lost` and is ruled out (give_up).
+// The same split when the search's choice is not mapped here at all: a choice judged reachable is
+// ruled out and `lost` (the next search passes over it), one judged out of reach `unreachable`.
 // The frames averaged must also hold still (steady_count_ratio, steady_centre_px): with the head
 // still, a detection that grows, shrinks or moves means something moves over or near the mark (in
 // the eval: a ball the robot had pushed, rolling across it) or the mark moves; the oldest frame is
@@ -330,9 +332,19 @@ class LocateMark final : public Skill {
         hidden_at_m_ = *last_mapped_m_;
         return look_from_another_pose(t, model, hidden_at_m_);
       }
+      if (aim_ && !from_located_ && !aim_reachable_) {
+        // The nearest of a sweep that saw nothing reachable, not seen again: another sweep
+        // would see the same (before, such an episode swept again until its time limit).
+        return SkillResult::failed(
+            "unreachable",
+            fmt::format("the search's candidate at ({:.3f}, {:.3f}) m, judged out of reach, is "
+                        "not kept by the floor check within {:.0f} mm of it in {} frames; the "
+                        "search saw nothing reachable",
+                        aim_->x(), aim_->y(), settings_.aim_radius_m * 1000.0, missed_));
+      }
       if (aim_ && !from_located_) {
-        // The search's choice is not the mark seen from here (e.g. a red patch larger than the
-        // mark, glimpsed partly in the sweep): the next search passes over it.
+        // The search's choice, judged reachable, is not the mark seen from here (e.g. a red patch
+        // larger than the mark, glimpsed partly in the sweep): the next search passes over it.
         rule_out_aim(t);
         return SkillResult::failed(
             "lost", fmt::format("nothing the floor check keeps as the mark within {:.0f} mm of the "

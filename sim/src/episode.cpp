@@ -5,6 +5,10 @@
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
+#include <string>
+#include <tuple>
+#include <utility>
+#include <vector>
 
 #include "pawprint/core/events.hpp"
 #include "pawprint/core/skill.hpp"
@@ -36,6 +40,18 @@ Snapshot take_snapshot(Simulator& sim, Detector* detector, const std::string& la
   s.third = sim.render_third_person(std::min(o.third_width_px, max_w),
                                     std::min(o.third_height_px, max_h), 65.0, -35.0, 0.5);
   return s;
+}
+
+/// The mark of `marks` (not empty) nearest by `distance`, and that distance.
+template <class Distance>
+std::pair<std::string, double> nearest_mark(const std::vector<std::string>& marks,
+                                            Distance distance) {
+  std::pair<std::string, double> best{marks.front(), distance(marks.front())};
+  for (const std::string& m : marks) {
+    const double d = distance(m);
+    if (d < best.second) best = {m, d};
+  }
+  return best;
 }
 
 }  // namespace
@@ -111,10 +127,10 @@ EpisodeResult run_episode(const std::filesystem::path& config_file, const Episod
           // now is the one it was located with.
           if (const auto target = o.probe->located_target(*pipeline->behavior())) {
             // To the mark nearest the located point: with two marks the paw may go to either.
-            for (const std::string& m : marks) {
-              const double e = locate_error_m(sim->body_pose(), *target, sim->mark(m).position_m);
-              if (!r.locate_error_m || e < *r.locate_error_m) r.locate_error_m = e;
-            }
+            r.locate_error_m =
+                nearest_mark(marks, [&](const std::string& m) {
+                  return locate_error_m(sim->body_pose(), *target, sim->mark(m).position_m);
+                }).second;
             r.front_paws_at_locate_m = front_paws();
           }
         }
@@ -165,13 +181,9 @@ EpisodeResult run_episode(const std::filesystem::path& config_file, const Episod
                                          sim->robot().ball_radius_m() * Eigen::Vector3d::UnitZ());
     // To the nearest mark (the world's first unless there are more): a paw on any mark is on
     // a mark; touched_mark says which.
-    for (const std::string& m : marks) {
-      const double d = (point.head<2>() - sim->mark(m).position_m).norm();
-      if (!r.paw_to_mark_m || d < *r.paw_to_mark_m) {
-        r.paw_to_mark_m = d;
-        r.touched_mark = m;
-      }
-    }
+    std::tie(r.touched_mark, r.paw_to_mark_m) = nearest_mark(marks, [&](const std::string& m) {
+      return (point.head<2>() - sim->mark(m).position_m).norm();
+    });
     r.paw_end_m = point.head<2>();
   }
   r.fell = r.fell || sim->fallen();

@@ -81,7 +81,7 @@ void classify_occlusion(std::vector<Detection>& detections, const Image& accepte
           std::max_element(votes.begin(), votes.end(),
                            [](const auto& a, const auto& b) { return a.second < b.second; });
       d.partly_hidden = true;
-      d.hidden_by = "robot: " + most->first;
+      d.hidden_by = std::string(kHiddenByRobotPrefix) + most->first;
     } else if (touches_border(d.box, w, h)) {
       d.partly_hidden = true;
       d.hidden_by = "image edge";

@@ -425,13 +425,19 @@ StanceMotion stance_motion(const SamplingZone& zone,
 }  // namespace
 
 std::pair<Eigen::Vector2d, double> lay_in_stance(
-    const EpisodeSpec& spec, const SamplingZone& zone,
+    const Eigen::Vector2d& drawn_m, double yaw_rad, const SamplingZone& zone,
     const std::array<Eigen::Vector2d, 2>& front_paws_world_m) {
   const StanceMotion m = stance_motion(zone, front_paws_world_m);
-  const Eigen::Vector2d floor = spec.mark_m - zone.world_offset_m;  // drawn, zone coordinates
+  const Eigen::Vector2d floor = drawn_m - zone.world_offset_m;  // drawn, zone coordinates
   const Eigen::Vector2d world =
       m.zone_mid_m + m.offset_m + Eigen::Rotation2Dd(m.yaw_rad) * (floor - m.zone_mid_m);
-  return {world, spec.mark_yaw_rad + m.yaw_rad};
+  return {world, yaw_rad + m.yaw_rad};
+}
+
+std::pair<Eigen::Vector2d, double> lay_in_stance(
+    const EpisodeSpec& spec, const SamplingZone& zone,
+    const std::array<Eigen::Vector2d, 2>& front_paws_world_m) {
+  return lay_in_stance(spec.mark_m, spec.mark_yaw_rad, zone, front_paws_world_m);
 }
 
 StanceJudgement judge_in_stance(const EpisodeSpec& spec, const SamplingZone& zone,
@@ -609,9 +615,10 @@ EpisodeSpec sample_episode(std::uint64_t seed, int index, const SamplingRegion& 
     Eigen::Vector2d p;
     bool clear = true;
     if (second_reachable) {
-      const SamplingZone::Paw& paw = zone->paws[pick(2)];
+      const std::size_t k_paw = pick(2);
+      const SamplingZone::Paw& paw = zone->paws[k_paw];
       if (paw.usable.empty()) continue;
-      const double cell = zone->zone.paws[0].cell_m;
+      const double cell = zone->zone.paws[k_paw].cell_m;
       const Eigen::Vector2d floor_m =
           paw.usable[pick(paw.usable.size())] + cell * Eigen::Vector2d(u(rng) - 0.5, u(rng) - 0.5);
       for (int k = 0; k < 16; ++k) {

@@ -191,10 +191,8 @@ void run_eval(const Options& o) {
                                        &z = zone->second](const std::array<Eigen::Vector2d, 2>& p) {
           std::vector<sim::LaidMark> laid;
           for (std::size_t k = 0; k < spec.second_marks.size(); ++k) {
-            sim::EpisodeSpec one = spec;
-            one.mark_m = spec.second_marks[k].position_m;
-            one.mark_yaw_rad = spec.second_marks[k].yaw_rad;
-            const auto [at, yaw] = sim::lay_in_stance(one, z, p);
+            const sim::EpisodeSpec::SecondMark& second = spec.second_marks[k];
+            const auto [at, yaw] = sim::lay_in_stance(second.position_m, second.yaw_rad, z, p);
             laid.push_back({sim::kSecondMarkPrefix + std::to_string(k), at, yaw});
           }
           return laid;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Core>
@@ -48,6 +49,13 @@ struct FloorCheck {
   std::string why;  ///< why not plausible, or why not judged whole; empty for a whole mark
 };
 
+/// Detection::hidden_by's prefix when a part of the robot hides the mark.
+inline constexpr std::string_view kHiddenByRobotPrefix = "robot: ";
+/// Whether a Detection::hidden_by names a part of the robot.
+inline bool hidden_by_robot(std::string_view hidden_by) {
+  return hidden_by.substr(0, kHiddenByRobotPrefix.size()) == kHiddenByRobotPrefix;
+}
+
 struct Detection {
   Eigen::Vector2d centre_px{0.0, 0.0};  ///< sub-pixel centre of the mark (u right, v down)
   PixelBox box;                         ///< bounding box of the mark's accepted pixels
@@ -59,7 +67,8 @@ struct Detection {
   /// pixels touch the robot's own silhouette, or its box touches the image border. Filled for
   /// every detector by the scheduler (pawprint/runtime/self_occlusion.hpp), not by the plugin.
   bool partly_hidden = false;
-  /// What hides it: "robot: <shape name>" (e.g. "robot: lf_paw") or "image edge"; empty if none.
+  /// What hides it: "robot: <shape name>" (e.g. "robot: lf_paw", see hidden_by_robot) or
+  /// "image edge"; empty if none.
   std::string hidden_by;
   /// The accepted region's outline: a closed polygon (either orientation, last vertex joined to
   /// the first) on pixel edges, e.g. (u - 0.5, v - 0.5) for the top-left corner of pixel (u, v);

@@ -197,6 +197,10 @@ StanceJudgement judge_in_stance(const EpisodeSpec& spec, const SamplingZone& zon
 std::pair<Eigen::Vector2d, double> lay_in_stance(
     const EpisodeSpec& spec, const SamplingZone& zone,
     const std::array<Eigen::Vector2d, 2>& front_paws_world_m);
+/// The same for any mark drawn at world `drawn_m` with `yaw_rad` (a second mark).
+std::pair<Eigen::Vector2d, double> lay_in_stance(
+    const Eigen::Vector2d& drawn_m, double yaw_rad, const SamplingZone& zone,
+    const std::array<Eigen::Vector2d, 2>& front_paws_world_m);
 
 /// The episode `index` of a run with `seed`. `feet_m`: where the paws stand (world x, y) at the
 /// start, kept clear of distractors. `unreachable_share`: the far marks' share; the region's

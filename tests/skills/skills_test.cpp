@@ -2,6 +2,7 @@
 // The reach_mark skills one at a time, on a perfect robot (measured joints = commanded joints),
 // against independent expectations: the description's speed limits, the posture, forward
 // kinematics and the balance computation of the kinematics library.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -852,6 +853,46 @@ TEST(LocateMark, TheSearchsChoiceNotSeenFromTheNearestLocatePoseIsLookedForFromT
       EXPECT_EQ(h.blackboard.find(skills::key::kRuledOut), nullptr);
     }
   }
+}
+
+// The head held short of the locate pose (in the eval: pushing a box in front of the chest) maps
+// nothing where the mapper maps only at its poses: the reason says where the head stopped, not
+// that the mark lies outside the poses' region.
+TEST(LocateMark, AHeadHeldShortOfTheLocatePoseIsSaidSo) {
+  const Eigen::Vector3d aim = near_paw(Leg::LF, 0.01, 0.0);
+  const HeadAngles look = locate_mark::look_at(*model(), aim, HeadAngles{-1.0, 0.45, -0.2}, -0.2);
+  const HeadAngles pose{look.tilt_rad, look.pan_rad, -0.2};
+  const double held_pan = pose.pan_rad - 0.2;
+  JointVector start = reach_stance();
+  set_head_angles(start, HeadAngles{pose.tilt_rad, pose.pan_rad - 0.4, -0.2});
+  Harness h(start);
+  h.blackboard.set(skills::key::kSearchAim, aim);
+  h.blackboard.set(skills::key::kSearchAimReachable, true);
+  auto skill = make_skill(
+      "locate_mark",
+      {{"max_missed_frames", std::int64_t{5}},
+       {"locate_poses_rad", std::vector<double>{pose.tilt_rad, pose.pan_rad, pose.nod_rad}}});
+  CameraFrame frame;
+  const SkillResult r = h.run(*skill, 3000, [&](int) {
+    HeadAngles now = head_angles(h.sensors.joint_rad);
+    now.pan_rad = std::min(now.pan_rad, held_pan);
+    set_head_angles(h.sensors.joint_rad, now);
+    h.perception = Perception{};
+    frame.head = now;
+    h.perception.frame = &frame;
+    h.perception.detections = {seen_at(aim)};
+    FloorPoint p;
+    p.status = MappingStatus::pose_not_calibrated;
+    p.reason = "no lookup table for this head";
+    h.perception.target = p;
+  });
+  EXPECT_EQ(r.outcome, "unreachable") << r.reason;
+  const std::string stopped =
+      fmt::format("the head stopped at ({:.2f}, {:.2f}, {:.2f}) rad, short of it", pose.tilt_rad,
+                  held_pan, pose.nod_rad);
+  EXPECT_NE(r.reason.find(stopped), std::string::npos) << r.reason;
+  EXPECT_EQ(r.reason.find("outside the region the locate poses cover"), std::string::npos)
+      << r.reason;
 }
 
 // A mark the mapper cannot map (a lookup table has no table for this pose): with fixed locate

@@ -280,7 +280,7 @@ class LocateMark final : public Skill {
       window_.clear();
       hidden_by_ =
           best_seen->partly_hidden ? best_seen->hidden_by : kNotJudgedWhole + best_seen->floor.why;
-      if (hidden_by_.rfind("robot: ", 0) == 0) hidden_by_robot_ = true;
+      if (hidden_by_robot(hidden_by_)) hidden_by_robot_ = true;
       hidden_at_m_ = seen.target->point_m;
       if (++hidden_frames_ < settings_.frames) return SkillResult::running();
       return look_from_another_pose(t, model, seen.target->point_m);
@@ -304,12 +304,21 @@ class LocateMark final : public Skill {
         return look_from_another_pose(t, model, hidden_at_m_);
       }
       if (at_fixed_pose_ != nullptr) {
-        char why[192];
-        std::snprintf(why, sizeof why,
-                      "the mark is not mapped from the locate pose (%.2f, %.2f, %.2f) rad in %d "
-                      "frames: it lies outside the region the locate poses cover",
-                      at_fixed_pose_->tilt_rad, at_fixed_pose_->pan_rad, at_fixed_pose_->nod_rad,
-                      missed_);
+        // A head held short of the pose (in the eval: pushing a box in front of the chest) maps
+        // nothing where the mapper maps only at its poses: say so rather than blame the mark.
+        const HeadAngles measured = head_angles(t.tick.sensors.joint_rad);
+        const std::string where =
+            same_pose(measured, *at_fixed_pose_, kHeadHeldShortRad)
+                ? std::string("it lies outside the region the locate poses cover")
+                : fmt::format(
+                      "the head stopped at ({:.2f}, {:.2f}, {:.2f}) rad, short of it "
+                      "(something in its way?)",
+                      measured.tilt_rad, measured.pan_rad, measured.nod_rad);
+        const std::string why = fmt::format(
+            "the mark is not mapped from the locate pose ({:.2f}, {:.2f}, {:.2f}) rad "
+            "in {} frames: {}",
+            at_fixed_pose_->tilt_rad, at_fixed_pose_->pan_rad, at_fixed_pose_->nod_rad, missed_,
+            where);
         outside_poses_why_ =
             why + (not_mapped_why_.empty() ? "" : " (the mapper: " + not_mapped_why_ + ")");
         if (aim_) {
@@ -456,6 +465,10 @@ class LocateMark final : public Skill {
   }
 
  private:
+  /// A measured head farther than this from the pose it was sent to is held short of it: five
+  /// times the lookup tables' default head_tolerance_rad, within which a settled head maps.
+  static constexpr double kHeadHeldShortRad = 0.05;
+
   static bool same_pose(const HeadAngles& a, const HeadAngles& b, double tolerance_rad) {
     return std::fabs(a.tilt_rad - b.tilt_rad) < tolerance_rad &&
            std::fabs(a.pan_rad - b.pan_rad) < tolerance_rad &&
@@ -510,9 +523,10 @@ class LocateMark final : public Skill {
       if (hidden_by_.rfind(kNotJudgedWhole, 0) == 0)
         return "the detected region is not judged the whole mark (" +
                hidden_by_.substr(std::string(kNotJudgedWhole).size()) + ")";
-      return "the mark is partly hidden by " + (hidden_by_.rfind("robot: ", 0) == 0
-                                                    ? "the robot (" + hidden_by_.substr(7) + ")"
-                                                    : "the " + hidden_by_);
+      return "the mark is partly hidden by " +
+             (hidden_by_robot(hidden_by_)
+                  ? "the robot (" + hidden_by_.substr(kHiddenByRobotPrefix.size()) + ")"
+                  : "the " + hidden_by_);
     };
     if (static_cast<int>(tried_.size()) > settings_.max_view_changes) {
       return give_up(t, not_whole() + " from each of the " + std::to_string(tried_.size()) +

@@ -49,9 +49,10 @@ TEST(MappingCli, LocateMapsTheRenderedMarkToWhereTheSupervisorPutIt) {
   fs::remove(png);
 }
 
-// A 40 mm mark and a 4 cm red ball in one rendered view: `locate --json` lists both with the floor
-// check's verdict (configs/map_calibration.yaml has a `mark:` model): the mark kept at its true
-// size, the ball rejected with the reason, and the exit status counts only the mark.
+// A 40 mm mark, a 4 cm red ball and a red-orange 40 mm square in one rendered view: `locate
+// --json` lists them with the floor check's verdict (configs/map_calibration.yaml has a `mark:`
+// model): the mark kept at its true size and red, the ball rejected with the reason, the square
+// rejected for its hue, and the exit status counts only the mark.
 TEST(MappingCli, LocateJsonGivesEachDetectionsFloorCheck) {
   sim::World world = sim::default_world();
   world.marks.clear();
@@ -68,6 +69,14 @@ TEST(MappingCli, LocateJsonGivesEachDetectionsFloorCheck) {
   ball.colour = {0.85, 0.1, 0.1};
   ball.position_m = {0.245, -0.03};
   world.distractors.push_back(ball);
+  // The mark's size and shape in red-orange (255, 77, 13): hue 60 × 64 / 242 = 15.9°, not red.
+  sim::Distractor square;
+  square.name = "red_orange_square";
+  square.kind = sim::DistractorKind::square_patch;
+  square.size_m = 0.04;
+  square.colour = {1.0, 77.0 / 255.0, 13.0 / 255.0};
+  square.position_m = {0.33, -0.07};
+  world.distractors.push_back(square);
   JointVector joints = test::robot()->default_posture();
   set_head_angles(joints, HeadAngles{-1.0, 0.0, 0.0});
   sim::SimOptions options;
@@ -82,15 +91,23 @@ TEST(MappingCli, LocateJsonGivesEachDetectionsFloorCheck) {
   fs::remove(png);
   ASSERT_EQ(r.code, 0) << r.out;
   const auto marks = nlohmann::json::parse(r.out)["marks"];
-  ASSERT_EQ(marks.size(), 2u) << r.out;
-  int kept = 0, rejected = 0;
+  ASSERT_EQ(marks.size(), 3u) << r.out;
+  int kept = 0, rejected = 0, wrong_hue = 0;
   for (const auto& m : marks) {
     const auto& check = m["floor_check"];
     const double y = m["point_m"][1].get<double>();
+    const double x = m["point_m"][0].get<double>();
     if (y > 0.0) {  // the mark, on the left
       EXPECT_EQ(check["verdict"], "kept") << m;
       EXPECT_NEAR(check["size_m"].get<double>(), 0.04, 0.002) << m;
+      EXPECT_NEAR(check["hue_deg"].get<double>(), 0.0, 1.0) << m;
+      EXPECT_GT(check["colored_pixels"].get<int>(), 20) << m;
       ++kept;
+    } else if (x > 0.3) {  // the red-orange square, farthest ahead
+      EXPECT_EQ(check["verdict"], "rejected") << m;
+      EXPECT_NEAR(check["hue_deg"].get<double>(), 60.0 * 64.0 / 242.0, 1.0) << m;
+      EXPECT_NE(check["why"].get<std::string>().find("is not red's"), std::string::npos) << m;
+      ++wrong_hue;
     } else {
       EXPECT_EQ(check["verdict"], "rejected") << m;
       EXPECT_FALSE(check["plausible"].get<bool>());
@@ -100,6 +117,7 @@ TEST(MappingCli, LocateJsonGivesEachDetectionsFloorCheck) {
   }
   EXPECT_EQ(kept, 1);
   EXPECT_EQ(rejected, 1);
+  EXPECT_EQ(wrong_hue, 1);
 }
 
 TEST(MappingCli, BuildLutWritesATableOfThePose) {

@@ -442,6 +442,16 @@ TEST(EvalTargets, EachTargetPassesWhenMetAndFailsWhenBroken) {
   };
   fails("wrong-target touches (the paw on a distractor)",
         [&](auto& e) { ball_under_paw(e[101], 0.15); });
+  // On a red-orange square's corner: 36 mm from its centre, beyond half its 40 mm size + 10 mm
+  // but within its half diagonal (28.3 mm) + 10 mm.
+  fails("wrong-target touches (the paw on a distractor)", [](auto& e) {
+    e[101]["world"]["distractors"] = json::array({{{"name", "eval_red_thing_red_orange_square_4"},
+                                                   {"kind", "square_patch"},
+                                                   {"size_m", 0.04},
+                                                   {"position_m", {0.2, 0.1}}}});
+    e[101]["paw_end_m"] = {0.2255, 0.1255};
+    e[101]["paw_to_mark_m"] = 0.15;
+  });
   // On a second mark the eval laid (out of reach, so never the one to touch): 34 mm from its
   // centre, within its half diagonal (28.3 mm) + 10 mm.
   fails("wrong-target touches (the paw on a distractor)", [](auto& e) {
@@ -462,6 +472,26 @@ TEST(EvalTargets, EachTargetPassesWhenMetAndFailsWhenBroken) {
   fails("simulated time per episode, median (s)", [](auto& e) {
     for (auto& x : e) x["sim_time_s"] = 26.0;
   });
+}
+
+// Reachable marks given up on: zone episodes that ended neither `succeeded` nor `missed`, counted
+// by outcome; a far mark's `unreachable` is right, not given up.
+TEST(EvalSummary, ReachableMarksGivenUpOnAreCountedByOutcome) {
+  std::vector<json> eps{zone_record(0, "succeeded", 4.0, "front_outer"),
+                        zone_record(1, "unreachable", 4.0, "front_inner"),
+                        zone_record(2, "unreachable", 4.0, "back_outer"),
+                        zone_record(3, "lost", 4.0, "back_inner"),
+                        zone_record(4, "missed", 12.0, "back_outer"),
+                        unreachable_record(5, "far", "unreachable")};
+  const json r = report_of(eps, "0/1");
+  const json& s = r["by_config"]["a.yaml"]["summary"];
+  EXPECT_EQ(s["reachable_given_up"], 3);
+  EXPECT_EQ(s["reachable_given_up_by_outcome"], (json{{"lost", 1}, {"unreachable", 2}}));
+  const std::string md = report_markdown(r);
+  EXPECT_NE(md.find("| reachable marks given up on (ended neither `succeeded` nor `missed`) | 3 "
+                    "(lost 1, unreachable 2) |"),
+            std::string::npos)
+      << md;
 }
 
 // A claimed success that missed is counted whatever the mark's kind; a true success, an honest

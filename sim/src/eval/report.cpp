@@ -95,6 +95,16 @@ std::string counted(const json& s, const char* k, const char* n) {
          format_number("%.1f %%", 100.0 * s[k].get<int>() / total) + ")";
 }
 
+/// "3 (unreachable 2, lost 1)", or "0".
+std::string given_up_text(const json& s) {
+  std::string out = std::to_string(s.value("reachable_given_up", 0));
+  if (!s.contains("reachable_given_up_by_outcome")) return out;
+  std::string parts;
+  for (const auto& [outcome, n] : s["reachable_given_up_by_outcome"].items())
+    parts += (parts.empty() ? "" : ", ") + outcome + " " + std::to_string(n.get<int>());
+  return parts.empty() ? out : out + " (" + parts + ")";
+}
+
 std::string summary_row(const std::string& label, const json& s) {
   std::ostringstream row;
   row << "| " << label << " | " << s["episodes"].get<int>() << " | "
@@ -175,6 +185,8 @@ std::string report_markdown(const json& report) {
        << s.value("wrong_target_touches", 0) << " |\n"
        << "| the paw on a reachable second mark instead (either may be touched) | "
        << s.value("second_mark_touches", 0) << " |\n"
+       << "| reachable marks given up on (ended neither `succeeded` nor `missed`) | "
+       << given_up_text(s) << " |\n"
        << "| falls | " << s["falls"].get<int>() << " |\n"
        << "| joint targets clamped by the backend | " << s["clamped_targets"] << " |\n"
        << "| simulated time per episode, median / max | "

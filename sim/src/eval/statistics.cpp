@@ -89,9 +89,13 @@ bool wrong_target_touch(const json& e, double success_mm) {
   const auto within = [&](const json& at, double radius_m) {
     return std::hypot(x - at[0].get<double>(), y - at[1].get<double>()) <= radius_m + 0.010;
   };
+  // A distractor's footprint: a square's half diagonal, else half its size (its radius).
   if (w.contains("distractors"))
-    for (const json& t : w["distractors"])
-      if (within(t["position_m"], 0.5 * t["size_m"].get<double>())) return true;
+    for (const json& t : w["distractors"]) {
+      const double size = t["size_m"].get<double>();
+      const bool square = t.value("kind", std::string()) == "square_patch";
+      if (within(t["position_m"], square ? size * std::sqrt(0.5) : 0.5 * size)) return true;
+    }
   if (w.contains("second_marks"))
     for (const json& t : w["second_marks"])
       if (within(t["position_m"], t["size_m"].get<double>() * std::sqrt(0.5))) return true;
@@ -138,6 +142,10 @@ json summarise(const std::vector<json>& episodes, double success_mm) {
       near_reached = 0, far = 0, far_correct = 0, falls = 0, claimed_missed = 0, wrong_target = 0,
       on_second_mark = 0;
   double near_reached_max_outside_m = 0.0;
+  // Reachable marks the behaviour ended without reaching for (neither `succeeded` nor `missed`:
+  // unreachable, lost, not_found, a time limit, ...), by outcome.
+  int given_up = 0;
+  json given_up_by_outcome = json::object();
   std::uint64_t clamped = 0;
   std::vector<double> errors_mm, locate_mm, wall_s, sim_s;
   for (const auto& e : episodes) {
@@ -165,6 +173,11 @@ json summarise(const std::vector<json>& episodes, double success_mm) {
           !fell)
         ++successes;
       if (d.is_number()) errors_mm.push_back(d.get<double>() * 1e3);
+      const std::string outcome = e["outcome"].get<std::string>();
+      if (outcome != "succeeded" && outcome != "missed") {
+        ++given_up;
+        given_up_by_outcome[outcome] = given_up_by_outcome.value(outcome, 0) + 1;
+      }
     } else if (kind == "near_miss") {
       // Right: `unreachable`, or the paw truly on the mark (the zone is computed on a grid and
       // the mark located within millimetres: at its edge either is right; a miss, a claimed
@@ -198,6 +211,8 @@ json summarise(const std::vector<json>& episodes, double success_mm) {
   s["claimed_success_missed"] = claimed_missed;
   s["wrong_target_touches"] = wrong_target;
   s["second_mark_touches"] = on_second_mark;
+  s["reachable_given_up"] = given_up;
+  s["reachable_given_up_by_outcome"] = given_up_by_outcome;
   s["locate_error_mm"] = {{"episodes", locate_mm.size()},
                           {"median", percentile(locate_mm, 0.5)},
                           {"p95", percentile(locate_mm, 0.95)},

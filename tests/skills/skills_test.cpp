@@ -848,7 +848,14 @@ TEST(LocateMark, TheSearchsChoiceNotSeenFromTheNearestLocatePoseIsLookedForFromT
       EXPECT_LT((h.blackboard.get(skills::key::kTarget) - aim).norm(), 1e-9);
     } else {
       EXPECT_EQ(r.outcome, "unreachable") << r.reason;
-      EXPECT_NE(r.reason.find("outside the region the locate poses cover"), std::string::npos)
+      // Not detected at the nearest pose (a): said so, with the mapper's word from the view
+      // before the move quoted as such (not as if it were about pose a).
+      EXPECT_NE(r.reason.find("the mark is not detected from the locate pose"), std::string::npos)
+          << r.reason;
+      EXPECT_NE(r.reason.find("(the mapper, when it last saw it: no lookup table for this head)"),
+                std::string::npos)
+          << r.reason;
+      EXPECT_EQ(r.reason.find("outside the region the locate poses cover"), std::string::npos)
           << r.reason;
       EXPECT_EQ(h.blackboard.find(skills::key::kRuledOut), nullptr);
     }

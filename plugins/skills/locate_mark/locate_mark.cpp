@@ -207,12 +207,14 @@ class LocateMark final : public Skill {
         }
         head_move_ = JointTrajectory(model, now, goal, head_joints(), 1.0);
         head_move_s_ = t.time_in_state_s;
+        missed_detected_ = 0;  // counted at the pose it moves to
         return SkillResult::running();
       }
     }
     const bool mapped = seen.target && seen.target->ok();
     if (mapped) last_mapped_m_ = seen.target->point_m;
     if (!mapped && seen.target) not_mapped_why_ = seen.target->reason;
+    if (!mapped && !seen.detections.empty()) ++missed_detected_;
     if (!poses_.empty() && !head_move_ && !seen.detections.empty()) {
       // At one of the fixed poses: locate from here, no centring (the mapper may work only
       // there). Seen but not mapped elsewhere: go to the fixed pose nearest the mark (its floor
@@ -246,6 +248,7 @@ class LocateMark final : public Skill {
       set_head_angles(goal, *best);
       head_move_ = JointTrajectory(model, now, goal, head_joints(), 1.0);
       head_move_s_ = t.time_in_state_s;
+      missed_detected_ = 0;  // counted at the pose it moves to
       centring_ = false;
       at_fixed_pose_ = best;
       return SkillResult::running();
@@ -261,6 +264,7 @@ class LocateMark final : public Skill {
             goal, look_at(model, seen.target->point_m, head_angles(now), head_angles(now).nod_rad));
         head_move_ = JointTrajectory(model, now, goal, head_joints(), 1.0);
         head_move_s_ = t.time_in_state_s;
+        missed_detected_ = 0;  // counted at the pose it moves to
         ++moves_;
         return SkillResult::running();
       }
@@ -276,7 +280,7 @@ class LocateMark final : public Skill {
     if (mapped && best_seen != nullptr && (best_seen->partly_hidden || not_judged_whole)) {
       // Not averaged; frames averaged here before are dropped too (only an unbroken run of
       // frames that see the mark whole is used).
-      missed_ = 0;
+      reset_missed();
       window_.clear();
       hidden_by_ =
           best_seen->partly_hidden ? best_seen->hidden_by : kNotJudgedWhole + best_seen->floor.why;
@@ -293,19 +297,19 @@ class LocateMark final : public Skill {
       window_.push_back(sample);
       seen_whole_ = true;
       if (static_cast<int>(window_.size()) > settings_.frames) window_.pop_front();
-      missed_ = 0;
+      reset_missed();
       if (!seen.detections.empty())
         t.blackboard.set(skills::key::kPixel, seen.detections.front().centre_px);
     } else if (++missed_ >= settings_.max_missed_frames) {
       // Moved away from a pose that saw the mark partly hidden, and not mapped here: this pose
       // does not help either.
       if (!tried_.empty()) {
-        missed_ = 0;
+        reset_missed();
         return look_from_another_pose(t, model, hidden_at_m_);
       }
       if (at_fixed_pose_ != nullptr) {
-        // A head held short of the pose (in the eval: pushing a box in front of the chest) maps
-        // nothing where the mapper maps only at its poses: say so rather than blame the mark.
+        // A head held short of the pose (e.g. by a box in front of the chest) maps nothing where
+        // the mapper maps only at its poses: say so rather than blame the mark.
         const HeadAngles measured = head_angles(t.tick.sensors.joint_rad);
         const std::string where =
             same_pose(measured, *at_fixed_pose_, kHeadHeldShortRad)
@@ -314,18 +318,29 @@ class LocateMark final : public Skill {
                       "the head stopped at ({:.2f}, {:.2f}, {:.2f}) rad, short of it "
                       "(something in its way?)",
                       measured.tilt_rad, measured.pan_rad, measured.nod_rad);
-        const std::string why = fmt::format(
-            "the mark is not mapped from the locate pose ({:.2f}, {:.2f}, {:.2f}) rad "
-            "in {} frames: {}",
-            at_fixed_pose_->tilt_rad, at_fixed_pose_->pan_rad, at_fixed_pose_->nod_rad, missed_,
-            where);
+        // Detected there but not mapped: outside the poses' region. Not detected at all: the
+        // mapper's last word came from another view, and is quoted as such.
+        const std::string why =
+            missed_detected_ > 0
+                ? fmt::format(
+                      "the mark is not mapped from the locate pose ({:.2f}, {:.2f}, "
+                      "{:.2f}) rad in {} frames: {}",
+                      at_fixed_pose_->tilt_rad, at_fixed_pose_->pan_rad, at_fixed_pose_->nod_rad,
+                      missed_, where)
+                : fmt::format(
+                      "the mark is not detected from the locate pose ({:.2f}, {:.2f}, "
+                      "{:.2f}) rad in {} frames{}",
+                      at_fixed_pose_->tilt_rad, at_fixed_pose_->pan_rad, at_fixed_pose_->nod_rad,
+                      missed_, where.rfind("the head", 0) == 0 ? ": " + where : std::string());
+        const char* mapper_said =
+            missed_detected_ > 0 ? " (the mapper: " : " (the mapper, when it last saw it: ";
         outside_poses_why_ =
-            why + (not_mapped_why_.empty() ? "" : " (the mapper: " + not_mapped_why_ + ")");
+            why + (not_mapped_why_.empty() ? "" : mapper_said + not_mapped_why_ + ")");
         if (aim_) {
           // The pose was chosen for the search's point, which is off the mark's centre when the
           // sweep saw only part of it (at the image edge): the next locate poses nearest it may
           // see it (max_view_changes bounds the tries; then `unreachable` with this reason).
-          missed_ = 0;
+          reset_missed();
           hidden_by_.clear();
           hidden_at_m_ = last_mapped_m_ ? *last_mapped_m_ : *aim_;
           return look_from_another_pose(t, model, hidden_at_m_);
@@ -336,7 +351,7 @@ class LocateMark final : public Skill {
         // Mapped here before (e.g. before centring), not detected now: the head move may have
         // brought a part of the robot in front of it (a shape detector then rejects what is
         // left). Look from another pose, as for a partly hidden mark, rather than search again.
-        missed_ = 0;
+        reset_missed();
         hidden_by_.clear();
         hidden_at_m_ = *last_mapped_m_;
         return look_from_another_pose(t, model, hidden_at_m_);
@@ -449,7 +464,7 @@ class LocateMark final : public Skill {
     aimed_ = false;
     window_.clear();
     unsteady_since_s_.reset();
-    missed_ = 0;
+    reset_missed();
     centring_ = settings_.centre_tolerance_px > 0.0;
     moves_ = 0;
     head_move_.reset();
@@ -612,6 +627,7 @@ class LocateMark final : public Skill {
     set_head_angles(goal, *next);
     head_move_ = JointTrajectory(model, now, goal, head_joints(), 1.0);
     head_move_s_ = t.time_in_state_s;
+    missed_detected_ = 0;  // counted at the pose it moves to
     centring_ = false;
     return SkillResult::running();
   }
@@ -719,6 +735,12 @@ class LocateMark final : public Skill {
   std::deque<Sample> window_;  ///< the last `frames` mapped frames seen whole at this head pose
   std::optional<double> unsteady_since_s_;  ///< when window_ first held `frames` unsteady frames
   int missed_ = 0;
+  /// Of the missed_ frames since the last head move, those with a detection (not mapped).
+  int missed_detected_ = 0;
+  void reset_missed() {
+    missed_ = 0;
+    missed_detected_ = 0;
+  }
   int hidden_frames_ = 0;  ///< frames at this pose whose best mark was partly hidden
   std::string hidden_by_;  ///< what hid it last
   Eigen::Vector3d hidden_at_m_ = Eigen::Vector3d::Zero();  ///< where it was mapped then

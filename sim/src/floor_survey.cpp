@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <cstdlib>
+#include <optional>
 #include <random>
 
 #include "pawprint/core/detector.hpp"
@@ -284,8 +285,8 @@ AccuracyReport measure_accuracy(FloorSurvey& survey, const FloorMapper& mapper, 
       if (!d.floor.plausible) report.floor_rejections.push_back(d.floor.why);
       if (d.floor.from_outline) elongations.push_back(d.floor.elongation);
       if (d.floor.whole) size_errors.push_back(std::fabs(d.floor.size_m - options.mark->size_m));
-      if (d.floor.color_judged && options.mark->hue_deg) {
-        const double off = std::fmod(d.floor.hue_deg - *options.mark->hue_deg + 540.0, 360.0);
+      if (const std::optional<double> hue = options.mark->hue_deg(); d.floor.color_judged && hue) {
+        const double off = std::fmod(d.floor.hue_deg - *hue + 540.0, 360.0);
         hue_offsets.push_back(std::fabs(off - 180.0));
       }
     }

@@ -184,7 +184,6 @@ TEST(FloorCheck, EachVerdictOfTheRule) {
   EXPECT_NEAR(f.hue_deg, 360.0 - 60.0 * 34.0 / 191.0, 1e-9);
   MarkModel any_colour = square;
   any_colour.color = "any";
-  any_colour.hue_deg.reset();
   f = check(rectangle(40, 40), any_colour, plain_frame(255, 77, 13));
   EXPECT_TRUE(f.whole && !f.color_judged) << f.why;
   // Grey has no hue: plausible by size and shape, but not the whole mark.

@@ -18,6 +18,12 @@ double MarkModel::circumradius_m() const {
   return shape == MarkShape::disc ? size_m / 2.0 : size_m * std::sqrt(0.5);
 }
 
+std::optional<double> MarkModel::hue_deg() const {
+  for (const auto& [name, hue] : mark_color_classes())
+    if (name == color) return hue;
+  return std::nullopt;
+}
+
 const std::vector<std::pair<std::string, double>>& mark_color_classes() {
   static const std::vector<std::pair<std::string, double>> classes{
       {"red", 0.0},    {"orange", 30.0}, {"yellow", 60.0},  {"green", 120.0},

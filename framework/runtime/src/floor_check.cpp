@@ -121,17 +121,17 @@ void check_on_floor(Detection& detection, const Image& frame, const FloorMapper&
   // The colour first: it needs no mapping, and a thing of another colour is not the mark
   // wherever it lies.
   std::string color_unjudged;
-  if (model.hue_deg) {
+  if (const std::optional<double> class_hue = model.hue_deg()) {
     const vision::RegionHue hue = vision::region_hue(
-        frame, detection.outline_px, detection.centre_px, *model.hue_deg, model.min_saturation);
+        frame, detection.outline_px, detection.centre_px, *class_hue, model.min_saturation);
     f.colored_pixels = hue.pixels;
     if (hue.pixels >= kMinColoredPixels) {
       f.color_judged = true;
-      f.hue_deg = std::fmod(*model.hue_deg + hue.offset_deg + 360.0, 360.0);
+      f.hue_deg = std::fmod(*class_hue + hue.offset_deg + 360.0, 360.0);
       if (std::abs(hue.offset_deg) > model.hue_tolerance_deg) {
         f.plausible = false;
         f.why = fmt::format("its hue {:.0f}° is not {}'s ({:.0f}° ± {:.0f}°)", f.hue_deg,
-                            model.color, *model.hue_deg, model.hue_tolerance_deg);
+                            model.color, *class_hue, model.hue_tolerance_deg);
         return;
       }
     } else {

@@ -140,10 +140,6 @@ std::optional<MarkModel> read_mark(const ConfigNode& node) {
   m.size_tolerance = p.get_number("size_tolerance");
   m.max_elongation = p.get_number("max_elongation");
   m.color = p.get_string("color");
-  m.hue_deg.reset();
-  for (const auto& [name, hue] : mark_color_classes()) {
-    if (name == m.color) m.hue_deg = hue;
-  }
   m.hue_tolerance_deg = p.get_number("hue_tolerance_deg");
   m.min_saturation = p.get_number("min_saturation");
   return m;

@@ -30,12 +30,10 @@ struct MarkModel {
   /// The corner ratio (farthest outline point from the centroid over sqrt(area)) that divides a
   /// square (0.707) from a disc (0.564), for shape square and disc.
   double square_disc_corner_ratio = 0.635;
-  /// The colour class (`color:`, a name of mark_color_classes() or `any`) and its hue in degrees
-  /// (HSV hue: 0 red, 120 green, 240 blue); no hue for `any`, which has no colour test.
+  /// The colour class (`color:`): a name of mark_color_classes(), or `any` (no colour test).
   std::string color = "red";
-  std::optional<double> hue_deg = 0.0;
   /// A detection is of the mark's colour if the median hue of its coloured pixels lies within
-  /// this of hue_deg (pawprint/vision/region_hue.hpp)...
+  /// this of hue_deg() (pawprint/vision/region_hue.hpp)...
   double hue_tolerance_deg = 10.0;
   /// ... counting the pixels of at least this HSV saturation ((max - min) / max of R, G, B): a
   /// grey floor, glare and the robot's white shell have almost none.
@@ -45,6 +43,9 @@ struct MarkModel {
   double size_of_area(double area_m2) const;
   /// The radius of the smallest disc holding the mark at any yaw (a square's half diagonal).
   double circumradius_m() const;
+  /// The colour class's hue in degrees (HSV hue: 0 red, 120 green, 240 blue); none for `any` (or
+  /// a name that is not a class).
+  std::optional<double> hue_deg() const;
 };
 
 /// The colour classes a mark model names, with their hues in degrees: red 0, orange 30,

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <opencv2/imgproc.hpp>
+
 #include "pawprint/vision/color.hpp"
 
 namespace pawprint::vision {
@@ -49,11 +51,7 @@ RegionHue region_hue(const Image& image, const std::vector<Eigen::Vector2d>& out
   }
   // The pixels to sample, as a mask over the box [u0, u1] x [v0, v1] (clipped to the image).
   int u0 = 0, v0 = 0, u1 = -1, v1 = -1;
-  std::vector<std::uint8_t> inside;
-  const auto at = [&](int u, int v) -> std::uint8_t& {
-    return inside[static_cast<std::size_t>(v - v0) * static_cast<std::size_t>(u1 - u0 + 1) +
-                  static_cast<std::size_t>(u - u0)];
-  };
+  cv::Mat1b inside;
   if (outline_px.size() >= 3) {
     double x_lo = outline_px[0].x(), x_hi = x_lo, y_lo = outline_px[0].y(), y_hi = y_lo;
     for (const Eigen::Vector2d& p : outline_px) {
@@ -67,7 +65,7 @@ RegionHue region_hue(const Image& image, const std::vector<Eigen::Vector2d>& out
     v0 = std::max(0, static_cast<int>(std::ceil(y_lo)));
     v1 = std::min(image.height - 1, static_cast<int>(std::floor(y_hi)));
     if (u1 < u0 || v1 < v0) return {};
-    inside.assign(static_cast<std::size_t>(u1 - u0 + 1) * static_cast<std::size_t>(v1 - v0 + 1), 0);
+    inside = cv::Mat1b::zeros(v1 - v0 + 1, u1 - u0 + 1);
     // Scan lines through the pixel centres: the edges' crossings, sorted, bound the inside runs
     // (even-odd rule; an edge counts for rows v with min(y) <= v < max(y)).
     std::vector<double> crossings;
@@ -83,25 +81,14 @@ RegionHue region_hue(const Image& image, const std::vector<Eigen::Vector2d>& out
       for (std::size_t k = 0; k + 1 < crossings.size(); k += 2) {
         const int from = std::max(u0, static_cast<int>(std::ceil(crossings[k])));
         const int to = std::min(u1, static_cast<int>(std::ceil(crossings[k + 1])) - 1);
-        for (int u = from; u <= to; ++u) at(u, v) = 1;
+        for (int u = from; u <= to; ++u) inside(v - v0, u - u0) = 1;
       }
     }
-    // Off the rim: a pixel whose 4 neighbours are inside too (neighbours outside the box are not).
-    std::vector<std::uint8_t> eroded(inside.size(), 0);
-    bool any = false;
-    const auto in = [&](int u, int v) {
-      return u >= u0 && u <= u1 && v >= v0 && v <= v1 && at(u, v);
-    };
-    for (int v = v0; v <= v1; ++v) {
-      for (int u = u0; u <= u1; ++u) {
-        if (in(u, v) && in(u - 1, v) && in(u + 1, v) && in(u, v - 1) && in(u, v + 1)) {
-          eroded[static_cast<std::size_t>(v - v0) * static_cast<std::size_t>(u1 - u0 + 1) +
-                 static_cast<std::size_t>(u - u0)] = 1;
-          any = true;
-        }
-      }
-    }
-    if (any) inside.swap(eroded);
+    // Off the rim: a pixel whose 4 neighbours are inside too (beyond the box counts as outside).
+    cv::Mat1b off_rim;
+    cv::erode(inside, off_rim, cv::getStructuringElement(cv::MORPH_CROSS, cv::Size(3, 3)),
+              cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, cv::Scalar(0));
+    if (cv::countNonZero(off_rim) > 0) inside = off_rim;
   } else {
     const int uc = static_cast<int>(std::lround(centre_px.x()));
     const int vc = static_cast<int>(std::lround(centre_px.y()));
@@ -110,15 +97,15 @@ RegionHue region_hue(const Image& image, const std::vector<Eigen::Vector2d>& out
     v0 = std::max(0, vc - 1);
     v1 = std::min(image.height - 1, vc + 1);
     if (u1 < u0 || v1 < v0) return {};
-    inside.assign(static_cast<std::size_t>(u1 - u0 + 1) * static_cast<std::size_t>(v1 - v0 + 1), 1);
+    inside = cv::Mat1b::ones(v1 - v0 + 1, u1 - u0 + 1);
   }
   std::vector<double> offsets;
+  const int w = image.width;
   for (int v = v0; v <= v1; ++v) {
     const std::uint8_t* row = image.row(v);
     for (int u = u0; u <= u1; ++u) {
-      if (!at(u, v)) continue;
+      if (!inside(v - v0, u - u0)) continue;
       // rgb8: R G B per pixel; ycbcr_ers7: the Y, Cr and Cb rows one after another (image.hpp).
-      const int w = image.width;
       const Rgb c = image.format == PixelFormat::ycbcr_ers7
                         ? ycbcr_to_rgb(row[u], row[2 * w + u], row[w + u])
                         : Rgb{row[3 * u], row[3 * u + 1], row[3 * u + 2]};

@@ -205,9 +205,7 @@ class LocateMark final : public Skill {
         } else {
           set_head_angles(goal, look_at(model, *aim_, head_angles(now), head_angles(now).nod_rad));
         }
-        head_move_ = JointTrajectory(model, now, goal, head_joints(), 1.0);
-        head_move_s_ = t.time_in_state_s;
-        missed_detected_ = 0;  // counted at the pose it moves to
+        move_head(model, now, goal, t);
         return SkillResult::running();
       }
     }
@@ -246,9 +244,7 @@ class LocateMark final : public Skill {
         if (same_pose(h, chosen, 1e-9)) best = &h;
       JointVector goal = now;
       set_head_angles(goal, *best);
-      head_move_ = JointTrajectory(model, now, goal, head_joints(), 1.0);
-      head_move_s_ = t.time_in_state_s;
-      missed_detected_ = 0;  // counted at the pose it moves to
+      move_head(model, now, goal, t);
       centring_ = false;
       at_fixed_pose_ = best;
       return SkillResult::running();
@@ -262,9 +258,7 @@ class LocateMark final : public Skill {
         JointVector goal = now;
         set_head_angles(
             goal, look_at(model, seen.target->point_m, head_angles(now), head_angles(now).nod_rad));
-        head_move_ = JointTrajectory(model, now, goal, head_joints(), 1.0);
-        head_move_s_ = t.time_in_state_s;
-        missed_detected_ = 0;  // counted at the pose it moves to
+        move_head(model, now, goal, t);
         ++moves_;
         return SkillResult::running();
       }
@@ -311,27 +305,21 @@ class LocateMark final : public Skill {
         // A head held short of the pose (e.g. by a box in front of the chest) maps nothing where
         // the mapper maps only at its poses: say so rather than blame the mark.
         const HeadAngles measured = head_angles(t.tick.sensors.joint_rad);
-        const std::string where =
-            same_pose(measured, *at_fixed_pose_, kHeadHeldShortRad)
-                ? std::string("it lies outside the region the locate poses cover")
-                : fmt::format(
-                      "the head stopped at ({:.2f}, {:.2f}, {:.2f}) rad, short of it "
-                      "(something in its way?)",
-                      measured.tilt_rad, measured.pan_rad, measured.nod_rad);
+        const bool held_short = !same_pose(measured, *at_fixed_pose_, kHeadHeldShortRad);
+        const std::string stopped = fmt::format(
+            "the head stopped at ({:.2f}, {:.2f}, {:.2f}) rad, short of it "
+            "(something in its way?)",
+            measured.tilt_rad, measured.pan_rad, measured.nod_rad);
+        const std::string pose = fmt::format(
+            "the locate pose ({:.2f}, {:.2f}, {:.2f}) rad in {} frames", at_fixed_pose_->tilt_rad,
+            at_fixed_pose_->pan_rad, at_fixed_pose_->nod_rad, missed_);
         // Detected there but not mapped: outside the poses' region. Not detected at all: the
         // mapper's last word came from another view, and is quoted as such.
         const std::string why =
             missed_detected_ > 0
-                ? fmt::format(
-                      "the mark is not mapped from the locate pose ({:.2f}, {:.2f}, "
-                      "{:.2f}) rad in {} frames: {}",
-                      at_fixed_pose_->tilt_rad, at_fixed_pose_->pan_rad, at_fixed_pose_->nod_rad,
-                      missed_, where)
-                : fmt::format(
-                      "the mark is not detected from the locate pose ({:.2f}, {:.2f}, "
-                      "{:.2f}) rad in {} frames{}",
-                      at_fixed_pose_->tilt_rad, at_fixed_pose_->pan_rad, at_fixed_pose_->nod_rad,
-                      missed_, where.rfind("the head", 0) == 0 ? ": " + where : std::string());
+                ? "the mark is not mapped from " + pose + ": " +
+                      (held_short ? stopped : "it lies outside the region the locate poses cover")
+                : "the mark is not detected from " + pose + (held_short ? ": " + stopped : "");
         const char* mapper_said =
             missed_detected_ > 0 ? " (the mapper: " : " (the mapper, when it last saw it: ";
         outside_poses_why_ =
@@ -484,6 +472,15 @@ class LocateMark final : public Skill {
   /// times the lookup tables' default head_tolerance_rad, within which a settled head maps.
   static constexpr double kHeadHeldShortRad = 0.05;
 
+  /// Starts the head's move from `now` to `goal` (1 s trajectory); the frames missed at the pose
+  /// it moves to are counted afresh.
+  void move_head(const RobotModel& model, const JointVector& now, const JointVector& goal,
+                 const SkillTick& t) {
+    head_move_ = JointTrajectory(model, now, goal, head_joints(), 1.0);
+    head_move_s_ = t.time_in_state_s;
+    missed_detected_ = 0;
+  }
+
   static bool same_pose(const HeadAngles& a, const HeadAngles& b, double tolerance_rad) {
     return std::fabs(a.tilt_rad - b.tilt_rad) < tolerance_rad &&
            std::fabs(a.pan_rad - b.pan_rad) < tolerance_rad &&
@@ -625,9 +622,7 @@ class LocateMark final : public Skill {
     if (!next) return give_up(t, not_whole() + " from every head pose locate may use");
     JointVector goal = now;
     set_head_angles(goal, *next);
-    head_move_ = JointTrajectory(model, now, goal, head_joints(), 1.0);
-    head_move_s_ = t.time_in_state_s;
-    missed_detected_ = 0;  // counted at the pose it moves to
+    move_head(model, now, goal, t);
     centring_ = false;
     return SkillResult::running();
   }

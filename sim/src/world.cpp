@@ -228,6 +228,10 @@ const std::vector<std::pair<std::string, DistractorKind>>& distractor_kinds() {
   return kinds;
 }
 
+double distractor_radius_m(DistractorKind kind, double size_m) {
+  return kind == DistractorKind::square_patch ? size_m * std::sqrt(0.5) : 0.5 * size_m;
+}
+
 const std::string& distractor_kind_name(DistractorKind kind) {
   return distractor_kinds()[static_cast<std::size_t>(kind)].first;
 }

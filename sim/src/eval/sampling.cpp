@@ -570,9 +570,7 @@ EpisodeSpec sample_episode(std::uint64_t seed, int index, const SamplingRegion& 
       const double side = u(rng) < 0.5 ? 1.0 : -1.0;
       const Eigen::Vector2d p(region.distractor_x_m.draw(u(rng)),
                               side * region.distractor_abs_y_m.draw(u(rng)));
-      // Its radius: a square's half diagonal, else half its size.
-      const double radius =
-          t.kind == DistractorKind::square_patch ? size * std::sqrt(0.5) : 0.5 * size;
+      const double radius = distractor_radius_m(t.kind, size);
       const double gap = radius + region.distractor_clearance_m;
       bool clear = (p - s.mark_m).norm() > gap + mark_size_m * std::sqrt(0.5);
       for (const Eigen::Vector2d& foot : feet_m)

@@ -89,12 +89,14 @@ bool wrong_target_touch(const json& e, double success_mm) {
   const auto within = [&](const json& at, double radius_m) {
     return std::hypot(x - at[0].get<double>(), y - at[1].get<double>()) <= radius_m + 0.010;
   };
-  // A distractor's footprint: a square's half diagonal, else half its size (its radius).
   if (w.contains("distractors"))
     for (const json& t : w["distractors"]) {
-      const double size = t["size_m"].get<double>();
-      const bool square = t.value("kind", std::string()) == "square_patch";
-      if (within(t["position_m"], square ? size * std::sqrt(0.5) : 0.5 * size)) return true;
+      // Records without a kind (older reports) are judged as round things.
+      DistractorKind kind = DistractorKind::ball;
+      for (const auto& [name, k] : distractor_kinds())
+        if (name == t.value("kind", std::string())) kind = k;
+      if (within(t["position_m"], distractor_radius_m(kind, t["size_m"].get<double>())))
+        return true;
     }
   if (w.contains("second_marks"))
     for (const json& t : w["second_marks"])

@@ -58,6 +58,9 @@ enum class DistractorKind { blob, ball, box, patch, cup, square_patch };
 /// "square_patch"), in enum order.
 const std::vector<std::pair<std::string, DistractorKind>>& distractor_kinds();
 const std::string& distractor_kind_name(DistractorKind kind);
+/// The radius of a distractor's footprint on the floor: a square patch's half diagonal, else half
+/// its size (the sampling's clearances, the eval's wrong-target touches).
+double distractor_radius_m(DistractorKind kind, double size_m);
 struct Distractor {
   std::string name;
   DistractorKind kind = DistractorKind::ball;
